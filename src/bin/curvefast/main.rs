@@ -1,0 +1,56 @@
+//! `curvefast`: the command-line front end. `curvefast DECK.fst` runs a deck as `FAST.exe DECK.fst`
+//! does; the subcommands check decks, compare outputs, run the CertTest scoreboard and more.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod check;
+mod compare;
+mod run;
+
+#[derive(Parser)]
+#[command(name = "curvefast", version, about = "FAST v7 / AeroDyn compatible aeroelastic simulator with swept-blade extensions")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a deck (the same as `curvefast DECK.fst`).
+    Run(run::Args),
+    /// Read and validate a deck and every file it names; print a summary.
+    Check(check::Args),
+    /// Compare two FAST `.out` files channel by channel.
+    Compare(compare::Args),
+}
+
+/// Subcommand names, so that `curvefast DECK.fst` can be told from `curvefast check ...`.
+const SUBCOMMANDS: &[&str] = &["run", "check", "compare", "help"];
+
+fn main() -> ExitCode {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
+        .format_timestamp(None)
+        .format_target(false)
+        .init();
+    let mut args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    if let Some(first) = args.get(1).and_then(|a| a.to_str()) {
+        if !first.starts_with('-') && !SUBCOMMANDS.contains(&first) {
+            args.insert(1, "run".into());
+        }
+    }
+    let cli = Cli::parse_from(args);
+    let result = match cli.command {
+        Command::Run(a) => run::main(a),
+        Command::Check(a) => check::main(a),
+        Command::Compare(a) => compare::main(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("curvefast: error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,95 @@
+//! File names as FAST v7 resolves them.
+//!
+//! A name in a deck is relative to the directory of the file that names it (absolute names
+//! stand as they are). Windows decks use back slashes and do not care about case, so back
+//! slashes are read as separators and, where the exact name does not exist, each path
+//! component is matched case-insensitively (and the substitution logged).
+
+use std::path::{Component, Path, PathBuf};
+
+use crate::error::InputError;
+
+/// Turns a name as written in a deck into a path: back slashes become separators.
+pub fn normalise(name: &str) -> PathBuf {
+    let s = name.trim().replace('\\', "/");
+    PathBuf::from(s)
+}
+
+/// The path `name` refers to when written in `referrer` (before any case matching).
+pub fn joined(referrer: &Path, name: &str) -> PathBuf {
+    let p = normalise(name);
+    if p.is_absolute() {
+        p
+    } else {
+        referrer.parent().unwrap_or(Path::new("")).join(p)
+    }
+}
+
+/// Finds an existing file for `path`, exactly or by case-insensitive match of each component.
+pub fn find_existing(path: &Path) -> Option<PathBuf> {
+    if path.exists() {
+        return Some(path.to_path_buf());
+    }
+    let mut cur = PathBuf::new();
+    for comp in path.components() {
+        match comp {
+            Component::Normal(part) => {
+                let exact = cur.join(part);
+                if exact.exists() {
+                    cur = exact;
+                    continue;
+                }
+                let dir = if cur.as_os_str().is_empty() { Path::new(".") } else { cur.as_path() };
+                let want = part.to_string_lossy().to_lowercase();
+                let found = std::fs::read_dir(dir).ok()?.filter_map(|e| e.ok()).find(|e| {
+                    e.file_name().to_string_lossy().to_lowercase() == want
+                })?;
+                cur = cur.join(found.file_name());
+            }
+            other => cur.push(other.as_os_str()),
+        }
+    }
+    cur.exists().then_some(cur)
+}
+
+/// Resolves a file name read from `referrer` at `line` for `variable`. A file that exists
+/// under no spelling is an error naming it and the line that named it.
+pub fn resolve(referrer: &Path, line: usize, variable: &str, name: &str) -> Result<PathBuf, InputError> {
+    let wanted = joined(referrer, name);
+    match find_existing(&wanted) {
+        Some(p) => {
+            if p != wanted {
+                log::info!(
+                    "{}:{line}: {variable} \"{name}\" found as {} (case-insensitive match)",
+                    referrer.display(),
+                    p.display()
+                );
+            }
+            Ok(p)
+        }
+        None => Err(InputError::invalid(
+            referrer,
+            Some(line),
+            variable,
+            format!("names file \"{name}\", which does not exist (looked for {})", wanted.display()),
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn backslashes_and_case() {
+        let dir = std::env::temp_dir().join(format!("cf_paths_{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("AeroData/AOC")).unwrap();
+        std::fs::write(dir.join("AeroData/AOC/S812_15.DAT"), "x").unwrap();
+        let deck = dir.join("Test06_AD.ipt");
+        let p = resolve(&deck, 20, "FoilNm", "AeroData\\AOC\\s812_15.dat").unwrap();
+        assert_eq!(p, dir.join("AeroData/AOC/S812_15.DAT"));
+        let e = resolve(&deck, 21, "FoilNm", "AeroData\\AOC\\nothere.dat").unwrap_err();
+        assert!(e.to_string().contains("Test06_AD.ipt:21: FoilNm names file \"AeroData\\AOC\\nothere.dat\""), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
