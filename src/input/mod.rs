@@ -8,3 +8,19 @@
 
 pub mod grammar;
 pub mod paths;
+
+// FAST-side files.
+pub mod fst;
+pub mod tower;
+pub mod blade;
+pub mod furl;
+pub mod platform;
+pub mod linear;
+/// The whole deck: the primary file and every file it names.
+pub mod deck;
+
+// AeroDyn-side files.
+pub mod aerodyn;
+pub mod airfoil;
+pub mod hh_wind;
+pub mod ff_wind;

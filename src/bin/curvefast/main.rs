@@ -5,9 +5,15 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod aep;
+mod bench;
 mod check;
 mod compare;
+mod crunch;
+mod plot;
+mod regress;
 mod run;
+mod study;
 
 #[derive(Parser)]
 #[command(name = "curvefast", version, about = "FAST v7 / AeroDyn compatible aeroelastic simulator with swept-blade extensions")]
@@ -24,10 +30,23 @@ enum Command {
     Check(check::Args),
     /// Compare two FAST `.out` files channel by channel.
     Compare(compare::Args),
+    /// Run every CertTest deck and compare with FAST's reference outputs (the scoreboard).
+    Regress(regress::Args),
+    /// Benchmarks: simulation speed, aerodynamic step cost.
+    Bench(bench::Args),
+    /// Statistics and damage-equivalent loads of `.out` files (as NREL's Crunch).
+    Crunch(crunch::Args),
+    /// Annual energy production from a power curve and a Rayleigh wind distribution.
+    Aep(aep::Args),
+    /// Parametric design studies: many runs, DEL/AEP summary.
+    Study(study::Args),
+    /// Plot time series of `.out` files to SVG/PNG.
+    Plot(plot::Args),
 }
 
 /// Subcommand names, so that `curvefast DECK.fst` can be told from `curvefast check ...`.
-const SUBCOMMANDS: &[&str] = &["run", "check", "compare", "help"];
+const SUBCOMMANDS: &[&str] =
+    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "help"];
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
@@ -45,6 +64,12 @@ fn main() -> ExitCode {
         Command::Run(a) => run::main(a),
         Command::Check(a) => check::main(a),
         Command::Compare(a) => compare::main(a),
+        Command::Regress(a) => regress::main(a),
+        Command::Bench(a) => bench::main(a),
+        Command::Crunch(a) => crunch::main(a),
+        Command::Aep(a) => aep::main(a),
+        Command::Study(a) => study::main(a),
+        Command::Plot(a) => plot::main(a),
     };
     match result {
         Ok(code) => code,

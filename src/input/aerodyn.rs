@@ -1,0 +1,1 @@
+//! AeroDyn 12.x/13 primary input file reader.

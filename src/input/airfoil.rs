@@ -1,0 +1,1 @@
+//! AeroDyn airfoil file reader.

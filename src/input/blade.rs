@@ -1,0 +1,1 @@
+//! FAST blade file reader.

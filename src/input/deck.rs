@@ -1,0 +1,1 @@
+//! The whole deck: the primary file and every file it names.

@@ -1,0 +1,1 @@
+//! Full-field wind file readers (Bladed-style .wnd with .sum, TurbSim .bts).

@@ -1,0 +1,1 @@
+//! Hub-height wind file reader.

@@ -1,0 +1,1 @@
+//! FAST platform file reader.

@@ -1,0 +1,1 @@
+//! FAST tower file reader.
