@@ -24,3 +24,7 @@ pub mod aerodyn;
 pub mod airfoil;
 pub mod hh_wind;
 pub mod ff_wind;
+
+// Controller input files read by FAST v7's user routines.
+pub mod pitch_ipt;
+pub mod spd_trq;

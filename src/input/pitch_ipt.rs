@@ -1,0 +1,1 @@
+//! Input file of the WindPACT pitch controller (PitchCntrl_ACH): `Pitch.ipt`.
