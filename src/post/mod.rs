@@ -1,2 +1,7 @@
 //! Post-processing: output comparison, statistics, rainflow counting and damage-equivalent
 //! loads, annual energy production, parametric studies.
+
+pub mod aep;
+pub mod fatigue;
+pub mod rainflow;
+pub mod stats;
