@@ -1,0 +1,350 @@
+//! Parameters of the controls, drivetrain and spring/damper models, with FAST's variable
+//! names, in the units FAST uses internally after its input conversions (FAST_IO.f90, end of
+//! the primary-file input: degrees to radians, rpm to rad/s, percentages to fractions). The
+//! derived constants FAST computes there (VS_SySp, SIG_POSl, TEC_A0, THSSBrFl, ...) are
+//! computed by the constructors here, with the same formulas.
+#![allow(non_snake_case)]
+
+use std::f64::consts::PI;
+
+/// rpm to rad/s.
+pub const RPM2RPS: f64 = PI / 30.0;
+/// rad/s to rpm.
+pub const RPS2RPM: f64 = 30.0 / PI;
+/// Degrees to radians.
+pub const D2R: f64 = PI / 180.0;
+/// Radians to degrees.
+pub const R2D: f64 = 180.0 / PI;
+
+/// Yaw control and the override yaw maneuver (primary file, TURBINE CONTROL and NACELLE-YAW).
+#[derive(Debug, Clone, PartialEq)]
+pub struct YawParams {
+    /// 0 none, 1 UserYawCont, 2 Simulink.
+    pub YCMode: i32,
+    /// Time to enable active yaw control (s).
+    pub TYCOn: f64,
+    /// Initial or fixed nacelle-yaw angle (rad).
+    pub NacYaw: f64,
+    /// Yaw spring constant (N·m/rad) of FAST's built-in yaw actuator.
+    pub YawSpr: f64,
+    /// Yaw damping constant (N·m/(rad/s)).
+    pub YawDamp: f64,
+    /// Neutral yaw (rad): the initial value of the actuator's commanded yaw.
+    pub YawNeut: f64,
+    /// Override yaw maneuver start and end times (s) and final yaw (rad).
+    pub TYawManS: f64,
+    pub TYawManE: f64,
+    pub NacYawF: f64,
+}
+
+/// Pitch control and override pitch maneuvers (per blade, NumBl entries).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PitchParams {
+    /// 0 none, 1 PitchCntrl, 2 Simulink.
+    pub PCMode: i32,
+    /// Time to enable active pitch control (s).
+    pub TPCOn: f64,
+    /// Initial blade pitch angles (rad), FAST's BlPitchInit.
+    pub BlPitchInit: Vec<f64>,
+    /// Override pitch maneuver start and end times (s) and final pitch angles (rad).
+    pub TPitManS: Vec<f64>,
+    pub TPitManE: Vec<f64>,
+    pub BlPitchF: Vec<f64>,
+}
+
+/// Simple variable-speed control (VSContrl = 1), converted and with FAST's derived constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimpleVs {
+    /// Rated generator speed (rad/s).
+    pub VS_RtGnSp: f64,
+    /// Region 3 torque (N·m).
+    pub VS_RtTq: f64,
+    /// Region 2 torque constant (N·m/(rad/s)^2).
+    pub VS_Rgn2K: f64,
+    /// Rated slip of region 2½ (%).
+    pub VS_SlPc: f64,
+    /// Synchronous speed of the region-2½ induction line (rad/s).
+    pub VS_SySp: f64,
+    /// Slope of the region-2½ line (N·m/(rad/s)).
+    pub VS_Slope: f64,
+    /// Transition speed between regions 2 and 2½ (rad/s).
+    pub VS_TrGnSp: f64,
+}
+
+impl SimpleVs {
+    /// From the deck values (VS_RtGnSp in rpm, VS_Rgn2K in N·m/rpm², VS_SlPc in %), as FAST_IO.f90
+    /// derives VS_SySp, VS_Slope and VS_TrGnSp (including the v7 guard for a vanishing slip,
+    /// which makes region 2½ a vertical step with slope 9999.9 at the rated speed).
+    pub fn from_deck(VS_RtGnSp_rpm: f64, VS_RtTq: f64, VS_Rgn2K_rpm: f64, VS_SlPc: f64) -> Self {
+        let VS_RtGnSp = VS_RtGnSp_rpm * RPM2RPS;
+        let VS_Rgn2K = VS_Rgn2K_rpm / (RPM2RPS * RPM2RPS);
+        let VS_SySp = VS_RtGnSp / (1.0 + 0.01 * VS_SlPc);
+        // FAST compares with single-precision epsilon (its build was single precision).
+        let eps = f32::EPSILON as f64;
+        let (VS_Slope, VS_TrGnSp) = if VS_SlPc < eps.sqrt() {
+            (9999.9, VS_RtGnSp)
+        } else {
+            let slope = VS_RtTq / (VS_RtGnSp - VS_SySp);
+            let tr = if VS_Rgn2K.abs() < eps {
+                VS_SySp
+            } else {
+                (slope - (slope * (slope - 4.0 * VS_Rgn2K * VS_SySp)).sqrt()) / (2.0 * VS_Rgn2K)
+            };
+            (slope, tr)
+        };
+        SimpleVs { VS_RtGnSp, VS_RtTq, VS_Rgn2K, VS_SlPc, VS_SySp, VS_Slope, VS_TrGnSp }
+    }
+}
+
+/// Simple induction generator (GenModel = 1), converted, with FAST's derived constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimpleInductionGen {
+    pub SIG_SlPc: f64,
+    /// Synchronous speed (rad/s).
+    pub SIG_SySp: f64,
+    pub SIG_RtTq: f64,
+    pub SIG_PORt: f64,
+    /// Rated speed (rad/s).
+    pub SIG_RtSp: f64,
+    /// Pull-out slip (rad/s).
+    pub SIG_POSl: f64,
+    /// Pull-out torque (N·m).
+    pub SIG_POTq: f64,
+    /// Torque/slip slope (N·m/(rad/s)).
+    pub SIG_Slop: f64,
+}
+
+impl SimpleInductionGen {
+    /// From the deck values (SIG_SySp in rpm), as FAST_IO.f90.
+    pub fn from_deck(SIG_SlPc: f64, SIG_SySp_rpm: f64, SIG_RtTq: f64, SIG_PORt: f64) -> Self {
+        let SIG_SySp = SIG_SySp_rpm * RPM2RPS;
+        let SIG_RtSp = SIG_SySp * (1.0 + 0.01 * SIG_SlPc);
+        SimpleInductionGen {
+            SIG_SlPc,
+            SIG_SySp,
+            SIG_RtTq,
+            SIG_PORt,
+            SIG_RtSp,
+            SIG_POSl: SIG_PORt * (SIG_RtSp - SIG_SySp),
+            SIG_POTq: SIG_RtTq * SIG_PORt,
+            SIG_Slop: SIG_RtTq / (SIG_RtSp - SIG_SySp),
+        }
+    }
+}
+
+/// Thevenin-equivalent induction generator (GenModel = 2), with FAST's derived constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TheveninGen {
+    pub TEC_Freq: f64,
+    pub TEC_NPol: i32,
+    pub TEC_SRes: f64,
+    pub TEC_RRes: f64,
+    pub TEC_VLL: f64,
+    pub TEC_SLR: f64,
+    pub TEC_RLR: f64,
+    pub TEC_MR: f64,
+    /// Thevenin stator resistance and leakage reactance (ohm), source voltage (V).
+    pub TEC_Re1: f64,
+    pub TEC_Xe1: f64,
+    pub TEC_V1a: f64,
+    /// Synchronous speed (rad/s).
+    pub TEC_SySp: f64,
+    pub TEC_K1: f64,
+    pub TEC_K2: f64,
+    pub TEC_A0: f64,
+    pub TEC_C0: f64,
+    pub TEC_C1: f64,
+    pub TEC_C2: f64,
+}
+
+impl TheveninGen {
+    /// From the deck values, as FAST_IO.f90.
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_deck(
+        TEC_Freq: f64,
+        TEC_NPol: i32,
+        TEC_SRes: f64,
+        TEC_RRes: f64,
+        TEC_VLL: f64,
+        TEC_SLR: f64,
+        TEC_RLR: f64,
+        TEC_MR: f64,
+    ) -> Self {
+        let com = TEC_SRes * TEC_SRes + (TEC_SLR + TEC_MR).powi(2);
+        let TEC_Re1 = TEC_SRes * TEC_MR * TEC_MR / com;
+        let TEC_Xe1 = TEC_MR * (TEC_SRes * TEC_SRes + TEC_SLR * (TEC_SLR + TEC_MR)) / com;
+        let TEC_V1a = TEC_MR * TEC_VLL / (3.0 * com).sqrt();
+        let TEC_SySp = 4.0 * PI * TEC_Freq / TEC_NPol as f64;
+        let TEC_K1 = (TEC_Xe1 + TEC_RLR).powi(2);
+        let TEC_K2 = TEC_MR * TEC_MR / com;
+        TheveninGen {
+            TEC_Freq,
+            TEC_NPol,
+            TEC_SRes,
+            TEC_RRes,
+            TEC_VLL,
+            TEC_SLR,
+            TEC_RLR,
+            TEC_MR,
+            TEC_Re1,
+            TEC_Xe1,
+            TEC_V1a,
+            TEC_SySp,
+            TEC_K1,
+            TEC_K2,
+            TEC_A0: TEC_RRes * TEC_K2 / TEC_SySp,
+            TEC_C0: TEC_RRes * TEC_RRes,
+            TEC_C1: -2.0 * TEC_Re1 * TEC_RRes,
+            TEC_C2: TEC_Re1 * TEC_Re1 + TEC_K1,
+        }
+    }
+}
+
+/// Generator, gearbox and the start-up / shut-down logic.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeneratorParams {
+    /// 0 generator model, 1 simple VS, 2 UserVSCont, 3 Simulink.
+    pub VSContrl: i32,
+    /// 1 simple induction, 2 Thevenin, 3 UserGen (used when VSContrl = 0).
+    pub GenModel: i32,
+    /// Start by time (TimGenOn) rather than speed (SpdGenOn).
+    pub GenTiStr: bool,
+    /// Stop by time (TimGenOf) rather than at non-positive power.
+    pub GenTiStp: bool,
+    /// Generator (HSS) speed to turn the generator on (rad/s).
+    pub SpdGenOn: f64,
+    pub TimGenOn: f64,
+    pub TimGenOf: f64,
+    /// Generator efficiency (fraction).
+    pub GenEff: f64,
+    /// Gearbox efficiency (fraction).
+    pub GBoxEff: f64,
+    pub GBRatio: f64,
+    pub GBRevers: bool,
+    /// Present when VSContrl = 1.
+    pub vs: Option<SimpleVs>,
+    /// Present when VSContrl = 0 and GenModel = 1.
+    pub sig: Option<SimpleInductionGen>,
+    /// Present when VSContrl = 0 and GenModel = 2.
+    pub tec: Option<TheveninGen>,
+}
+
+/// HSS brake and tip brakes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BrakeParams {
+    /// 1 simple ramp, 2 UserHSSBr.
+    pub HSSBrMode: i32,
+    /// Time to start deploying the HSS brake (s).
+    pub THSSBrDp: f64,
+    /// Time for the HSS brake to reach full deployment (s).
+    pub HSSBrDT: f64,
+    /// Fully deployed HSS-brake torque (N·m).
+    pub HSSBrTqF: f64,
+    /// Dynamic-brake time: read but ignored by FAST v7 (and here).
+    pub TiDynBrk: f64,
+    /// Per blade: time to deploy the tip brake (s) and deployment-initiation rotor speed (rad/s).
+    pub TTpBrDp: Vec<f64>,
+    pub TBDepISp: Vec<f64>,
+    /// Tip-brake drag constants, normal and fully deployed (m^2), and deployment time (s).
+    pub TBDrConN: f64,
+    pub TBDrConD: f64,
+    pub TpBrDT: f64,
+}
+
+impl BrakeParams {
+    /// Time at which the HSS brake is fully deployed (FAST's THSSBrFl).
+    pub fn THSSBrFl(&self) -> f64 {
+        self.THSSBrDp + self.HSSBrDT
+    }
+}
+
+/// Rotor-teeter spring/damper/stops (angles in rad).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TeeterParams {
+    /// 0 none, 1 standard, 2 UserTeet (3-bladers: 0).
+    pub TeetMod: i32,
+    /// Read but never used by FAST v7: the damper acts at every teeter angle.
+    pub TeetDmpP: f64,
+    pub TeetDmp: f64,
+    pub TeetCDmp: f64,
+    pub TeetSStP: f64,
+    pub TeetHStP: f64,
+    pub TeetSSSp: f64,
+    pub TeetHSSp: f64,
+}
+
+/// A furl spring/damper with up- and down-stops (angles in rad): the common shape of the
+/// rotor-furl (RFrl*) and tail-furl (TFrl*) inputs of the furl file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FurlSpring {
+    /// 0 none, 1 standard, 2 user routine.
+    pub Mod: i32,
+    pub Spr: f64,
+    pub Dmp: f64,
+    pub CDmp: f64,
+    pub USSP: f64,
+    pub DSSP: f64,
+    pub USSpr: f64,
+    pub DSSpr: f64,
+    pub USDP: f64,
+    pub DSDP: f64,
+    pub USDmp: f64,
+    pub DSDmp: f64,
+}
+
+impl FurlSpring {
+    /// A furl hinge without any model (non-furling turbines).
+    pub fn none() -> Self {
+        FurlSpring {
+            Mod: 0,
+            Spr: 0.0,
+            Dmp: 0.0,
+            CDmp: 0.0,
+            USSP: 0.0,
+            DSSP: 0.0,
+            USSpr: 0.0,
+            DSSpr: 0.0,
+            USDP: 0.0,
+            DSDP: 0.0,
+            USDmp: 0.0,
+            DSDmp: 0.0,
+        }
+    }
+}
+
+/// Tail-fin aerodynamics (furl file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TailFinParams {
+    /// 0 none, 1 standard, 2 UserTFin.
+    pub TFinMod: i32,
+    /// Airfoil number (1-based, into AeroDyn's airfoil list).
+    pub TFinNFoil: i32,
+    /// Planform area (m^2).
+    pub TFinArea: f64,
+    /// Subtract the average rotor axial induction from the fin's inflow.
+    pub SubAxInd: bool,
+}
+
+impl TailFinParams {
+    pub fn none() -> Self {
+        TailFinParams { TFinMod: 0, TFinNFoil: 1, TFinArea: 0.0, SubAxInd: false }
+    }
+}
+
+/// Everything the control module needs from the deck.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ServoParams {
+    pub NumBl: usize,
+    /// Integration time step (s).
+    pub DT: f64,
+    pub yaw: YawParams,
+    pub pitch: PitchParams,
+    pub gen: GeneratorParams,
+    pub brake: BrakeParams,
+    pub teeter: TeeterParams,
+    /// Rotor-furl (RFrlMod, RFrlSpr, ...).
+    pub rfrl: FurlSpring,
+    /// Tail-furl (TFrlMod, TFrlSpr, ...).
+    pub tfrl: FurlSpring,
+    pub tfin: TailFinParams,
+}
