@@ -348,3 +348,275 @@ pub struct ServoParams {
     pub tfrl: FurlSpring,
     pub tfin: TailFinParams,
 }
+
+/// The control-related inputs exactly as written in the deck (FAST's names and the deck's
+/// units: degrees, rpm, percent), gathered from the primary file and the furl file. This is
+/// the bridge from the readers to [`ServoParams`]; [`ServoParams::from_deck`] applies FAST's
+/// conversions and checks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckServoInputs {
+    pub NumBl: usize,
+    pub DT: f64,
+    pub YCMode: i32,
+    pub TYCOn: f64,
+    pub PCMode: i32,
+    pub TPCOn: f64,
+    pub VSContrl: i32,
+    /// rpm.
+    pub VS_RtGnSp: f64,
+    pub VS_RtTq: f64,
+    /// N·m/rpm².
+    pub VS_Rgn2K: f64,
+    /// %.
+    pub VS_SlPc: f64,
+    pub GenModel: i32,
+    pub GenTiStr: bool,
+    pub GenTiStp: bool,
+    /// rpm.
+    pub SpdGenOn: f64,
+    pub TimGenOn: f64,
+    pub TimGenOf: f64,
+    pub HSSBrMode: i32,
+    pub THSSBrDp: f64,
+    pub TiDynBrk: f64,
+    pub TTpBrDp: Vec<f64>,
+    /// rpm.
+    pub TBDepISp: Vec<f64>,
+    pub TYawManS: f64,
+    pub TYawManE: f64,
+    /// deg.
+    pub NacYawF: f64,
+    pub TPitManS: Vec<f64>,
+    pub TPitManE: Vec<f64>,
+    /// deg.
+    pub BlPitch: Vec<f64>,
+    /// deg.
+    pub BlPitchF: Vec<f64>,
+    /// deg.
+    pub NacYaw: f64,
+    /// %.
+    pub GBoxEff: f64,
+    /// %.
+    pub GenEff: f64,
+    pub GBRatio: f64,
+    pub GBRevers: bool,
+    pub HSSBrTqF: f64,
+    pub HSSBrDT: f64,
+    pub SIG_SlPc: f64,
+    /// rpm.
+    pub SIG_SySp: f64,
+    pub SIG_RtTq: f64,
+    pub SIG_PORt: f64,
+    pub TEC_Freq: f64,
+    pub TEC_NPol: i32,
+    pub TEC_SRes: f64,
+    pub TEC_RRes: f64,
+    pub TEC_VLL: f64,
+    pub TEC_SLR: f64,
+    pub TEC_RLR: f64,
+    pub TEC_MR: f64,
+    pub YawSpr: f64,
+    pub YawDamp: f64,
+    /// deg.
+    pub YawNeut: f64,
+    /// Teeter inputs (2-bladers only; `None` for 3 blades). Angles in deg.
+    pub teeter: Option<DeckTeeter>,
+    pub TBDrConN: f64,
+    pub TBDrConD: f64,
+    pub TpBrDT: f64,
+    /// Furl-file inputs when Furling is on. Angles in deg.
+    pub furl: Option<DeckFurl>,
+}
+
+/// Teeter inputs as in the deck (angles in degrees).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckTeeter {
+    pub TeetMod: i32,
+    pub TeetDmpP: f64,
+    pub TeetDmp: f64,
+    pub TeetCDmp: f64,
+    pub TeetSStP: f64,
+    pub TeetHStP: f64,
+    pub TeetSSSp: f64,
+    pub TeetHSSp: f64,
+}
+
+/// Furl-file spring/damper and tail-fin inputs as in the deck (angles in degrees). The
+/// rotor-furl values are in `rfrl`, the tail-furl values in `tfrl`, with the RFrl/TFrl prefix
+/// dropped (`rfrl.USSP` is RFrlUSSP).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckFurl {
+    pub rfrl: FurlSpring,
+    pub tfrl: FurlSpring,
+    pub TFinMod: i32,
+    pub TFinNFoil: i32,
+    pub TFinArea: f64,
+    pub SubAxInd: bool,
+}
+
+fn furl_to_rad(f: &FurlSpring) -> FurlSpring {
+    FurlSpring {
+        USSP: f.USSP * D2R,
+        DSSP: f.DSSP * D2R,
+        USDP: f.USDP * D2R,
+        DSDP: f.DSDP * D2R,
+        ..f.clone()
+    }
+}
+
+impl ServoParams {
+    /// FAST_IO.f90's conversions and derived constants for the control inputs, with the
+    /// checks that guard this module's divisions. `deck` names the file in messages.
+    pub fn from_deck(d: &DeckServoInputs, deck: &std::path::Path) -> Result<Self, crate::error::InputError> {
+        use crate::error::InputError;
+        let bad = |var: &str, msg: String| Err(InputError::invalid(deck, None, var, msg));
+        let nb = d.NumBl;
+        for (name, v) in [
+            ("TTpBrDp", &d.TTpBrDp),
+            ("TBDepISp", &d.TBDepISp),
+            ("TPitManS", &d.TPitManS),
+            ("TPitManE", &d.TPitManE),
+            ("BlPitch", &d.BlPitch),
+            ("BlPitchF", &d.BlPitchF),
+        ] {
+            if v.len() < nb {
+                return bad(name, format!("has {} values for NumBl = {nb}", v.len()));
+            }
+        }
+        if d.TYawManE < d.TYawManS {
+            return bad("TYawManE", format!("({}) must not be less than TYawManS ({})", d.TYawManE, d.TYawManS));
+        }
+        for k in 0..nb {
+            if d.TPitManE[k] < d.TPitManS[k] {
+                return bad(&format!("TPitManE({})", k + 1), format!("must not be less than TPitManS({})", k + 1));
+            }
+        }
+        let vs = if d.VSContrl == 1 {
+            if d.VS_RtGnSp <= 0.0 {
+                return bad("VS_RtGnSp", format!("must be greater than zero, found {}", d.VS_RtGnSp));
+            }
+            if d.VS_SlPc <= 0.0 {
+                return bad("VS_SlPc", format!("must be greater than zero, found {}", d.VS_SlPc));
+            }
+            if d.VS_Rgn2K * d.VS_RtGnSp * d.VS_RtGnSp > d.VS_RtTq {
+                return bad("VS_Rgn2K", "VS_Rgn2K*VS_RtGnSp^2 must not be greater than VS_RtTq".into());
+            }
+            Some(SimpleVs::from_deck(d.VS_RtGnSp, d.VS_RtTq, d.VS_Rgn2K, d.VS_SlPc))
+        } else {
+            None
+        };
+        let sig = if d.VSContrl != 1 && d.GenModel == 1 {
+            if d.SIG_SlPc <= 0.0 {
+                return bad("SIG_SlPc", format!("must be greater than zero, found {}", d.SIG_SlPc));
+            }
+            if d.SIG_SySp <= 0.0 {
+                return bad("SIG_SySp", format!("must be greater than zero, found {}", d.SIG_SySp));
+            }
+            Some(SimpleInductionGen::from_deck(d.SIG_SlPc, d.SIG_SySp, d.SIG_RtTq, d.SIG_PORt))
+        } else {
+            None
+        };
+        let tec = if d.VSContrl != 1 && d.GenModel == 2 {
+            if d.TEC_NPol <= 0 || d.TEC_NPol % 2 != 0 {
+                return bad("TEC_NPol", format!("must be an even number greater than zero, found {}", d.TEC_NPol));
+            }
+            if d.TEC_Freq <= 0.0 || d.TEC_RRes <= 0.0 || d.TEC_MR <= 0.0 {
+                return bad("TEC_Freq", "TEC_Freq, TEC_RRes and TEC_MR must be greater than zero".into());
+            }
+            Some(TheveninGen::from_deck(
+                d.TEC_Freq, d.TEC_NPol, d.TEC_SRes, d.TEC_RRes, d.TEC_VLL, d.TEC_SLR, d.TEC_RLR, d.TEC_MR,
+            ))
+        } else {
+            None
+        };
+        if (d.VSContrl == 0 || d.VSContrl == 2) && d.GenEff <= 0.0 && !(d.VSContrl == 0 && d.GenModel == 2) {
+            return bad("GenEff", format!("must be greater than zero, found {}", d.GenEff));
+        }
+        let teeter = match (&d.teeter, nb) {
+            (Some(t), 2) => TeeterParams {
+                TeetMod: t.TeetMod,
+                TeetDmpP: t.TeetDmpP * D2R,
+                TeetDmp: t.TeetDmp,
+                TeetCDmp: t.TeetCDmp,
+                TeetSStP: t.TeetSStP * D2R,
+                TeetHStP: t.TeetHStP * D2R,
+                TeetSSSp: t.TeetSSSp,
+                TeetHSSp: t.TeetHSSp,
+            },
+            _ => TeeterParams {
+                TeetMod: 0,
+                TeetDmpP: 0.0,
+                TeetDmp: 0.0,
+                TeetCDmp: 0.0,
+                TeetSStP: 0.0,
+                TeetHStP: 0.0,
+                TeetSSSp: 0.0,
+                TeetHSSp: 0.0,
+            },
+        };
+        let (rfrl, tfrl, tfin) = match &d.furl {
+            Some(f) => (
+                furl_to_rad(&f.rfrl),
+                furl_to_rad(&f.tfrl),
+                TailFinParams { TFinMod: f.TFinMod, TFinNFoil: f.TFinNFoil, TFinArea: f.TFinArea, SubAxInd: f.SubAxInd },
+            ),
+            None => (FurlSpring::none(), FurlSpring::none(), TailFinParams::none()),
+        };
+        let deg = |v: &[f64]| v[..nb].iter().map(|x| x * D2R).collect::<Vec<_>>();
+        Ok(ServoParams {
+            NumBl: nb,
+            DT: d.DT,
+            yaw: YawParams {
+                YCMode: d.YCMode,
+                TYCOn: d.TYCOn,
+                NacYaw: d.NacYaw * D2R,
+                YawSpr: d.YawSpr,
+                YawDamp: d.YawDamp,
+                YawNeut: d.YawNeut * D2R,
+                TYawManS: d.TYawManS,
+                TYawManE: d.TYawManE,
+                NacYawF: d.NacYawF * D2R,
+            },
+            pitch: PitchParams {
+                PCMode: d.PCMode,
+                TPCOn: d.TPCOn,
+                BlPitchInit: deg(&d.BlPitch),
+                TPitManS: d.TPitManS[..nb].to_vec(),
+                TPitManE: d.TPitManE[..nb].to_vec(),
+                BlPitchF: deg(&d.BlPitchF),
+            },
+            gen: GeneratorParams {
+                VSContrl: d.VSContrl,
+                GenModel: d.GenModel,
+                GenTiStr: d.GenTiStr,
+                GenTiStp: d.GenTiStp,
+                SpdGenOn: d.SpdGenOn * RPM2RPS,
+                TimGenOn: d.TimGenOn,
+                TimGenOf: d.TimGenOf,
+                GenEff: d.GenEff * 0.01,
+                GBoxEff: d.GBoxEff * 0.01,
+                GBRatio: d.GBRatio,
+                GBRevers: d.GBRevers,
+                vs,
+                sig,
+                tec,
+            },
+            brake: BrakeParams {
+                HSSBrMode: d.HSSBrMode,
+                THSSBrDp: d.THSSBrDp,
+                HSSBrDT: d.HSSBrDT,
+                HSSBrTqF: d.HSSBrTqF,
+                TiDynBrk: d.TiDynBrk,
+                TTpBrDp: d.TTpBrDp[..nb].to_vec(),
+                TBDepISp: d.TBDepISp[..nb].iter().map(|x| x * RPM2RPS).collect(),
+                TBDrConN: d.TBDrConN,
+                TBDrConD: d.TBDrConD,
+                TpBrDT: d.TpBrDT,
+            },
+            teeter,
+            rfrl,
+            tfrl,
+            tfin,
+        })
+    }
+}
