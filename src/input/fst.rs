@@ -1,1 +1,1197 @@
-//! FAST fst file reader.
+//! FAST v7 primary input file (`.fst`), read as FAST's `GetPrimary` reads it.
+//!
+//! Every variable of the file is a field named as FAST names it. Units are converted where
+//! FAST converts them (in `Input()`): angles to radians, rpm to rad/s, efficiencies from percent
+//! to fractions; each field's doc states the unit it holds. Lines FAST skips with `ReadCom`
+//! (`PSpnElN`, `TiDynBrk`, `DynBrkFi`, the 3rd-blade lines of a 2-blader, the teeter lines of a
+//! 3-blader) are skipped here too; where such a line carries a value it is kept as text or as an
+//! `Option` for diagnostics only.
+//!
+//! The checks of `GetPrimary` that need only this file are applied by [`PrimaryFile::read`];
+//! checks against other files (gage nodes against `BldNodes`, `PSpnElN`, platform and
+//! linearization consistency) are in [`crate::input::deck`].
+//!
+//! CurveFAST extension: an optional line `True  TorsDOF - ...` right after `EdgeDOF` enables the
+//! first torsional blade mode (absent means false).
+#![allow(non_snake_case)]
+
+use std::path::{Path, PathBuf};
+
+use crate::error::InputError;
+use crate::input::grammar::{LineMap, SourceFile, Tracked};
+
+/// Degrees to radians, as FAST's `D2R`.
+pub const D2R: f64 = std::f64::consts::PI / 180.0;
+/// rpm to rad/s, as FAST's `RPM2RPS`.
+pub const RPM2RPS: f64 = std::f64::consts::PI / 30.0;
+/// FAST's `MaxOutPts`: the most output channels a deck may list.
+pub const MAX_OUT_PTS: usize = 200;
+
+/// One name of the output list with the line it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutChannel {
+    /// The channel name as written (case and a leading `-`/`M` sign prefix kept).
+    pub name: String,
+    /// 1-based line of the primary file.
+    pub line: usize,
+}
+
+/// The FAST v7 primary input file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PrimaryFile {
+    /// The file as read.
+    pub path: PathBuf,
+    /// Where each variable was read (1-based lines), for messages of later checks.
+    pub lines: LineMap,
+    /// The echo record (FAST's `.ech` layout), one entry per line of the echo file body.
+    pub echo: Vec<String>,
+
+    // ---------------- header ----------------
+    /// Title of the deck (line 3), `FTitle`.
+    pub FTitle: String,
+
+    // ---------------- simulation control ----------------
+    /// Echo input data to `<RootName>.ech` (flag).
+    pub Echo: bool,
+    /// ADAMS preprocessor mode {1: run FAST, 2: build an ADAMS model only, 3: both} (switch).
+    pub ADAMSPrep: i32,
+    /// Analysis mode {1: time-marching simulation, 2: periodic linearized model} (switch).
+    pub AnalMode: i32,
+    /// Number of blades, 2 or 3 (-).
+    pub NumBl: usize,
+    /// Total run time (s).
+    pub TMax: f64,
+    /// Integration time step (s).
+    pub DT: f64,
+
+    // ---------------- turbine control ----------------
+    /// Yaw control mode {0: none, 1: user routine UserYawCont, 2: Simulink} (switch).
+    pub YCMode: i32,
+    /// Time to enable active yaw control (s).
+    pub TYCOn: f64,
+    /// Pitch control mode {0: none, 1: user routine PitchCntrl, 2: Simulink} (switch).
+    pub PCMode: i32,
+    /// Time to enable active pitch control (s).
+    pub TPCOn: f64,
+    /// Variable-speed control mode {0: none, 1: simple VS, 2: user routine UserVSCont, 3: Simulink} (switch).
+    pub VSContrl: i32,
+    /// Rated generator speed of the simple VS controller, HSS side (rad/s; the file gives rpm.
+    /// FAST converts only when VSContrl = 1, the only case that uses it).
+    pub VS_RtGnSp: f64,
+    /// Rated generator torque / constant torque in region 3 of the simple VS controller, HSS side (N·m).
+    pub VS_RtTq: f64,
+    /// Region-2 torque constant of the simple VS controller, HSS side (N·m/(rad/s)²; the file
+    /// gives N·m/rpm²).
+    pub VS_Rgn2K: f64,
+    /// Rated generator slip in region 2½ of the simple VS controller (%; FAST uses 0.01·VS_SlPc).
+    pub VS_SlPc: f64,
+    /// Generator model {1: simple induction, 2: Thevenin equivalent, 3: user routine UserGen} (switch).
+    pub GenModel: i32,
+    /// Start the generator by time (true, TimGenOn) or by generator speed (false, SpdGenOn) (flag).
+    pub GenTiStr: bool,
+    /// Stop the generator by time (true, TimGenOf) or when generator power = 0 (false) (flag).
+    pub GenTiStp: bool,
+    /// Generator speed at which the generator is switched on, HSS side (rad/s; file: rpm).
+    pub SpdGenOn: f64,
+    /// Time to switch the generator on (s).
+    pub TimGenOn: f64,
+    /// Time to switch the generator off (s).
+    pub TimGenOf: f64,
+    /// HSS brake model {1: simple, 2: user routine UserHSSBr} (switch).
+    pub HSSBrMode: i32,
+    /// Time to start deploying the HSS brake (s).
+    pub THSSBrDp: f64,
+    /// `TiDynBrk` line: skipped by FAST v7 ("currently ignored"); the value if it parses (s).
+    pub TiDynBrk: Option<f64>,
+    /// Time to start deploying each blade's tip brake, one per blade (s).
+    pub TTpBrDp: Vec<f64>,
+    /// Rotor speed at which each tip brake deploys, one per blade (rad/s; file: rpm).
+    pub TBDepISp: Vec<f64>,
+    /// Time to start the override yaw maneuver (s).
+    pub TYawManS: f64,
+    /// Time at which the override yaw maneuver reaches its final yaw (s).
+    pub TYawManE: f64,
+    /// Final nacelle yaw of the yaw maneuver (rad; file: degrees).
+    pub NacYawF: f64,
+    /// Time to start each blade's override pitch maneuver (s).
+    pub TPitManS: Vec<f64>,
+    /// Time at which each blade's pitch maneuver reaches its final pitch (s).
+    pub TPitManE: Vec<f64>,
+    /// Initial pitch of each blade (rad; file: degrees).
+    pub BlPitch: Vec<f64>,
+    /// Final pitch of each blade's pitch maneuver (rad; file: degrees).
+    pub BlPitchF: Vec<f64>,
+
+    // ---------------- environmental conditions ----------------
+    /// Gravitational acceleration (m/s²).
+    pub Gravity: f64,
+
+    // ---------------- feature flags ----------------
+    /// First flapwise blade mode DOF (flag).
+    pub FlapDOF1: bool,
+    /// Second flapwise blade mode DOF (flag).
+    pub FlapDOF2: bool,
+    /// First edgewise blade mode DOF (flag).
+    pub EdgeDOF: bool,
+    /// CurveFAST: first torsional blade mode DOF (flag); false when the optional line is absent.
+    pub TorsDOF: bool,
+    /// Rotor-teeter DOF (flag; 2-blader only, false for 3 blades as in FAST).
+    pub TeetDOF: bool,
+    /// Drivetrain rotational-flexibility DOF (flag).
+    pub DrTrDOF: bool,
+    /// Generator DOF (flag).
+    pub GenDOF: bool,
+    /// Nacelle-yaw DOF (flag).
+    pub YawDOF: bool,
+    /// First fore-aft tower bending-mode DOF (flag).
+    pub TwFADOF1: bool,
+    /// Second fore-aft tower bending-mode DOF (flag).
+    pub TwFADOF2: bool,
+    /// First side-to-side tower bending-mode DOF (flag).
+    pub TwSSDOF1: bool,
+    /// Second side-to-side tower bending-mode DOF (flag).
+    pub TwSSDOF2: bool,
+    /// Compute aerodynamic forces (flag).
+    pub CompAero: bool,
+    /// Compute aerodynamic noise (flag).
+    pub CompNoise: bool,
+
+    // ---------------- initial conditions ----------------
+    /// Initial out-of-plane blade-tip displacement (m).
+    pub OoPDefl: f64,
+    /// Initial in-plane blade-tip displacement (m).
+    pub IPDefl: f64,
+    /// Initial or fixed teeter angle (rad; file: degrees; 0 for 3 blades).
+    pub TeetDefl: f64,
+    /// Initial azimuth of blade 1 (degrees, as FAST keeps it).
+    pub Azimuth: f64,
+    /// Initial or fixed rotor speed (rad/s; file: rpm).
+    pub RotSpeed: f64,
+    /// Initial or fixed nacelle-yaw angle (rad; file: degrees).
+    pub NacYaw: f64,
+    /// Initial fore-aft tower-top displacement (m).
+    pub TTDspFA: f64,
+    /// Initial side-to-side tower-top displacement (m).
+    pub TTDspSS: f64,
+
+    // ---------------- turbine configuration ----------------
+    /// Distance from the rotor apex to the blade tip (m).
+    pub TipRad: f64,
+    /// Distance from the rotor apex to the blade root (m).
+    pub HubRad: f64,
+    /// `PSpnElN` line: skipped by FAST v7 ("currently ignored", FAST keeps 1); the value if it
+    /// parses as an integer, for the range check against BldNodes (-).
+    pub PSpnElN: Option<i64>,
+    /// Undersling length, teeter pin to rotor apex (m; 0 for 3 blades).
+    pub UndSling: f64,
+    /// Distance from the rotor apex to the hub mass, positive downwind (m).
+    pub HubCM: f64,
+    /// Distance from the yaw axis to the rotor apex (3 blades) or teeter pin (2 blades) (m).
+    pub OverHang: f64,
+    /// Downwind distance from the tower top to the nacelle CM (m).
+    pub NacCMxn: f64,
+    /// Lateral distance from the tower top to the nacelle CM (m).
+    pub NacCMyn: f64,
+    /// Vertical distance from the tower top to the nacelle CM (m).
+    pub NacCMzn: f64,
+    /// Height of the tower above ground (onshore) or MSL (offshore) (m).
+    pub TowerHt: f64,
+    /// Vertical distance from the tower top to the rotor shaft (m).
+    pub Twr2Shft: f64,
+    /// Tower rigid base height (m).
+    pub TwrRBHt: f64,
+    /// Rotor shaft tilt (rad; file: degrees).
+    pub ShftTilt: f64,
+    /// Delta-3 angle of a teetering rotor (rad; file: degrees; 0 for 3 blades).
+    pub Delta3: f64,
+    /// Cone angle of each blade (rad; file: degrees).
+    pub PreCone: Vec<f64>,
+    /// Azimuth value used for I/O when blade 1 points up (degrees, as FAST keeps it).
+    pub AzimB1Up: f64,
+
+    // ---------------- mass and inertia ----------------
+    /// Yaw bearing mass (kg).
+    pub YawBrMass: f64,
+    /// Nacelle mass (kg).
+    pub NacMass: f64,
+    /// Hub mass (kg).
+    pub HubMass: f64,
+    /// Tip-brake mass of each blade (kg).
+    pub TipMass: Vec<f64>,
+    /// Nacelle inertia about the yaw axis (kg·m²).
+    pub NacYIner: f64,
+    /// Generator inertia about the HSS (kg·m²).
+    pub GenIner: f64,
+    /// Hub inertia about the rotor axis (3 blades) or teeter axis (2 blades) (kg·m²).
+    pub HubIner: f64,
+
+    // ---------------- drivetrain ----------------
+    /// Gearbox efficiency (fraction; file: %).
+    pub GBoxEff: f64,
+    /// Generator efficiency (fraction; file: %).
+    pub GenEff: f64,
+    /// Gearbox ratio (-).
+    pub GBRatio: f64,
+    /// Gearbox reversal: rotor and generator turn in opposite directions (flag).
+    pub GBRevers: bool,
+    /// Fully deployed HSS brake torque (N·m).
+    pub HSSBrTqF: f64,
+    /// Time for the HSS brake to reach full deployment (s).
+    pub HSSBrDT: f64,
+    /// `DynBrkFi` line: skipped by FAST v7 ("currently ignored"); its first item as text.
+    pub DynBrkFi: String,
+    /// Drivetrain torsional spring (N·m/rad).
+    pub DTTorSpr: f64,
+    /// Drivetrain torsional damper (N·m/(rad/s)).
+    pub DTTorDmp: f64,
+
+    // ---------------- simple induction generator ----------------
+    /// Rated generator slip (%; FAST uses 0.01·SIG_SlPc).
+    pub SIG_SlPc: f64,
+    /// Synchronous (zero-torque) generator speed (rad/s; file: rpm).
+    pub SIG_SySp: f64,
+    /// Rated torque (N·m).
+    pub SIG_RtTq: f64,
+    /// Pull-out ratio, Tpullout/Trated (-).
+    pub SIG_PORt: f64,
+
+    // ---------------- Thevenin-equivalent induction generator ----------------
+    /// Line frequency (Hz).
+    pub TEC_Freq: f64,
+    /// Number of poles (-).
+    pub TEC_NPol: i32,
+    /// Stator resistance (ohm).
+    pub TEC_SRes: f64,
+    /// Rotor resistance (ohm).
+    pub TEC_RRes: f64,
+    /// Line-to-line RMS voltage (V).
+    pub TEC_VLL: f64,
+    /// Stator leakage reactance (ohm).
+    pub TEC_SLR: f64,
+    /// Rotor leakage reactance (ohm).
+    pub TEC_RLR: f64,
+    /// Magnetizing reactance (ohm).
+    pub TEC_MR: f64,
+
+    // ---------------- platform ----------------
+    /// Platform model {0: none, 1: onshore, 2: fixed-bottom offshore, 3: floating offshore} (switch).
+    pub PtfmModel: i32,
+    /// Platform file as written (read when PtfmModel != 0).
+    pub PtfmFile: String,
+
+    // ---------------- tower ----------------
+    /// Number of tower analysis nodes (-).
+    pub TwrNodes: usize,
+    /// Tower file as written.
+    pub TwrFile: String,
+
+    // ---------------- nacelle yaw ----------------
+    /// Nacelle-yaw spring constant (N·m/rad).
+    pub YawSpr: f64,
+    /// Nacelle-yaw damping constant (N·m/(rad/s)).
+    pub YawDamp: f64,
+    /// Neutral yaw position, where the yaw spring force is zero (rad; file: degrees).
+    pub YawNeut: f64,
+
+    // ---------------- furling ----------------
+    /// Read the furling file: the turbine furls (flag).
+    pub Furling: bool,
+    /// Furling file as written (read when Furling).
+    pub FurlFile: String,
+
+    // ---------------- rotor teeter (2 blades; FAST's defaults, 0, for 3 blades) ----------------
+    /// Teeter spring/damper model {0: none, 1: standard, 2: user routine UserTeet} (switch).
+    pub TeetMod: i32,
+    /// Teeter damper position (rad; file: degrees). Read but not used by FAST v7.
+    pub TeetDmpP: f64,
+    /// Teeter damping constant (N·m/(rad/s)).
+    pub TeetDmp: f64,
+    /// Teeter rate-independent Coulomb-damping moment (N·m).
+    pub TeetCDmp: f64,
+    /// Teeter soft-stop position (rad; file: degrees).
+    pub TeetSStP: f64,
+    /// Teeter hard-stop position (rad; file: degrees).
+    pub TeetHStP: f64,
+    /// Teeter soft-stop linear spring constant (N·m/rad).
+    pub TeetSSSp: f64,
+    /// Teeter hard-stop linear spring constant (N·m/rad).
+    pub TeetHSSp: f64,
+
+    // ---------------- tip brakes ----------------
+    /// Tip-brake drag constant in normal operation, Cd·Area (m²).
+    pub TBDrConN: f64,
+    /// Tip-brake drag constant fully deployed, Cd·Area (m²).
+    pub TBDrConD: f64,
+    /// Time for a tip brake to reach full deployment once released (s).
+    pub TpBrDT: f64,
+
+    // ---------------- blades, AeroDyn, noise, ADAMS, linearization ----------------
+    /// Blade file of each blade, as written.
+    pub BldFile: Vec<String>,
+    /// AeroDyn input file, as written.
+    pub ADFile: String,
+    /// Noise input file, as written (read when CompNoise).
+    pub NoiseFile: String,
+    /// ADAMS file, as written (FAST reads it only for ADAMSPrep 2/3; this program never does).
+    pub ADAMSFile: String,
+    /// Linearization file, as written (read when AnalMode = 2).
+    pub LinFile: String,
+
+    // ---------------- output ----------------
+    /// Print summary data to `<RootName>.fsm` (flag).
+    pub SumPrint: bool,
+    /// Tab-delimited tabular output (flag).
+    pub TabDelim: bool,
+    /// Fortran format of the tabular output except time (text, e.g. `ES10.3E2`).
+    pub OutFmt: String,
+    /// Time to begin tabular output (s).
+    pub TStart: f64,
+    /// Decimation factor of the tabular output (-).
+    pub DecFact: usize,
+    /// Time between screen status messages (s).
+    pub SttsTime: f64,
+    /// Downwind distance from the tower top to the nacelle IMU (m).
+    pub NcIMUxn: f64,
+    /// Lateral distance from the tower top to the nacelle IMU (m).
+    pub NcIMUyn: f64,
+    /// Vertical distance from the tower top to the nacelle IMU (m).
+    pub NcIMUzn: f64,
+    /// Distance from the rotor apex (3 blades) or teeter pin (2 blades) to the shaft strain gages (m).
+    pub ShftGagL: f64,
+    /// Number of tower strain-gage output stations, 0..9 (-).
+    pub NTwGages: usize,
+    /// Tower nodes with strain gages, 1-based (-).
+    pub TwrGagNd: Vec<i64>,
+    /// Number of blade strain-gage output stations, 0..9 (-).
+    pub NBlGages: usize,
+    /// Blade nodes with strain gages, 1-based (-).
+    pub BldGagNd: Vec<i64>,
+    /// The output channels requested, in order, with their lines.
+    pub OutList: Vec<OutChannel>,
+}
+
+/// Range and sign checks in the words FAST uses.
+struct Chk<'t, 'a> {
+    t: &'t Tracked<'a>,
+}
+
+impl Chk<'_, '_> {
+    fn fail(&self, name: &str, msg: impl Into<String>) -> InputError {
+        self.t.invalid(name, msg)
+    }
+    fn ok(&self, cond: bool, name: &str, msg: &str, v: impl std::fmt::Display) -> Result<(), InputError> {
+        if cond {
+            Ok(())
+        } else {
+            Err(self.fail(name, format!("{msg}, found {v}")))
+        }
+    }
+    fn nonneg(&self, v: f64, name: &str) -> Result<(), InputError> {
+        self.ok(v >= 0.0, name, "must not be negative", v)
+    }
+    fn positive(&self, v: f64, name: &str) -> Result<(), InputError> {
+        self.ok(v > 0.0, name, "must be greater than 0", v)
+    }
+    /// -180 < v <= 180.
+    fn angle180(&self, v: f64, name: &str) -> Result<(), InputError> {
+        self.ok(v > -180.0 && v <= 180.0, name, "must be greater than -180 and less than or equal to 180", v)
+    }
+}
+
+impl PrimaryFile {
+    /// Reads and checks a primary file (`GetPrimary`), converting units as `Input()` does.
+    pub fn read(path: &Path) -> Result<Self, InputError> {
+        let src = SourceFile::read(path)?;
+        Self::parse(&src)
+    }
+
+    /// Reads a primary file already in memory.
+    pub fn parse(src: &SourceFile) -> Result<Self, InputError> {
+        let mut t = Tracked::new(src);
+        if src.lines.is_empty() {
+            return Err(InputError::invalid(&src.path, None, "FTitle", "expected, found an empty file"));
+        }
+
+        // Header: two lines skipped, the title, one line skipped (`READ (UnIn,'(//,A,/)')`).
+        t.cur.skip(2, "file header")?;
+        let (_, title) = t.cur.line("FTitle")?;
+        let FTitle = title.trim().to_string();
+        t.lines.insert("FTitle", t.cur.last_line_no());
+        t.cur.skip(1, "file header")?;
+
+        // Simulation control.
+        t.com("simulation control parameters")?;
+        let Echo = t.logical("Echo")?;
+        let ADAMSPrep = t.int32("ADAMSPrep")?;
+        let c = Chk { t: &t };
+        c.ok((1..=3).contains(&ADAMSPrep), "ADAMSPrep", "must be 1, 2, or 3", ADAMSPrep)?;
+        let AnalMode = t.int32("AnalMode")?;
+        Chk { t: &t }.ok((1..=2).contains(&AnalMode), "AnalMode", "must be 1 or 2", AnalMode)?;
+        let nb = t.int("NumBl")?;
+        Chk { t: &t }.ok((2..=3).contains(&nb), "NumBl", "must be either 2 or 3", nb)?;
+        let NumBl = nb as usize;
+        let TMax = t.real("TMax")?;
+        Chk { t: &t }.ok((0.0..=9999.999).contains(&TMax), "TMax", "must be between 0.0 and 9999.999 (inclusive)", TMax)?;
+        let DT = t.real("DT")?;
+        Chk { t: &t }.ok(DT > 0.0, "DT", "must be greater than 0", DT)?;
+        // FAST tests DT against TMax*EPSILON of its 4-byte reals.
+        let eps_limit = TMax * f32::EPSILON as f64;
+        Chk { t: &t }.ok(DT > eps_limit, "DT", &format!("must be greater than {eps_limit:e} seconds"), DT)?;
+
+        // Turbine control.
+        t.com("turbine control parameters")?;
+        let YCMode = t.int32("YCMode")?;
+        Chk { t: &t }.ok(
+            (0..=1).contains(&YCMode),
+            "YCMode",
+            "must be 0 or 1 (2, Simulink, needs FAST interfaced with Simulink)",
+            YCMode,
+        )?;
+        let TYCOn = t.real("TYCOn")?;
+        Chk { t: &t }.nonneg(TYCOn, "TYCOn")?;
+        let PCMode = t.int32("PCMode")?;
+        Chk { t: &t }.ok(
+            (0..=1).contains(&PCMode),
+            "PCMode",
+            "must be 0 or 1 (2, Simulink, needs FAST interfaced with Simulink)",
+            PCMode,
+        )?;
+        let TPCOn = t.real("TPCOn")?;
+        Chk { t: &t }.nonneg(TPCOn, "TPCOn")?;
+        let VSContrl = t.int32("VSContrl")?;
+        Chk { t: &t }.ok(
+            (0..=2).contains(&VSContrl),
+            "VSContrl",
+            "must be 0, 1, or 2 (3, Simulink, needs FAST interfaced with Simulink)",
+            VSContrl,
+        )?;
+        let vs_rtgnsp = t.real("VS_RtGnSp")?;
+        if VSContrl == 1 {
+            Chk { t: &t }.positive(vs_rtgnsp, "VS_RtGnSp")?;
+        }
+        let VS_RtTq = t.real("VS_RtTq")?;
+        if VSContrl == 1 {
+            Chk { t: &t }.nonneg(VS_RtTq, "VS_RtTq")?;
+        }
+        let vs_rgn2k = t.real("VS_Rgn2K")?;
+        if VSContrl == 1 {
+            let c = Chk { t: &t };
+            c.nonneg(vs_rgn2k, "VS_Rgn2K")?;
+            c.ok(
+                vs_rgn2k * vs_rtgnsp * vs_rtgnsp <= VS_RtTq,
+                "VS_Rgn2K",
+                "VS_Rgn2K*VS_RtGnSp^2 must not be greater than VS_RtTq",
+                vs_rgn2k * vs_rtgnsp * vs_rtgnsp,
+            )?;
+        }
+        let VS_SlPc = t.real("VS_SlPc")?;
+        if VSContrl == 1 {
+            Chk { t: &t }.positive(VS_SlPc, "VS_SlPc")?;
+        }
+        let GenModel = t.int32("GenModel")?;
+        Chk { t: &t }.ok((1..=3).contains(&GenModel), "GenModel", "must be either 1, 2, or 3", GenModel)?;
+        let GenTiStr = t.logical("GenTiStr")?;
+        let GenTiStp = t.logical("GenTiStp")?;
+        let spd_gen_on = t.real("SpdGenOn")?;
+        Chk { t: &t }.nonneg(spd_gen_on, "SpdGenOn")?;
+        let TimGenOn = t.real("TimGenOn")?;
+        Chk { t: &t }.nonneg(TimGenOn, "TimGenOn")?;
+        let TimGenOf = t.real("TimGenOf")?;
+        Chk { t: &t }.nonneg(TimGenOf, "TimGenOf")?;
+        let HSSBrMode = t.int32("HSSBrMode")?;
+        Chk { t: &t }.ok((1..=2).contains(&HSSBrMode), "HSSBrMode", "must be 1 or 2", HSSBrMode)?;
+        let THSSBrDp = t.real("THSSBrDp")?;
+        Chk { t: &t }.nonneg(THSSBrDp, "THSSBrDp")?;
+        let l = t.skip_var("TiDynBrk")?;
+        let TiDynBrk = crate::input::grammar::items(l).first().and_then(|i| crate::input::grammar::parse_real(i.text));
+
+        let TTpBrDp = blade_reals(&mut t, "TTpBrDp", NumBl)?;
+        for (k, v) in TTpBrDp.iter().enumerate() {
+            Chk { t: &t }.nonneg(*v, &format!("TTpBrDp({})", k + 1))?;
+        }
+        let tbdepisp = blade_reals(&mut t, "TBDepISp", NumBl)?;
+        for (k, v) in tbdepisp.iter().enumerate() {
+            Chk { t: &t }.nonneg(*v, &format!("TBDepISp({})", k + 1))?;
+        }
+        let TYawManS = t.real("TYawManS")?;
+        Chk { t: &t }.nonneg(TYawManS, "TYawManS")?;
+        let TYawManE = t.real("TYawManE")?;
+        Chk { t: &t }.ok(TYawManE >= TYawManS, "TYawManE", "must not be less than TYawManS", TYawManE)?;
+        let nacyawf = t.real("NacYawF")?;
+        let TPitManS = blade_reals(&mut t, "TPitManS", NumBl)?;
+        for (k, v) in TPitManS.iter().enumerate() {
+            Chk { t: &t }.nonneg(*v, &format!("TPitManS({})", k + 1))?;
+        }
+        let TPitManE = blade_reals(&mut t, "TPitManE", NumBl)?;
+        for (k, v) in TPitManE.iter().enumerate() {
+            Chk { t: &t }.ok(
+                *v >= TPitManS[k],
+                &format!("TPitManE({})", k + 1),
+                &format!("must not be less than TPitManS({})", k + 1),
+                v,
+            )?;
+        }
+        let blpitch = blade_reals(&mut t, "BlPitch", NumBl)?;
+        for (k, v) in blpitch.iter().enumerate() {
+            Chk { t: &t }.angle180(*v, &format!("BlPitch({})", k + 1))?;
+        }
+        let blpitchf = blade_reals(&mut t, "BlPitchF", NumBl)?;
+
+        // Environmental conditions.
+        t.com("environmental conditions")?;
+        let Gravity = t.real("Gravity")?;
+        Chk { t: &t }.nonneg(Gravity, "Gravity")?;
+
+        // Feature flags.
+        t.com("degree of freedom switches")?;
+        let FlapDOF1 = t.logical("FlapDOF1")?;
+        let FlapDOF2 = t.logical("FlapDOF2")?;
+        if FlapDOF2 && !FlapDOF1 {
+            log::warn!("{}: 2nd blade flap mode is enabled without the 1st (recommended only for debugging)", src.path.display());
+        }
+        let EdgeDOF = t.logical("EdgeDOF")?;
+        let TorsDOF = if t.cur.peek_label().is_some_and(|l| l.eq_ignore_ascii_case("TorsDOF")) {
+            t.logical("TorsDOF")?
+        } else {
+            false
+        };
+        let TeetDOF = if NumBl == 2 { t.logical("TeetDOF")? } else { t.skip_var("TeetDOF").map(|_| false)? };
+        let DrTrDOF = t.logical("DrTrDOF")?;
+        let GenDOF = t.logical("GenDOF")?;
+        let YawDOF = t.logical("YawDOF")?;
+        let TwFADOF1 = t.logical("TwFADOF1")?;
+        let TwFADOF2 = t.logical("TwFADOF2")?;
+        if TwFADOF2 && !TwFADOF1 {
+            log::warn!("{}: 2nd tower fore-aft mode is enabled without the 1st (recommended only for debugging)", src.path.display());
+        }
+        let TwSSDOF1 = t.logical("TwSSDOF1")?;
+        let TwSSDOF2 = t.logical("TwSSDOF2")?;
+        if TwSSDOF2 && !TwSSDOF1 {
+            log::warn!(
+                "{}: 2nd tower side-to-side mode is enabled without the 1st (recommended only for debugging)",
+                src.path.display()
+            );
+        }
+        let CompAero = t.logical("CompAero")?;
+        let CompNoise = t.logical("CompNoise")?;
+        Chk { t: &t }.ok(!CompNoise || CompAero, "CompNoise", "requires CompAero to be True", CompNoise)?;
+        if CompNoise && AnalMode == 2 {
+            log::info!("{}: noise is not computed during linearization, even though CompNoise is enabled", src.path.display());
+        }
+
+        // Initial conditions.
+        t.com("initial conditions")?;
+        let OoPDefl = t.real("OoPDefl")?;
+        let IPDefl = t.real("IPDefl")?;
+        let teetdefl = if NumBl == 2 {
+            let v = t.real("TeetDefl")?;
+            Chk { t: &t }.angle180(v, "TeetDefl")?;
+            v
+        } else {
+            t.skip_var("TeetDefl")?;
+            0.0
+        };
+        let Azimuth = t.real("Azimuth")?;
+        Chk { t: &t }.ok(
+            (0.0..360.0).contains(&Azimuth),
+            "Azimuth",
+            "must be greater or equal to 0 and less than 360",
+            Azimuth,
+        )?;
+        let rotspeed = t.real("RotSpeed")?;
+        Chk { t: &t }.nonneg(rotspeed, "RotSpeed")?;
+        let nacyaw = t.real("NacYaw")?;
+        Chk { t: &t }.angle180(nacyaw, "NacYaw")?;
+        let TTDspFA = t.real("TTDspFA")?;
+        let TTDspSS = t.real("TTDspSS")?;
+
+        // Turbine configuration.
+        t.com("turbine configuration")?;
+        let TipRad = t.real("TipRad")?;
+        Chk { t: &t }.ok(TipRad >= 0.0, "TipRad", "must be greater than 0", TipRad)?;
+        let HubRad = t.real("HubRad")?;
+        Chk { t: &t }.ok(
+            HubRad >= 0.0 && HubRad < TipRad,
+            "HubRad",
+            "must be between 0 (inclusive) and TipRad (exclusive)",
+            HubRad,
+        )?;
+        let l = t.skip_var("PSpnElN")?;
+        let PSpnElN = crate::input::grammar::items(l).first().and_then(|i| crate::input::grammar::parse_int(i.text));
+        let UndSling = if NumBl == 2 { t.real("UndSling")? } else { t.skip_var("UndSling").map(|_| 0.0)? };
+        let HubCM = t.real("HubCM")?;
+        let OverHang = t.real("OverHang")?;
+        let NacCMxn = t.real("NacCMxn")?;
+        let NacCMyn = t.real("NacCMyn")?;
+        let NacCMzn = t.real("NacCMzn")?;
+        let TowerHt = t.real("TowerHt")?;
+        Chk { t: &t }.positive(TowerHt, "TowerHt")?;
+        let Twr2Shft = t.real("Twr2Shft")?;
+        Chk { t: &t }.ok(Twr2Shft >= 0.0, "Twr2Shft", "cannot be negative", Twr2Shft)?;
+        let TwrRBHt = t.real("TwrRBHt")?;
+        Chk { t: &t }.ok(
+            TwrRBHt >= 0.0,
+            "TwrRBHt",
+            "must be greater or equal to 0 and less than TowerHt + TwrDraft",
+            TwrRBHt,
+        )?;
+        let shfttilt = t.real("ShftTilt")?;
+        Chk { t: &t }.ok((-90.0..=90.0).contains(&shfttilt), "ShftTilt", "must be between -90 and 90 (inclusive)", shfttilt)?;
+        let hh = TowerHt + Twr2Shft + OverHang * (shfttilt * D2R).sin();
+        Chk { t: &t }.ok(
+            hh > TipRad,
+            "ShftTilt",
+            "TowerHt + Twr2Shft + OverHang*SIN(ShftTilt) must be greater than TipRad",
+            hh,
+        )?;
+        let delta3 = if NumBl == 2 {
+            let v = t.real("Delta3")?;
+            Chk { t: &t }.ok(v > -90.0 && v < 90.0, "Delta3", "must be between -90 and 90 (exclusive)", v)?;
+            v
+        } else {
+            t.skip_var("Delta3")?;
+            0.0
+        };
+        let precone = blade_reals(&mut t, "PreCone", NumBl)?;
+        for (k, v) in precone.iter().enumerate() {
+            Chk { t: &t }.ok(
+                *v > -90.0 && *v < 90.0,
+                &format!("PreCone({})", k + 1),
+                "must be between -90 and 90 degrees (exclusive)",
+                v,
+            )?;
+        }
+        let AzimB1Up = t.real("AzimB1Up")?;
+        Chk { t: &t }.ok((0.0..=360.0).contains(&AzimB1Up), "AzimB1Up", "must be between 0 and 360 (inclusive)", AzimB1Up)?;
+
+        // Mass and inertia.
+        t.com("mass and inertia")?;
+        let YawBrMass = t.real("YawBrMass")?;
+        Chk { t: &t }.nonneg(YawBrMass, "YawBrMass")?;
+        let NacMass = t.real("NacMass")?;
+        Chk { t: &t }.nonneg(NacMass, "NacMass")?;
+        let HubMass = t.real("HubMass")?;
+        Chk { t: &t }.nonneg(HubMass, "HubMass")?;
+        let TipMass = blade_reals(&mut t, "TipMass", NumBl)?;
+        for (k, v) in TipMass.iter().enumerate() {
+            Chk { t: &t }.nonneg(*v, &format!("TipMass({})", k + 1))?;
+        }
+        let NacYIner = t.real("NacYIner")?;
+        Chk { t: &t }.nonneg(NacYIner, "NacYIner")?;
+        let GenIner = t.real("GenIner")?;
+        Chk { t: &t }.nonneg(GenIner, "GenIner")?;
+        let HubIner = t.real("HubIner")?;
+        Chk { t: &t }.nonneg(HubIner, "HubIner")?;
+
+        // Drivetrain.
+        t.com("drivetrain parameters")?;
+        let gboxeff = t.real("GBoxEff")?;
+        Chk { t: &t }.ok(
+            gboxeff > 0.0 && gboxeff <= 100.0,
+            "GBoxEff",
+            "must be greater than 0 and less than or equal to 100",
+            gboxeff,
+        )?;
+        let geneff = t.real("GenEff")?;
+        Chk { t: &t }.ok((0.0..=100.0).contains(&geneff), "GenEff", "must be between 0 and 100 (inclusive)", geneff)?;
+        let GBRatio = t.real("GBRatio")?;
+        Chk { t: &t }.positive(GBRatio, "GBRatio")?;
+        let GBRevers = t.logical("GBRevers")?;
+        let HSSBrTqF = t.real("HSSBrTqF")?;
+        Chk { t: &t }.nonneg(HSSBrTqF, "HSSBrTqF")?;
+        let HSSBrDT = t.real("HSSBrDT")?;
+        Chk { t: &t }.nonneg(HSSBrDT, "HSSBrDT")?;
+        let l = t.skip_var("DynBrkFi")?;
+        let DynBrkFi = crate::input::grammar::items(l).first().map(|i| i.text.to_string()).unwrap_or_default();
+        let DTTorSpr = t.real("DTTorSpr")?;
+        Chk { t: &t }.nonneg(DTTorSpr, "DTTorSpr")?;
+        let DTTorDmp = t.real("DTTorDmp")?;
+        Chk { t: &t }.nonneg(DTTorDmp, "DTTorDmp")?;
+
+        // Simple induction generator.
+        t.com("simple-induction-generator parameters")?;
+        let SIG_SlPc = t.real("SIG_SlPc")?;
+        if GenModel == 1 {
+            Chk { t: &t }.positive(SIG_SlPc, "SIG_SlPc")?;
+        }
+        let sig_sysp = t.real("SIG_SySp")?;
+        if GenModel == 1 {
+            Chk { t: &t }.positive(sig_sysp, "SIG_SySp")?;
+        }
+        let SIG_RtTq = t.real("SIG_RtTq")?;
+        if GenModel == 1 {
+            Chk { t: &t }.positive(SIG_RtTq, "SIG_RtTq")?;
+        }
+        let SIG_PORt = t.real("SIG_PORt")?;
+        if GenModel == 1 {
+            Chk { t: &t }.ok(SIG_PORt >= 1.0, "SIG_PORt", "must not be less than 1", SIG_PORt)?;
+        }
+
+        // Thevenin-equivalent induction generator.
+        t.com("Thevenin-equivalent induction-generator parameters")?;
+        let tec = GenModel == 2;
+        let TEC_Freq = t.real("TEC_Freq")?;
+        if tec {
+            Chk { t: &t }.positive(TEC_Freq, "TEC_Freq")?;
+        }
+        let TEC_NPol = t.int32("TEC_NPol")?;
+        if tec {
+            Chk { t: &t }.ok(
+                TEC_NPol > 0 && TEC_NPol % 2 == 0,
+                "TEC_NPol",
+                "must be an even number greater than zero",
+                TEC_NPol,
+            )?;
+        }
+        let mut tec_vals = [0.0; 6];
+        for (i, name) in ["TEC_SRes", "TEC_RRes", "TEC_VLL", "TEC_SLR", "TEC_RLR", "TEC_MR"].iter().enumerate() {
+            tec_vals[i] = t.real(name)?;
+            if tec {
+                Chk { t: &t }.positive(tec_vals[i], name)?;
+            }
+        }
+        let [TEC_SRes, TEC_RRes, TEC_VLL, TEC_SLR, TEC_RLR, TEC_MR] = tec_vals;
+
+        // Platform.
+        t.com("platform parameters")?;
+        let PtfmModel = t.int32("PtfmModel")?;
+        Chk { t: &t }.ok((0..=3).contains(&PtfmModel), "PtfmModel", "must be either 0, 1, 2, or 3", PtfmModel)?;
+        let PtfmFile = t.string("PtfmFile")?;
+        Chk { t: &t }.ok(!PtfmFile.trim().is_empty() || PtfmModel == 0, "PtfmFile", "must not be an empty string", "\"\"")?;
+
+        // Tower.
+        t.com("tower parameters")?;
+        let tn = t.int("TwrNodes")?;
+        Chk { t: &t }.ok(tn >= 1, "TwrNodes", "must not be less than 1", tn)?;
+        let TwrNodes = tn as usize;
+        let TwrFile = t.string("TwrFile")?;
+        Chk { t: &t }.ok(!TwrFile.trim().is_empty(), "TwrFile", "must not be an empty string", "\"\"")?;
+
+        // Nacelle yaw.
+        t.com("nacelle-yaw parameters")?;
+        let YawSpr = t.real("YawSpr")?;
+        Chk { t: &t }.nonneg(YawSpr, "YawSpr")?;
+        let YawDamp = t.real("YawDamp")?;
+        Chk { t: &t }.nonneg(YawDamp, "YawDamp")?;
+        let yawneut = t.real("YawNeut")?;
+        Chk { t: &t }.angle180(yawneut, "YawNeut")?;
+
+        // Furling.
+        t.com("furling parameters")?;
+        let Furling = t.logical("Furling")?;
+        if Furling && OverHang > 0.0 {
+            log::warn!(
+                "{}: Furling = True with a downwind rotor (OverHang > 0); check for possible errors in the input files",
+                src.path.display()
+            );
+        }
+        let FurlFile = t.string("FurlFile")?;
+        Chk { t: &t }.ok(!FurlFile.trim().is_empty() || !Furling, "FurlFile", "must not be an empty string", "\"\"")?;
+
+        // Rotor teeter.
+        t.com("rotor-teeter parameters")?;
+        let mut teet = [0.0f64; 7];
+        let mut TeetMod = 0;
+        let teet_names = ["TeetDmpP", "TeetDmp", "TeetCDmp", "TeetSStP", "TeetHStP", "TeetSSSp", "TeetHSSp"];
+        if NumBl == 2 {
+            TeetMod = t.int32("TeetMod")?;
+            Chk { t: &t }.ok((0..=2).contains(&TeetMod), "TeetMod", "must be 0, 1, or 2", TeetMod)?;
+            for (i, name) in teet_names.iter().enumerate() {
+                teet[i] = t.real(name)?;
+                let c = Chk { t: &t };
+                let v = teet[i];
+                match *name {
+                    "TeetDmpP" | "TeetSStP" => c.ok((0.0..=180.0).contains(&v), name, "must be between 0 and 180 (inclusive)", v)?,
+                    "TeetHStP" => c.ok(
+                        v >= teet[3] && v <= 180.0,
+                        name,
+                        "must be between TeetSStP and 180 (inclusive)",
+                        v,
+                    )?,
+                    _ => c.nonneg(v, name)?,
+                }
+            }
+        } else {
+            t.skip_var("TeetMod")?;
+            for name in teet_names {
+                t.skip_var(name)?;
+            }
+        }
+        let [teetdmpp, TeetDmp, TeetCDmp, teetsstp, teethstp, TeetSSSp, TeetHSSp] = teet;
+
+        // Tip brakes.
+        t.com("tip-brake parameters")?;
+        let TBDrConN = t.real("TBDrConN")?;
+        Chk { t: &t }.nonneg(TBDrConN, "TBDrConN")?;
+        let TBDrConD = t.real("TBDrConD")?;
+        Chk { t: &t }.ok(TBDrConD >= TBDrConN, "TBDrConD", "must not be less than TBDrConN", TBDrConD)?;
+        let TpBrDT = t.real("TpBrDT")?;
+        Chk { t: &t }.nonneg(TpBrDT, "TpBrDT")?;
+
+        // Blades.
+        t.com("blade parameters")?;
+        let BldFile = t.string_lines("BldFile", NumBl)?;
+        if NumBl == 2 {
+            t.skip_var("BldFile(3)")?;
+        }
+        for (k, f) in BldFile.iter().enumerate() {
+            Chk { t: &t }.ok(!f.trim().is_empty(), &format!("BldFile({})", k + 1), "must not be an empty string", "\"\"")?;
+        }
+
+        // AeroDyn.
+        t.com("AeroDyn parameters")?;
+        let ADFile = t.string("ADFile")?;
+        Chk { t: &t }.ok(!ADFile.trim().is_empty(), "ADFile", "must not be an empty string", "\"\"")?;
+
+        // Noise.
+        t.com("Noise parameters")?;
+        let NoiseFile = t.string("NoiseFile")?;
+        Chk { t: &t }.ok(!NoiseFile.trim().is_empty() || !CompNoise, "NoiseFile", "must not be an empty string", "\"\"")?;
+
+        // ADAMS.
+        t.com("ADAMS parameters")?;
+        let ADAMSFile = t.string("ADAMSFile")?;
+        Chk { t: &t }.ok(!ADAMSFile.trim().is_empty() || ADAMSPrep == 1, "ADAMSFile", "must not be an empty string", "\"\"")?;
+
+        // Linearization.
+        t.com("Linearization parameters")?;
+        let LinFile = t.string("LinFile")?;
+        Chk { t: &t }.ok(!LinFile.trim().is_empty() || AnalMode == 1, "LinFile", "must not be an empty string", "\"\"")?;
+
+        // Output.
+        t.com("output parameters")?;
+        let SumPrint = t.logical("SumPrint")?;
+        let TabDelim = t.logical("TabDelim")?;
+        let OutFmt = t.string("OutFmt")?;
+        Chk { t: &t }.ok(!OutFmt.trim().is_empty(), "OutFmt", "must not be an empty string", "\"\"")?;
+        let TStart = t.real("TStart")?;
+        Chk { t: &t }.ok(TStart >= 0.0, "TStart", "must not be less than 0", TStart)?;
+        Chk { t: &t }.ok(TMax >= TStart, "TStart", &format!("must not be greater than TMax ({TMax})"), TStart)?;
+        let df = t.int("DecFact")?;
+        Chk { t: &t }.ok(df >= 1, "DecFact", "must be greater than 0", df)?;
+        let DecFact = df as usize;
+        let SttsTime = t.real("SttsTime")?;
+        Chk { t: &t }.positive(SttsTime, "SttsTime")?;
+        let NcIMUxn = t.real("NcIMUxn")?;
+        let NcIMUyn = t.real("NcIMUyn")?;
+        let NcIMUzn = t.real("NcIMUzn")?;
+        let ShftGagL = t.real("ShftGagL")?;
+        let ntg = t.int("NTwGages")?;
+        Chk { t: &t }.ok((0..=9).contains(&ntg), "NTwGages", "must be between 0 and 9 (inclusive)", ntg)?;
+        let NTwGages = ntg as usize;
+        let TwrGagNd = t.int_row("TwrGagNd", NTwGages)?;
+        for v in &TwrGagNd {
+            Chk { t: &t }.ok(
+                *v >= 1 && *v <= TwrNodes as i64,
+                "TwrGagNd",
+                &format!("values must be between 1 and {TwrNodes} (TwrNodes, inclusive)"),
+                v,
+            )?;
+        }
+        let nbg = t.int("NBlGages")?;
+        Chk { t: &t }.ok((0..=9).contains(&nbg), "NBlGages", "must be between 0 and 9 (inclusive)", nbg)?;
+        let NBlGages = nbg as usize;
+        let BldGagNd = t.int_row("BldGagNd", NBlGages)?;
+        t.com("output-parameters list")?;
+        let list = t.cur.out_list("OutList")?;
+        let OutList: Vec<OutChannel> = list.into_iter().map(|(name, line)| OutChannel { name, line }).collect();
+        if let Some(first) = OutList.first() {
+            t.lines.insert("OutList", first.line);
+        }
+        for ch in &OutList {
+            t.echo.push(format!("  {}", ch.name));
+        }
+        if OutList.len() > MAX_OUT_PTS {
+            let ch = &OutList[MAX_OUT_PTS];
+            return Err(InputError::invalid(
+                &src.path,
+                Some(ch.line),
+                "OutList",
+                format!("the maximum number of output channels allowed is {MAX_OUT_PTS}, found {}", OutList.len()),
+            ));
+        }
+        if OutList.is_empty() && AnalMode == 1 {
+            return Err(InputError::invalid(
+                &src.path,
+                Some(t.cur.last_line_no().max(1)),
+                "OutList",
+                "no output channels specified",
+            ));
+        }
+
+        // Unit conversions of `Input()`.
+        let VS_RtGnSp = vs_rtgnsp * RPM2RPS;
+        let VS_Rgn2K = vs_rgn2k / (RPM2RPS * RPM2RPS);
+        let deg = |v: &Vec<f64>| v.iter().map(|x| x * D2R).collect::<Vec<_>>();
+
+        Ok(PrimaryFile {
+            path: src.path.clone(),
+            echo: t.echo,
+            lines: t.lines,
+            FTitle,
+            Echo,
+            ADAMSPrep,
+            AnalMode,
+            NumBl,
+            TMax,
+            DT,
+            YCMode,
+            TYCOn,
+            PCMode,
+            TPCOn,
+            VSContrl,
+            VS_RtGnSp,
+            VS_RtTq,
+            VS_Rgn2K,
+            VS_SlPc,
+            GenModel,
+            GenTiStr,
+            GenTiStp,
+            SpdGenOn: spd_gen_on * RPM2RPS,
+            TimGenOn,
+            TimGenOf,
+            HSSBrMode,
+            THSSBrDp,
+            TiDynBrk,
+            TTpBrDp,
+            TBDepISp: tbdepisp.iter().map(|x| x * RPM2RPS).collect(),
+            TYawManS,
+            TYawManE,
+            NacYawF: nacyawf * D2R,
+            TPitManS,
+            TPitManE,
+            BlPitch: deg(&blpitch),
+            BlPitchF: deg(&blpitchf),
+            Gravity,
+            FlapDOF1,
+            FlapDOF2,
+            EdgeDOF,
+            TorsDOF,
+            TeetDOF,
+            DrTrDOF,
+            GenDOF,
+            YawDOF,
+            TwFADOF1,
+            TwFADOF2,
+            TwSSDOF1,
+            TwSSDOF2,
+            CompAero,
+            CompNoise,
+            OoPDefl,
+            IPDefl,
+            TeetDefl: teetdefl * D2R,
+            Azimuth,
+            RotSpeed: rotspeed * RPM2RPS,
+            NacYaw: nacyaw * D2R,
+            TTDspFA,
+            TTDspSS,
+            TipRad,
+            HubRad,
+            PSpnElN,
+            UndSling,
+            HubCM,
+            OverHang,
+            NacCMxn,
+            NacCMyn,
+            NacCMzn,
+            TowerHt,
+            Twr2Shft,
+            TwrRBHt,
+            ShftTilt: shfttilt * D2R,
+            Delta3: delta3 * D2R,
+            PreCone: deg(&precone),
+            AzimB1Up,
+            YawBrMass,
+            NacMass,
+            HubMass,
+            TipMass,
+            NacYIner,
+            GenIner,
+            HubIner,
+            GBoxEff: gboxeff * 0.01,
+            GenEff: geneff * 0.01,
+            GBRatio,
+            GBRevers,
+            HSSBrTqF,
+            HSSBrDT,
+            DynBrkFi,
+            DTTorSpr,
+            DTTorDmp,
+            SIG_SlPc,
+            SIG_SySp: sig_sysp * RPM2RPS,
+            SIG_RtTq,
+            SIG_PORt,
+            TEC_Freq,
+            TEC_NPol,
+            TEC_SRes,
+            TEC_RRes,
+            TEC_VLL,
+            TEC_SLR,
+            TEC_RLR,
+            TEC_MR,
+            PtfmModel,
+            PtfmFile,
+            TwrNodes,
+            TwrFile,
+            YawSpr,
+            YawDamp,
+            YawNeut: yawneut * D2R,
+            Furling,
+            FurlFile,
+            TeetMod,
+            TeetDmpP: teetdmpp * D2R,
+            TeetDmp,
+            TeetCDmp,
+            TeetSStP: teetsstp * D2R,
+            TeetHStP: teethstp * D2R,
+            TeetSSSp,
+            TeetHSSp,
+            TBDrConN,
+            TBDrConD,
+            TpBrDT,
+            BldFile,
+            ADFile,
+            NoiseFile,
+            ADAMSFile,
+            LinFile,
+            SumPrint,
+            TabDelim,
+            OutFmt,
+            TStart,
+            DecFact,
+            SttsTime,
+            NcIMUxn,
+            NcIMUyn,
+            NcIMUzn,
+            ShftGagL,
+            NTwGages,
+            TwrGagNd,
+            NBlGages,
+            BldGagNd,
+            OutList,
+        })
+    }
+
+    /// The line a variable was read from (`Name` or `Name(i)`), if it was.
+    pub fn line_of(&self, name: &str) -> Option<usize> {
+        self.lines.find(name)
+    }
+
+    /// An error about `name` of this file, at the line it was read from.
+    pub fn error(&self, name: &str, message: impl Into<String>) -> InputError {
+        InputError::invalid(&self.path, self.line_of(name), name, message)
+    }
+
+    /// FAST's hub height `FASTHH = TowerHt + Twr2Shft + OverHang·sin(ShftTilt)` (m).
+    pub fn hub_height(&self) -> f64 {
+        self.TowerHt + self.Twr2Shft + self.OverHang * self.ShftTilt.sin()
+    }
+
+    /// The header of FAST's echo file for this deck (the lines before the first echoed value).
+    pub fn echo_header(&self) -> Vec<String> {
+        vec![
+            String::new(),
+            format!(
+                "This file of echoed input was generated by {} {} on {}.",
+                crate::PROGRAM_NAME,
+                crate::PROGRAM_VERSION,
+                chrono::Local::now().format("%d-%b-%Y at %H:%M:%S")
+            ),
+            String::new(),
+            format!("Turbine input data from file \"{}\":", self.path.display()),
+            String::new(),
+            format!("  {}", self.FTitle),
+            String::new(),
+        ]
+    }
+}
+
+/// One value per blade on consecutive lines (FAST `ReadAryLines` with NumBl), then, for a
+/// 2-blader, the unused 3rd-blade line skipped.
+fn blade_reals(t: &mut Tracked<'_>, name: &str, num_bl: usize) -> Result<Vec<f64>, InputError> {
+    let v = t.real_lines(name, num_bl)?;
+    if num_bl == 2 {
+        t.skip_var(&format!("{name}(3)"))?;
+    }
+    Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn certtest(n: u32) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("legacy_inputs/fast-v7.00.01a-certtest/Test{n:02}.fst"))
+    }
+
+    #[test]
+    fn reads_test01_values_and_units() {
+        let p = PrimaryFile::read(&certtest(1)).unwrap();
+        assert_eq!(p.FTitle, "FAST certification Test #01: AWT-27CR2 with many DOFs with fixed yaw error and steady wind.");
+        assert_eq!(p.NumBl, 2);
+        assert_eq!(p.ADAMSPrep, 3);
+        assert_eq!(p.DT, 0.004);
+        assert!((p.RotSpeed - 53.333 * RPM2RPS).abs() < 1e-12);
+        assert!((p.NacYaw + 15.0 * D2R).abs() < 1e-12);
+        assert!((p.PreCone[1] - 7.0 * D2R).abs() < 1e-12);
+        assert_eq!(p.GBoxEff, 1.0);
+        assert!(p.TeetDOF);
+        assert!(!p.TorsDOF);
+        assert_eq!(p.TwrNodes, 21);
+        assert_eq!(p.BldFile, vec!["AWT_Blades.dat", "AWT_Blades.dat"]);
+        assert_eq!(p.BldGagNd, vec![3, 5, 7]);
+        assert_eq!(p.TwrGagNd, Vec::<i64>::new());
+        assert_eq!(p.OutList.len(), 23);
+        assert_eq!(p.OutList[0].name, "LSSGagPxa");
+        assert_eq!(p.OutList[0].line, 184);
+        assert_eq!(p.line_of("DT"), Some(11));
+        assert_eq!(p.line_of("TTpBrDp(2)"), Some(32));
+        assert_eq!(p.line_of("BldGagNd"), Some(182));
+        assert_eq!(p.PSpnElN, Some(1));
+        assert!((p.TeetHStP - std::f64::consts::PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn three_blader_skips_teeter_lines() {
+        let p = PrimaryFile::read(&certtest(13)).unwrap();
+        assert_eq!(p.NumBl, 3);
+        assert_eq!(p.TeetMod, 0);
+        assert_eq!(p.UndSling, 0.0);
+        assert!(!p.TeetDOF);
+        assert_eq!(p.BldFile.len(), 3);
+    }
+
+    #[test]
+    fn tors_dof_optional_line() {
+        let text = std::fs::read_to_string(certtest(13)).unwrap();
+        let with = text.replacen(
+            "EdgeDOF     - First edgewise blade mode DOF (flag)\r\n",
+            "EdgeDOF     - First edgewise blade mode DOF (flag)\r\nTrue        TorsDOF     - First torsional blade mode DOF (flag)\r\n",
+            1,
+        );
+        assert_ne!(with, text);
+        let src = SourceFile::from_str(&certtest(13), &with);
+        let p = PrimaryFile::parse(&src).unwrap();
+        assert!(p.TorsDOF);
+        assert_eq!(p.OutList.len(), PrimaryFile::read(&certtest(13)).unwrap().OutList.len());
+    }
+
+    #[test]
+    fn echo_record_has_fast_layout() {
+        let p = PrimaryFile::read(&certtest(1)).unwrap();
+        let dt = p.echo.iter().find(|l| l.contains("  DT  ")).unwrap();
+        assert!(dt.starts_with("   4.0000E-03  DT"), "{dt}");
+        assert_eq!(&dt[29..32], " - ");
+    }
+
+    #[test]
+    fn es11_4() {
+        assert_eq!(fortran_es(20.0), " 2.0000E+01");
+        assert_eq!(fortran_es(-0.004), "-4.0000E-03");
+        assert_eq!(fortran_es(0.0), " 0.0000E+00");
+    }
+
+    fn fortran_es(v: f64) -> String {
+        crate::input::grammar::fortran_es11_4(v)
+    }
+}

@@ -421,6 +421,248 @@ pub fn parse_reals(path: &Path, ln: usize, line: &str, variable: &str, n: usize)
         .collect()
 }
 
+
+/// The 1-based line at which a reader found each variable, by FAST name; array elements read
+/// one per line are stored as `Name(i)` and their first element also as `Name`.
+/// Deck-level checks use it to name the line of a value they reject.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LineMap {
+    map: indexmap::IndexMap<String, usize>,
+}
+
+impl LineMap {
+    pub fn insert(&mut self, name: &str, line: usize) {
+        self.map.entry(name.to_string()).or_insert(line);
+    }
+
+    /// The line of `name`, if the reader took it from the file.
+    pub fn get(&self, name: &str) -> Option<usize> {
+        self.map.get(name).copied()
+    }
+
+    /// The line of `name`, or of its first element, or of the array `Name` when `name` is
+    /// `Name(i)`; `None` when the file never held it.
+    pub fn find(&self, name: &str) -> Option<usize> {
+        self.get(name).or_else(|| name.split_once('(').and_then(|(base, _)| self.get(base)))
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = (&str, usize)> {
+        self.map.iter().map(|(k, v)| (k.as_str(), *v))
+    }
+
+    pub fn len(&self) -> usize {
+        self.map.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.map.is_empty()
+    }
+}
+
+/// A section of a file kept as raw text (for sections another reader will parse later, such as
+/// CurveFAST's blade extension). Lines carry their 1-based numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RawSection {
+    /// 1-based line of the section's header line.
+    pub header_line: usize,
+    /// The header line itself.
+    pub header: String,
+    /// The lines after the header, to the end of the file (trailing blank lines dropped).
+    pub lines: Vec<(usize, String)>,
+}
+
+/// Formats a real as Fortran `ES11.4E2` (`" 1.2340E+01"`), the format FAST echoes reals in.
+pub fn fortran_es11_4(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{:>11}", v);
+    }
+    let s = format!("{:.4e}", v.abs());
+    let (mant, exp) = s.split_once('e').unwrap_or((&s, "0"));
+    let e: i32 = exp.parse().unwrap_or(0);
+    let sign = if v.is_sign_negative() && v != 0.0 { "-" } else { " " };
+    format!("{sign}{mant}E{}{:02}", if e < 0 { '-' } else { '+' }, e.abs())
+}
+
+/// Writes `text` into `buf` starting at 0-based column `col` (Fortran `Tn` positioning, which
+/// may overwrite what is there).
+fn put_at(buf: &mut Vec<char>, col: usize, text: &str) {
+    if buf.len() < col {
+        buf.resize(col, ' ');
+    }
+    for (i, c) in text.chars().enumerate() {
+        if col + i < buf.len() {
+            buf[col + i] = c;
+        } else {
+            buf.push(c);
+        }
+    }
+}
+
+/// One echo line in FAST's layout `( 2X, <value>, 2X, A, T30, ' - ', A )`.
+fn echo_value_line(value: &str, name: &str, descr: &str) -> String {
+    let mut buf: Vec<char> = format!("  {value}  {name}").chars().collect();
+    put_at(&mut buf, 29, &format!(" - {descr}"));
+    buf.into_iter().collect::<String>().trim_end().to_string()
+}
+
+/// The description part of a FAST input line (after the ` - ` that follows the label).
+fn description(line: &str) -> &str {
+    line.split_once(" - ").map(|(_, d)| d.trim()).unwrap_or("")
+}
+
+/// A [`Cursor`] that remembers where each variable was read ([`LineMap`]) and keeps an echo
+/// record of every value in FAST's echo-file layout (`NWTC_IO`'s `ReadRVar`, `ReadIVar`,
+/// `ReadLVar`, `ReadCVar`, `ReadCom`, `ReadAryLines` formats; the descriptions are the deck's own).
+#[derive(Debug, Clone)]
+pub struct Tracked<'a> {
+    pub cur: Cursor<'a>,
+    pub lines: LineMap,
+    pub echo: Vec<String>,
+}
+
+impl<'a> Tracked<'a> {
+    pub fn new(src: &'a SourceFile) -> Self {
+        Tracked { cur: src.cursor(), lines: LineMap::default(), echo: Vec::new() }
+    }
+
+    pub fn path(&self) -> &'a Path {
+        self.cur.path()
+    }
+
+    fn last_text(&self) -> &'a str {
+        self.cur.source().lines.get(self.cur.last_line_no().wrapping_sub(1)).map(|s| s.as_str()).unwrap_or("")
+    }
+
+    fn note(&mut self, name: &str) {
+        let n = self.cur.last_line_no();
+        self.lines.insert(name, n);
+    }
+
+    /// A comment or section line (FAST `ReadCom`); echoed as it is.
+    pub fn com(&mut self, what: &str) -> Result<&'a str, InputError> {
+        let l = self.cur.comment(what)?;
+        self.echo.push(l.trim_end().to_string());
+        Ok(l)
+    }
+
+    /// A line FAST reads with `ReadCom` although it names a variable (`PSpnElN`, `TiDynBrk`,
+    /// unused 3rd-blade lines, ...): skipped, its line recorded under `name`.
+    pub fn skip_var(&mut self, name: &str) -> Result<&'a str, InputError> {
+        let l = self.com(name)?;
+        self.note(name);
+        Ok(l)
+    }
+
+    pub fn real(&mut self, name: &str) -> Result<f64, InputError> {
+        let v = self.cur.real(name)?;
+        self.note(name);
+        let l = echo_value_line(&fortran_es11_4(v), name, description(self.last_text()));
+        self.echo.push(l);
+        Ok(v)
+    }
+
+    pub fn int(&mut self, name: &str) -> Result<i64, InputError> {
+        let v = self.cur.int(name)?;
+        self.note(name);
+        let l = echo_value_line(&format!("{v:>11}"), name, description(self.last_text()));
+        self.echo.push(l);
+        Ok(v)
+    }
+
+    /// An integer that must fit FAST's `INTEGER(4)`; returned as `i32`.
+    pub fn int32(&mut self, name: &str) -> Result<i32, InputError> {
+        let v = self.int(name)?;
+        i32::try_from(v).map_err(|_| self.invalid(name, format!("is out of the integer range, found {v}")))
+    }
+
+    pub fn logical(&mut self, name: &str) -> Result<bool, InputError> {
+        let v = self.cur.logical(name)?;
+        self.note(name);
+        let l = echo_value_line(&format!("{:>11}", if v { "T" } else { "F" }), name, description(self.last_text()));
+        self.echo.push(l);
+        Ok(v)
+    }
+
+    /// A character variable (FAST `ReadCVar`).
+    pub fn string(&mut self, name: &str) -> Result<String, InputError> {
+        let v = self.cur.string(name)?;
+        self.note(name);
+        let mut buf: Vec<char> = format!("{:15}{name}", "").chars().collect();
+        put_at(&mut buf, 29, &format!(" - {}", description(self.last_text())));
+        self.echo.push(buf.into_iter().collect::<String>().trim_end().to_string());
+        self.echo.push(format!("  \"{v}\""));
+        Ok(v)
+    }
+
+    /// The raw first item of the next line (a value that may be a number or a keyword).
+    pub fn token(&mut self, name: &str) -> Result<(String, bool), InputError> {
+        let (_, t, q) = self.cur.token(name)?;
+        self.note(name);
+        self.echo.push(echo_value_line(&format!("{t:>11}"), name, description(self.last_text())));
+        Ok((t, q))
+    }
+
+    /// `n` reals, one per line (FAST `ReadAryLines`), recorded as `name(1)`..`name(n)`.
+    pub fn real_lines(&mut self, name: &str, n: usize) -> Result<Vec<f64>, InputError> {
+        let mut out = Vec::with_capacity(n);
+        for i in 1..=n {
+            let el = format!("{name}({i})");
+            let v = self.real(&el)?;
+            if i == 1 {
+                self.note(name);
+            }
+            out.push(v);
+        }
+        Ok(out)
+    }
+
+    /// `n` strings, one per line (FAST `ReadAryLines` of a character array).
+    pub fn string_lines(&mut self, name: &str, n: usize) -> Result<Vec<String>, InputError> {
+        let mut out = Vec::with_capacity(n);
+        for i in 1..=n {
+            let el = format!("{name}({i})");
+            let v = self.string(&el)?;
+            if i == 1 {
+                self.note(name);
+            }
+            out.push(v);
+        }
+        Ok(out)
+    }
+
+    /// `n` integers from one line (FAST's `READ (UnIn,*) ( Ary(I), I=1,n )`): with `n = 0` the
+    /// line is consumed unread, as Fortran does.
+    pub fn int_row(&mut self, name: &str, n: usize) -> Result<Vec<i64>, InputError> {
+        let v = self.cur.ints(name, n)?;
+        self.note(name);
+        let mut head: Vec<char> = format!("{:15}{name}", "").chars().collect();
+        put_at(&mut head, 26, &format!(" - {}", description(self.last_text())));
+        self.echo.push(head.into_iter().collect::<String>().trim_end().to_string());
+        self.echo.push(v.iter().map(|x| format!("{x:4}")).collect());
+        Ok(v)
+    }
+
+    /// A table row of `n` reals; the row's line is recorded as `table(i)` by the caller's index.
+    pub fn row(&mut self, table: &str, index: usize, n: usize) -> Result<Vec<f64>, InputError> {
+        let v = self.cur.row(&format!("{table}({index})"), n)?;
+        self.note(&format!("{table}({index})"));
+        self.echo.push(format!("{index:5} {}", v.iter().map(|x| format!(" {}", fortran_es11_4(*x))).collect::<String>()));
+        Ok(v)
+    }
+
+    /// The values of the next line as reals, as many as parse from its start (at most `max`),
+    /// without consuming the line. Used for table rows whose trailing columns are optional.
+    pub fn peek_reals(&self, max: usize) -> Vec<f64> {
+        self.cur.peek_line().map(|l| expand_items(l).iter().take(max).map_while(|t| parse_real(t)).collect()).unwrap_or_default()
+    }
+
+    /// An error about `name` at the line it was read from (or the last line read).
+    pub fn invalid(&self, name: &str, message: impl Into<String>) -> InputError {
+        let line = self.lines.find(name).unwrap_or(self.cur.last_line_no().max(1));
+        InputError::invalid(self.cur.path(), Some(line), name, message)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
