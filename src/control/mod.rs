@@ -297,6 +297,13 @@ impl ServoDyn {
         Self::new(p, user, root)
     }
 
+    /// Builds the module for a primary file (and its furl-file inputs) with the FAST v7
+    /// user routines, reading the controllers' files next to the deck.
+    pub fn from_primary(pf: &crate::input::fst::PrimaryFile, furl: Option<params::DeckFurl>) -> Result<Self> {
+        let p = ServoParams::from_primary(pf, furl)?;
+        Self::for_deck(p, &ControllerFiles::from_primary(pf))
+    }
+
     /// FAST's `Control`: yaw control and the override yaw maneuver, pitch control and the
     /// override pitch maneuvers.
     pub fn control(&mut self, u: &ControlInput<'_>) -> Result<ControlOutput> {

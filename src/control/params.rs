@@ -76,8 +76,11 @@ impl SimpleVs {
     /// derives VS_SySp, VS_Slope and VS_TrGnSp (including the v7 guard for a vanishing slip,
     /// which makes region 2½ a vertical step with slope 9999.9 at the rated speed).
     pub fn from_deck(VS_RtGnSp_rpm: f64, VS_RtTq: f64, VS_Rgn2K_rpm: f64, VS_SlPc: f64) -> Self {
-        let VS_RtGnSp = VS_RtGnSp_rpm * RPM2RPS;
-        let VS_Rgn2K = VS_Rgn2K_rpm / (RPM2RPS * RPM2RPS);
+        Self::new(VS_RtGnSp_rpm * RPM2RPS, VS_RtTq, VS_Rgn2K_rpm / (RPM2RPS * RPM2RPS), VS_SlPc)
+    }
+
+    /// From SI values (VS_RtGnSp in rad/s, VS_Rgn2K in N·m/(rad/s)², VS_SlPc in %).
+    pub fn new(VS_RtGnSp: f64, VS_RtTq: f64, VS_Rgn2K: f64, VS_SlPc: f64) -> Self {
         let VS_SySp = VS_RtGnSp / (1.0 + 0.01 * VS_SlPc);
         // FAST compares with single-precision epsilon (its build was single precision).
         let eps = f32::EPSILON as f64;
@@ -117,7 +120,11 @@ pub struct SimpleInductionGen {
 impl SimpleInductionGen {
     /// From the deck values (SIG_SySp in rpm), as FAST_IO.f90.
     pub fn from_deck(SIG_SlPc: f64, SIG_SySp_rpm: f64, SIG_RtTq: f64, SIG_PORt: f64) -> Self {
-        let SIG_SySp = SIG_SySp_rpm * RPM2RPS;
+        Self::new(SIG_SlPc, SIG_SySp_rpm * RPM2RPS, SIG_RtTq, SIG_PORt)
+    }
+
+    /// From SI values (SIG_SySp in rad/s, SIG_SlPc in %).
+    pub fn new(SIG_SlPc: f64, SIG_SySp: f64, SIG_RtTq: f64, SIG_PORt: f64) -> Self {
         let SIG_RtSp = SIG_SySp * (1.0 + 0.01 * SIG_SlPc);
         SimpleInductionGen {
             SIG_SlPc,
@@ -241,7 +248,7 @@ pub struct BrakeParams {
     /// Fully deployed HSS-brake torque (N·m).
     pub HSSBrTqF: f64,
     /// Dynamic-brake time: read but ignored by FAST v7 (and here).
-    pub TiDynBrk: f64,
+    pub TiDynBrk: Option<f64>,
     /// Per blade: time to deploy the tip brake (s) and deployment-initiation rotor speed (rad/s).
     pub TTpBrDp: Vec<f64>,
     pub TBDepISp: Vec<f64>,
@@ -349,10 +356,10 @@ pub struct ServoParams {
     pub tfin: TailFinParams,
 }
 
-/// The control-related inputs exactly as written in the deck (FAST's names and the deck's
-/// units: degrees, rpm, percent), gathered from the primary file and the furl file. This is
-/// the bridge from the readers to [`ServoParams`]; [`ServoParams::from_deck`] applies FAST's
-/// conversions and checks.
+/// The control-related inputs of the primary file and the furl file, with FAST's names and
+/// in the units FAST holds them after its input routine (radians, rad/s, fractions; the same
+/// as [`crate::input::fst::PrimaryFile`]). [`ServoParams::from_deck`] derives the model
+/// constants and applies the checks this module's formulas rely on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeckServoInputs {
     pub NumBl: usize,
@@ -362,48 +369,36 @@ pub struct DeckServoInputs {
     pub PCMode: i32,
     pub TPCOn: f64,
     pub VSContrl: i32,
-    /// rpm.
     pub VS_RtGnSp: f64,
     pub VS_RtTq: f64,
-    /// N·m/rpm².
     pub VS_Rgn2K: f64,
-    /// %.
     pub VS_SlPc: f64,
     pub GenModel: i32,
     pub GenTiStr: bool,
     pub GenTiStp: bool,
-    /// rpm.
     pub SpdGenOn: f64,
     pub TimGenOn: f64,
     pub TimGenOf: f64,
     pub HSSBrMode: i32,
     pub THSSBrDp: f64,
-    pub TiDynBrk: f64,
+    pub TiDynBrk: Option<f64>,
     pub TTpBrDp: Vec<f64>,
-    /// rpm.
     pub TBDepISp: Vec<f64>,
     pub TYawManS: f64,
     pub TYawManE: f64,
-    /// deg.
     pub NacYawF: f64,
     pub TPitManS: Vec<f64>,
     pub TPitManE: Vec<f64>,
-    /// deg.
     pub BlPitch: Vec<f64>,
-    /// deg.
     pub BlPitchF: Vec<f64>,
-    /// deg.
     pub NacYaw: f64,
-    /// %.
     pub GBoxEff: f64,
-    /// %.
     pub GenEff: f64,
     pub GBRatio: f64,
     pub GBRevers: bool,
     pub HSSBrTqF: f64,
     pub HSSBrDT: f64,
     pub SIG_SlPc: f64,
-    /// rpm.
     pub SIG_SySp: f64,
     pub SIG_RtTq: f64,
     pub SIG_PORt: f64,
@@ -417,18 +412,17 @@ pub struct DeckServoInputs {
     pub TEC_MR: f64,
     pub YawSpr: f64,
     pub YawDamp: f64,
-    /// deg.
     pub YawNeut: f64,
-    /// Teeter inputs (2-bladers only; `None` for 3 blades). Angles in deg.
+    /// Teeter inputs (2-bladers only; `None` for 3 blades).
     pub teeter: Option<DeckTeeter>,
     pub TBDrConN: f64,
     pub TBDrConD: f64,
     pub TpBrDT: f64,
-    /// Furl-file inputs when Furling is on. Angles in deg.
+    /// Furl-file inputs when Furling is on.
     pub furl: Option<DeckFurl>,
 }
 
-/// Teeter inputs as in the deck (angles in degrees).
+/// Teeter inputs (angles in rad).
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeckTeeter {
     pub TeetMod: i32,
@@ -441,7 +435,7 @@ pub struct DeckTeeter {
     pub TeetHSSp: f64,
 }
 
-/// Furl-file spring/damper and tail-fin inputs as in the deck (angles in degrees). The
+/// Furl-file spring/damper and tail-fin inputs (angles in rad). The
 /// rotor-furl values are in `rfrl`, the tail-furl values in `tfrl`, with the RFrl/TFrl prefix
 /// dropped (`rfrl.USSP` is RFrlUSSP).
 #[derive(Debug, Clone, PartialEq)]
@@ -454,22 +448,17 @@ pub struct DeckFurl {
     pub SubAxInd: bool,
 }
 
-fn furl_to_rad(f: &FurlSpring) -> FurlSpring {
-    FurlSpring {
-        USSP: f.USSP * D2R,
-        DSSP: f.DSSP * D2R,
-        USDP: f.USDP * D2R,
-        DSDP: f.DSDP * D2R,
-        ..f.clone()
-    }
-}
-
 impl ServoParams {
-    /// FAST_IO.f90's conversions and derived constants for the control inputs, with the
-    /// checks that guard this module's divisions. `deck` names the file in messages.
-    pub fn from_deck(d: &DeckServoInputs, deck: &std::path::Path) -> Result<Self, crate::error::InputError> {
+    /// FAST_IO.f90's derived constants for the control inputs, with the checks that guard
+    /// this module's divisions. `deck` names the file in messages.
+    /// `line_of` gives the line a variable was read from, for messages.
+    pub fn from_deck(
+        d: &DeckServoInputs,
+        deck: &std::path::Path,
+        line_of: &dyn Fn(&str) -> Option<usize>,
+    ) -> Result<Self, crate::error::InputError> {
         use crate::error::InputError;
-        let bad = |var: &str, msg: String| Err(InputError::invalid(deck, None, var, msg));
+        let bad = |var: &str, msg: String| Err(InputError::invalid(deck, line_of(var), var, msg));
         let nb = d.NumBl;
         for (name, v) in [
             ("TTpBrDp", &d.TTpBrDp),
@@ -501,7 +490,7 @@ impl ServoParams {
             if d.VS_Rgn2K * d.VS_RtGnSp * d.VS_RtGnSp > d.VS_RtTq {
                 return bad("VS_Rgn2K", "VS_Rgn2K*VS_RtGnSp^2 must not be greater than VS_RtTq".into());
             }
-            Some(SimpleVs::from_deck(d.VS_RtGnSp, d.VS_RtTq, d.VS_Rgn2K, d.VS_SlPc))
+            Some(SimpleVs::new(d.VS_RtGnSp, d.VS_RtTq, d.VS_Rgn2K, d.VS_SlPc))
         } else {
             None
         };
@@ -512,7 +501,7 @@ impl ServoParams {
             if d.SIG_SySp <= 0.0 {
                 return bad("SIG_SySp", format!("must be greater than zero, found {}", d.SIG_SySp));
             }
-            Some(SimpleInductionGen::from_deck(d.SIG_SlPc, d.SIG_SySp, d.SIG_RtTq, d.SIG_PORt))
+            Some(SimpleInductionGen::new(d.SIG_SlPc, d.SIG_SySp, d.SIG_RtTq, d.SIG_PORt))
         } else {
             None
         };
@@ -535,11 +524,11 @@ impl ServoParams {
         let teeter = match (&d.teeter, nb) {
             (Some(t), 2) => TeeterParams {
                 TeetMod: t.TeetMod,
-                TeetDmpP: t.TeetDmpP * D2R,
+                TeetDmpP: t.TeetDmpP,
                 TeetDmp: t.TeetDmp,
                 TeetCDmp: t.TeetCDmp,
-                TeetSStP: t.TeetSStP * D2R,
-                TeetHStP: t.TeetHStP * D2R,
+                TeetSStP: t.TeetSStP,
+                TeetHStP: t.TeetHStP,
                 TeetSSSp: t.TeetSSSp,
                 TeetHSSp: t.TeetHSSp,
             },
@@ -556,45 +545,45 @@ impl ServoParams {
         };
         let (rfrl, tfrl, tfin) = match &d.furl {
             Some(f) => (
-                furl_to_rad(&f.rfrl),
-                furl_to_rad(&f.tfrl),
+                f.rfrl.clone(),
+                f.tfrl.clone(),
                 TailFinParams { TFinMod: f.TFinMod, TFinNFoil: f.TFinNFoil, TFinArea: f.TFinArea, SubAxInd: f.SubAxInd },
             ),
             None => (FurlSpring::none(), FurlSpring::none(), TailFinParams::none()),
         };
-        let deg = |v: &[f64]| v[..nb].iter().map(|x| x * D2R).collect::<Vec<_>>();
+        
         Ok(ServoParams {
             NumBl: nb,
             DT: d.DT,
             yaw: YawParams {
                 YCMode: d.YCMode,
                 TYCOn: d.TYCOn,
-                NacYaw: d.NacYaw * D2R,
+                NacYaw: d.NacYaw,
                 YawSpr: d.YawSpr,
                 YawDamp: d.YawDamp,
-                YawNeut: d.YawNeut * D2R,
+                YawNeut: d.YawNeut,
                 TYawManS: d.TYawManS,
                 TYawManE: d.TYawManE,
-                NacYawF: d.NacYawF * D2R,
+                NacYawF: d.NacYawF,
             },
             pitch: PitchParams {
                 PCMode: d.PCMode,
                 TPCOn: d.TPCOn,
-                BlPitchInit: deg(&d.BlPitch),
+                BlPitchInit: d.BlPitch[..nb].to_vec(),
                 TPitManS: d.TPitManS[..nb].to_vec(),
                 TPitManE: d.TPitManE[..nb].to_vec(),
-                BlPitchF: deg(&d.BlPitchF),
+                BlPitchF: d.BlPitchF[..nb].to_vec(),
             },
             gen: GeneratorParams {
                 VSContrl: d.VSContrl,
                 GenModel: d.GenModel,
                 GenTiStr: d.GenTiStr,
                 GenTiStp: d.GenTiStp,
-                SpdGenOn: d.SpdGenOn * RPM2RPS,
+                SpdGenOn: d.SpdGenOn,
                 TimGenOn: d.TimGenOn,
                 TimGenOf: d.TimGenOf,
-                GenEff: d.GenEff * 0.01,
-                GBoxEff: d.GBoxEff * 0.01,
+                GenEff: d.GenEff,
+                GBoxEff: d.GBoxEff,
                 GBRatio: d.GBRatio,
                 GBRevers: d.GBRevers,
                 vs,
@@ -608,7 +597,7 @@ impl ServoParams {
                 HSSBrTqF: d.HSSBrTqF,
                 TiDynBrk: d.TiDynBrk,
                 TTpBrDp: d.TTpBrDp[..nb].to_vec(),
-                TBDepISp: d.TBDepISp[..nb].iter().map(|x| x * RPM2RPS).collect(),
+                TBDepISp: d.TBDepISp[..nb].to_vec(),
                 TBDrConN: d.TBDrConN,
                 TBDrConD: d.TBDrConD,
                 TpBrDT: d.TpBrDT,
@@ -618,5 +607,89 @@ impl ServoParams {
             tfrl,
             tfin,
         })
+    }
+}
+
+impl DeckServoInputs {
+    /// Gathers the control inputs of a primary file; `furl` carries the furl-file inputs when
+    /// the deck furls.
+    pub fn from_primary(pf: &crate::input::fst::PrimaryFile, furl: Option<DeckFurl>) -> Self {
+        DeckServoInputs {
+            NumBl: pf.NumBl,
+            DT: pf.DT,
+            YCMode: pf.YCMode,
+            TYCOn: pf.TYCOn,
+            PCMode: pf.PCMode,
+            TPCOn: pf.TPCOn,
+            VSContrl: pf.VSContrl,
+            VS_RtGnSp: pf.VS_RtGnSp,
+            VS_RtTq: pf.VS_RtTq,
+            VS_Rgn2K: pf.VS_Rgn2K,
+            VS_SlPc: pf.VS_SlPc,
+            GenModel: pf.GenModel,
+            GenTiStr: pf.GenTiStr,
+            GenTiStp: pf.GenTiStp,
+            SpdGenOn: pf.SpdGenOn,
+            TimGenOn: pf.TimGenOn,
+            TimGenOf: pf.TimGenOf,
+            HSSBrMode: pf.HSSBrMode,
+            THSSBrDp: pf.THSSBrDp,
+            TiDynBrk: pf.TiDynBrk,
+            TTpBrDp: pf.TTpBrDp.clone(),
+            TBDepISp: pf.TBDepISp.clone(),
+            TYawManS: pf.TYawManS,
+            TYawManE: pf.TYawManE,
+            NacYawF: pf.NacYawF,
+            TPitManS: pf.TPitManS.clone(),
+            TPitManE: pf.TPitManE.clone(),
+            BlPitch: pf.BlPitch.clone(),
+            BlPitchF: pf.BlPitchF.clone(),
+            NacYaw: pf.NacYaw,
+            GBoxEff: pf.GBoxEff,
+            GenEff: pf.GenEff,
+            GBRatio: pf.GBRatio,
+            GBRevers: pf.GBRevers,
+            HSSBrTqF: pf.HSSBrTqF,
+            HSSBrDT: pf.HSSBrDT,
+            SIG_SlPc: pf.SIG_SlPc,
+            SIG_SySp: pf.SIG_SySp,
+            SIG_RtTq: pf.SIG_RtTq,
+            SIG_PORt: pf.SIG_PORt,
+            TEC_Freq: pf.TEC_Freq,
+            TEC_NPol: pf.TEC_NPol,
+            TEC_SRes: pf.TEC_SRes,
+            TEC_RRes: pf.TEC_RRes,
+            TEC_VLL: pf.TEC_VLL,
+            TEC_SLR: pf.TEC_SLR,
+            TEC_RLR: pf.TEC_RLR,
+            TEC_MR: pf.TEC_MR,
+            YawSpr: pf.YawSpr,
+            YawDamp: pf.YawDamp,
+            YawNeut: pf.YawNeut,
+            teeter: (pf.NumBl == 2).then(|| DeckTeeter {
+                TeetMod: pf.TeetMod,
+                TeetDmpP: pf.TeetDmpP,
+                TeetDmp: pf.TeetDmp,
+                TeetCDmp: pf.TeetCDmp,
+                TeetSStP: pf.TeetSStP,
+                TeetHStP: pf.TeetHStP,
+                TeetSSSp: pf.TeetSSSp,
+                TeetHSSp: pf.TeetHSSp,
+            }),
+            TBDrConN: pf.TBDrConN,
+            TBDrConD: pf.TBDrConD,
+            TpBrDT: pf.TpBrDT,
+            furl,
+        }
+    }
+}
+
+impl ServoParams {
+    /// [`ServoParams::from_deck`] for a primary file (messages carry its lines).
+    pub fn from_primary(
+        pf: &crate::input::fst::PrimaryFile,
+        furl: Option<DeckFurl>,
+    ) -> Result<Self, crate::error::InputError> {
+        Self::from_deck(&DeckServoInputs::from_primary(pf, furl), &pf.path, &|v| pf.line_of(v))
     }
 }

@@ -295,6 +295,10 @@ impl UserPitchCont for AchPitchCntrl {
         self.ctrl4(BlPitch, TFInput, TwrAccel, ctx.ZTime, ctx.DT, BlPitchCom);
         Ok(())
     }
+
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        Some(self)
+    }
 }
 
 #[cfg(test)]

@@ -41,6 +41,11 @@ pub trait UserPitchCont {
         TwrAccel: f64,
         BlPitchCom: &mut [f64],
     ) -> Result<()>;
+
+    /// The controller itself, for inspecting its state (tests, diagnostics).
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        None
+    }
 }
 
 /// Inputs of `UserGen` and `UserVSCont` (same argument list).
@@ -158,4 +163,16 @@ pub struct ControllerFiles {
     pub PCMode_line: usize,
     pub VSContrl_line: usize,
     pub GenModel_line: usize,
+}
+
+impl ControllerFiles {
+    /// The deck and the lines of its control switches.
+    pub fn from_primary(pf: &crate::input::fst::PrimaryFile) -> Self {
+        ControllerFiles {
+            deck: pf.path.clone(),
+            PCMode_line: pf.line_of("PCMode").unwrap_or(0),
+            VSContrl_line: pf.line_of("VSContrl").unwrap_or(0),
+            GenModel_line: pf.line_of("GenModel").unwrap_or(0),
+        }
+    }
 }
