@@ -276,3 +276,59 @@ fn kp_torque_controller_table_and_lag() {
     }
     assert!((ftrq - (141.03 + 154.02) / 2.0).abs() < 1e-6, "settles on the table: {ftrq}");
 }
+
+#[test]
+fn kp_table_end_points_and_clamping() {
+    let (pf, furl) = deck(15);
+    // Steady torque after 3 s at a constant speed: the table value at that speed.
+    for (rpm, want) in [(40.0, 0.0), (502.375, 9.2), (504.75, 0.0), (2000.0, 0.0), (195.0, (191.69 + 207.0) / 2.0)] {
+        let mut s = ServoDyn::from_primary(&pf, furl.clone()).unwrap();
+        let w = rpm * PI / 30.0;
+        let mut o = None;
+        for n in 0..=3000usize {
+            o = Some(s.drvtr_trq(n as f64 * pf.DT, w).unwrap());
+        }
+        let g = o.unwrap().GenTrq;
+        assert!((g - want).abs() < 1e-6, "{rpm} rpm: {g} vs {want}");
+    }
+}
+
+#[test]
+fn pitch_failure_of_test11_overrides_one_blade() {
+    // Test11: the ACH controller runs from 5 s; blade 1 is driven to 45° between 13 and 15 s
+    // and stays there while blades 2 and 3 follow the controller.
+    let (pf, _) = deck(11);
+    let mut s = ServoDyn::from_primary(&pf, None).unwrap();
+    let mut pitch = pf.BlPitch.clone();
+    let mut at_13 = None;
+    for n in 1..=(18.0 / pf.DT) as usize {
+        let t = n as f64 * pf.DT;
+        let o = s
+            .control(&ControlInput {
+                ZTime: t,
+                YawDOF: false,
+                QT_Yaw: 0.0,
+                QDT_Yaw: 0.0,
+                QT_PtfmYaw: 0.0,
+                HHWndVec: None,
+                BlPitch: &pitch,
+                QDT_GeAz: 21.5 * PI / 30.0,
+                TwrAccel: 0.0,
+            })
+            .unwrap();
+        pitch = o.BlPitch;
+        if n == 2600 {
+            at_13 = Some(pitch[0]);
+            assert_eq!(pitch[0], pitch[1]);
+        }
+        if n == 2800 {
+            // Halfway through the ramp, from the pitch at 13 s to 45°.
+            let p13 = at_13.unwrap();
+            assert!((pitch[0] - (p13 + 0.5 * (45.0 * D2R - p13))).abs() < 1e-12);
+        }
+        if t >= 15.0 {
+            assert_eq!(pitch[0], 45.0 * D2R);
+            assert!(pitch[1] < 40.0 * D2R && pitch[1] == pitch[2]);
+        }
+    }
+}

@@ -45,6 +45,19 @@
 //! caller must write the commanded yaw and rate into `Q(DOF_Yaw, IC(NMX))`, `QD(DOF_Yaw,
 //! IC(NMX))`, `QT(DOF_Yaw)` and `QDT(DOF_Yaw)`.
 //!
+//! [`ServoDyn::rths_loads`] makes the four hinge and drivetrain calls of `RtHS` in FAST's
+//! order in one go.
+//!
+//! # Values for CalcOuts
+//!
+//! After a step, the state holds what FAST's output channels read: `GenTq = 0.001 GenTrq`,
+//! `GenPwr = 0.001 ElecPwr`, `HSSBrTq = 0.001 HSSBrTrq` (after FixHSSBrTq), the tail-fin
+//! channels from [`ServoState::tfin`] (`TFinAlpha = TFinAOA` in degrees, `TFinCLift`,
+//! `TFinCDrag`, `TFinDnPrs = TFinQ`, `TFinCPFx = 0.001 TFinKFx`, `TFinCPFy = 0.001 TFinKFy`),
+//! and the pitch and yaw commands ([`ServoState::BlPitchCom`], [`ServoState::YawPosCom`]).
+//! `HSShftTq = LSShftMxa GBoxEffFac / GBRatio` uses the gearbox factor of
+//! [`models::gearbox_factors`]; [`ServoDyn::GenDir`] gives the generator direction.
+//!
 //! # Decisions (see the module docs of [`pitch_ach`] and [`vs_kp`] for the controllers)
 //! * The single-precision thresholds of FAST v7's build are kept where they decide a branch:
 //!   the `VS_SlPc < sqrt(epsilon)` test of the simple VS controller (so the CertTest's
@@ -507,6 +520,27 @@ impl ServoDyn {
             self.x.HSSBrTrq = new;
             true
         }
+    }
+
+    /// The hinge and drivetrain loads of one `RtHS` evaluation, in FAST's order: Teeter,
+    /// RFurling, TFurling, DrvTrTrq. Returns (TeetMom, RFrlMom, TFrlMom, drivetrain).
+    #[allow(clippy::too_many_arguments)]
+    pub fn rths_loads(
+        &mut self,
+        ZTime: f64,
+        TeetAng: f64,
+        TeetAngVel: f64,
+        QT_RFrl: f64,
+        QDT_RFrl: f64,
+        QT_TFrl: f64,
+        QDT_TFrl: f64,
+        QDT_GeAz: f64,
+    ) -> Result<(f64, f64, f64, DrvTrTrqOutput)> {
+        let teet = self.teeter(ZTime, TeetAng, TeetAngVel)?;
+        let rfrl = self.rfurling(ZTime, QT_RFrl, QDT_RFrl)?;
+        let tfrl = self.tfurling(ZTime, QT_TFrl, QDT_TFrl)?;
+        let dt = self.drvtr_trq(ZTime, QDT_GeAz)?;
+        Ok((teet, rfrl, tfrl, dt))
     }
 
     /// FAST's `Teeter`: the teeter moment (N·m) for the teeter angle and rate.
