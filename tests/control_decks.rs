@@ -332,3 +332,37 @@ fn pitch_failure_of_test11_overrides_one_blade() {
         }
     }
 }
+
+#[test]
+fn ach_with_tpcon_zero_starts_from_the_initial_pitch() {
+    // FAST v7 leaves the command unset on the controller's first call (memory garbage with
+    // TPCOn = 0); here it stays at the initial BlPitch.
+    let (pf, _) = deck(13);
+    let mut p = ServoParams::from_primary(&pf, None).unwrap();
+    p.pitch.TPCOn = 0.0;
+    let mut s = ServoDyn::for_deck(p, &ControllerFiles::from_primary(&pf)).unwrap();
+    let pitch = pf.BlPitch.clone();
+    let mut first_change = None;
+    for n in 1..=10usize {
+        let inp = ControlInput {
+            ZTime: n as f64 * pf.DT,
+            YawDOF: false,
+            QT_Yaw: 0.0,
+            QDT_Yaw: 0.0,
+            QT_PtfmYaw: 0.0,
+            HHWndVec: None,
+            BlPitch: &pitch,
+            QDT_GeAz: 20.463 * PI / 30.0,
+            TwrAccel: 0.0,
+        };
+        for _ in 0..2 {
+            let o = s.control(&inp).unwrap();
+            if o.BlPitch != pf.BlPitch && first_change.is_none() {
+                first_change = Some(n);
+            }
+        }
+    }
+    // The controller's clock starts at 0, so its first action waits one control interval.
+    let n = first_change.expect("the controller acts");
+    assert!(n == 5 || n == 6, "{n}");
+}

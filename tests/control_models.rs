@@ -175,6 +175,10 @@ fn thevenin_torque_matches_full_equivalent_circuit() {
             assert!(p < t * w);
         }
     }
+    // At synchronous speed: no torque, only the magnetising (stator) loss.
+    assert_eq!(thevenin_torque(&g, ws), 0.0);
+    let p0 = thevenin_elec_pwr(&g, ws, 0.0);
+    assert!(close(p0, -3.0 * (g.TEC_V1a / xm).powi(2) * rs, 1e-12), "{p0}");
 }
 
 fn vs_params(slpc: f64, k_rpm: f64) -> SimpleVs {

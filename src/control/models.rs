@@ -44,14 +44,19 @@ pub fn thevenin_torque(g: &TheveninGen, HSS_Spd: f64) -> f64 {
 
 /// Thevenin generator electrical power: mechanical power less the stator and rotor copper
 /// losses from the equivalent-circuit currents (DrvTrTrq, GenModel 2). `GenTrq` is the torque
-/// actually applied (including any linearisation perturbation).
+/// actually applied (including any linearisation perturbation). At exactly synchronous speed
+/// FAST's formula divides by zero (0/0 currents); the limit, no rotor current, is used there.
 pub fn thevenin_elec_pwr(g: &TheveninGen, HSS_Spd: f64, GenTrq: f64) -> f64 {
     let SlipRat = (HSS_Spd - g.TEC_SySp) / g.TEC_SySp;
-    let re = g.TEC_Re1 - g.TEC_RRes / SlipRat;
     let xe = g.TEC_Xe1 + g.TEC_RLR;
-    let ComDenom = re * re + xe * xe;
     // Rotor current I2 = V1a (re - j xe)/ComDenom, magnetising current Im = -j V1a/MR.
-    let i2 = (g.TEC_V1a * re / ComDenom, -g.TEC_V1a * xe / ComDenom);
+    let i2 = if SlipRat == 0.0 {
+        (0.0, 0.0)
+    } else {
+        let re = g.TEC_Re1 - g.TEC_RRes / SlipRat;
+        let ComDenom = re * re + xe * xe;
+        (g.TEC_V1a * re / ComDenom, -g.TEC_V1a * xe / ComDenom)
+    };
     let im = (0.0, -g.TEC_V1a / g.TEC_MR);
     let i1 = (i2.0 + im.0, i2.1 + im.1);
     let PwrLossS = 3.0 * (i1.0 * i1.0 + i1.1 * i1.1) * g.TEC_SRes;
