@@ -92,7 +92,7 @@ fn classify(path: &Path) -> Result<WindFileKind, String> {
     if file_name.is_empty() {
         return Err("no file name".to_string());
     }
-    if file_name.len() >= 8 && file_name[..8].eq_ignore_ascii_case("USERWIND") {
+    if file_name.get(..8).is_some_and(|h| h.eq_ignore_ascii_case("USERWIND")) {
         return Err("user-defined wind (USERWIND) is not supported".to_string());
     }
     let find = |p: &Path| paths::find_existing(p).ok_or_else(|| format!("file {} does not exist", p.display()));
@@ -443,7 +443,35 @@ impl BladedSummary {
 fn read_bladed(wnd: &Path, sum_path: &Path, twr: Option<&Path>) -> Result<FullFieldWind, InputError> {
     let sum = BladedSummary::read(sum_path)?;
     let bytes = read_bytes(wnd)?;
-    let mut bin = Bin { path: wnd, b: &bytes, pos: 0 };
+    let mut ff = FullFieldWind::parse_bladed(wnd, &bytes, &sum, sum_path)?;
+    if let Some(t) = twr {
+        let tb = read_bytes(t)?;
+        ff.parse_bladed_tower(t, &tb)?;
+    }
+    Ok(ff)
+}
+
+impl FullFieldWind {
+    /// Parses the bytes of a Bladed-style `.wnd` file (Read_Bladed_FF_Header0/1 and
+    /// Read_Bladed_Grids) with the values of its summary file; `wnd` names it in messages and
+    /// `sum_path` is recorded in [`FullFieldFormat::Bladed`].
+    pub fn parse_bladed(wnd: &Path, bytes: &[u8], sum: &BladedSummary, sum_path: &Path) -> Result<FullFieldWind, InputError> {
+        parse_bladed_impl(wnd, bytes, sum, sum_path)
+    }
+
+    /// Parses the bytes of a Bladed-style `.twr` tower file into this field (Read_FF_Tower).
+    pub fn parse_bladed_tower(&mut self, path: &Path, bytes: &[u8]) -> Result<(), InputError> {
+        read_bladed_tower(self, path, bytes)
+    }
+
+    /// Parses the bytes of a TurbSim `.bts` file (Read_TurbSim_FF).
+    pub fn parse_turbsim(path: &Path, bytes: &[u8]) -> Result<FullFieldWind, InputError> {
+        parse_turbsim_impl(path, bytes)
+    }
+}
+
+fn parse_bladed_impl(wnd: &Path, bytes: &[u8], sum: &BladedSummary, sum_path: &Path) -> Result<FullFieldWind, InputError> {
+    let mut bin = Bin { path: wnd, b: bytes, pos: 0 };
     let id = bin.i16("file ID")?;
     let mut ti = sum.TI;
     let (ncomp, dz, dy, dx, nsteps, mean, nz, ny, turb_type);
@@ -594,7 +622,7 @@ fn read_bladed(wnd: &Path, sum_path: &Path, twr: Option<&Path>) -> Result<FullFi
         }
     }
 
-    let mut ff = FullFieldWind {
+    Ok(FullFieldWind {
         path: wnd.to_path_buf(),
         format: FullFieldFormat::Bladed {
             sum: sum_path.to_path_buf(),
@@ -620,20 +648,15 @@ fn read_bladed(wnd: &Path, sum_path: &Path, twr: Option<&Path>) -> Result<FullFi
         Periodic: false,
         data,
         tower: Vec::new(),
-    };
-    if let Some(t) = twr {
-        read_bladed_tower(&mut ff, t)?;
-    }
-    Ok(ff)
+    })
 }
 
 /// Read_FF_Tower: the `.twr` file beside a Bladed-style field, checked against the grid.
-fn read_bladed_tower(ff: &mut FullFieldWind, path: &Path) -> Result<(), InputError> {
+fn read_bladed_tower(ff: &mut FullFieldWind, path: &Path, bytes: &[u8]) -> Result<(), InputError> {
     if ff.NFFComp != 3 {
         return Err(InputError::invalid(path, None, "tower file", "tower files require 3 wind components in the .wnd file"));
     }
-    let bytes = read_bytes(path)?;
-    let mut bin = Bin { path, b: &bytes, pos: 0 };
+    let mut bin = Bin { path, b: bytes, pos: 0 };
     const TOL: f64 = 1e-4;
     let dz = bin.f32("dz")?;
     if (dz / ff.FFDZ - 1.0).abs() > TOL {
@@ -686,7 +709,11 @@ fn read_bladed_tower(ff: &mut FullFieldWind, path: &Path) -> Result<(), InputErr
 /// Read_TurbSim_FF: a TurbSim `.bts` file (ID 7).
 fn read_turbsim(path: &Path) -> Result<FullFieldWind, InputError> {
     let bytes = read_bytes(path)?;
-    let mut bin = Bin { path, b: &bytes, pos: 0 };
+    parse_turbsim_impl(path, &bytes)
+}
+
+fn parse_turbsim_impl(path: &Path, bytes: &[u8]) -> Result<FullFieldWind, InputError> {
+    let mut bin = Bin { path, b: bytes, pos: 0 };
     let id = bin.i16("file ID")?;
     if id != 7 {
         return Err(bin.err("file ID", format!("7 expected for a TurbSim file, found {id}")));

@@ -1,0 +1,257 @@
+//! Wind-file readers: CertTest hub-height and Bladed-style files checked against their raw
+//! contents, synthetic TurbSim, old-style Bladed and tower files, the wind-kind rules, and
+//! truncated or corrupt files.
+
+use std::path::{Path, PathBuf};
+
+use curvefast::input::ff_wind::{
+    wind_kind, BladedSummary, FullFieldFormat, FullFieldWind, WindFileKind,
+};
+use curvefast::input::hh_wind::HubHeightWind;
+
+fn wind(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/fast-v7.00.01a-certtest/Wind").join(rel)
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cf_readers_aero_wind_{}_{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn le_i16(b: &[u8], at: usize) -> i16 {
+    i16::from_le_bytes([b[at], b[at + 1]])
+}
+fn le_f32(b: &[u8], at: usize) -> f64 {
+    f32::from_le_bytes([b[at], b[at + 1], b[at + 2], b[at + 3]]) as f64
+}
+
+#[test]
+fn certtest_hub_height_files() {
+    let w = HubHeightWind::read(&wind("WP_Baseline/ECD_00PR.wnd")).unwrap();
+    assert_eq!(w.NumComments, 15);
+    let last = w.NumDataLines() - 1;
+    assert_eq!((w.Tdata[last], w.V[last], w.VShr[last], w.VGust[last]), (600.0, 11.8, 0.2, 15.0));
+    assert!((w.Delta[last] - 61.017f64.to_radians()).abs() < 1e-12);
+    let w = HubHeightWind::read(&wind("UAE_VI/PwrCrv.wnd")).unwrap();
+    assert_eq!(w.Tdata, vec![0.0, 5.0, 25.0, 9999.9]);
+    assert_eq!(w.V, vec![5.0, 5.0, 25.0, 25.0]);
+    let w = HubHeightWind::read(&wind("AWT27/Shr12_30.wnd")).unwrap();
+    assert_eq!(w.NumDataLines(), 3);
+    assert_eq!(w.VShr, vec![0.2; 3]);
+    let w = HubHeightWind::read(&wind("SWRT/EOG_01_R.WND")).unwrap();
+    assert_eq!(w.Tdata[0], 0.0);
+    assert_eq!(*w.Tdata.last().unwrap(), 600.0);
+    assert_eq!(*w.VZ.last().unwrap(), 1.670);
+    for f in ["AOC/NoShr_12.wnd", "AOC/Shr11_30.wnd", "AWT27/NoShr_12.wnd", "UAE_VI/Shr11_30.wnd", "SWRT/EDC_01NR.WND"] {
+        let w = HubHeightWind::read(&wind(f)).unwrap_or_else(|e| panic!("{e}"));
+        assert!(w.NumDataLines() >= 3, "{f}");
+    }
+}
+
+/// Header of a new-style (-99, turbulence type 4) Bladed file is 104 bytes; the grid values
+/// follow as 2-byte integers, columns right to left for clockwise files.
+#[test]
+fn certtest_bladed_files_against_raw_bytes() {
+    for (f, ny, nz, steps, refht) in [
+        ("AWT27/42m_12mps.wnd", 6, 6, 1455, 42.672),
+        ("WP_Baseline/84m_12mps.wnd", 7, 7, 940, 84.288),
+        ("AOC/25m_12mps.wnd", 6, 6, 1430, 25.0),
+        ("SWRT/35m_16mps.wnd", 6, 6, 1410, 34.619),
+    ] {
+        let path = wind(f);
+        let kind = wind_kind(&path).unwrap();
+        assert!(matches!(kind, WindFileKind::Bladed { .. }), "{f}");
+        let ff = FullFieldWind::read(&path).unwrap();
+        let raw = std::fs::read(&path).unwrap();
+        assert_eq!((ff.NYGrids, ff.NZGrids, ff.NFFSteps, ff.NFFComp, ff.NTGrids), (ny, nz, steps, 3, 0), "{f}");
+        assert!(!ff.Periodic);
+        assert_eq!(ff.RefHt, refht);
+        let (dz, dy, dx, u) = (le_f32(&raw, 32), le_f32(&raw, 36), le_f32(&raw, 40), le_f32(&raw, 48));
+        assert_eq!((ff.FFDZ, ff.FFDY, ff.MeanFFWS), (dz, dy, u));
+        assert!((ff.FFDTime - dx / u).abs() < 1e-15 && (ff.FFRate * ff.FFDTime - 1.0).abs() < 1e-12);
+        assert!((ff.GridBase - (refht - 0.5 * dz * (nz as f64 - 1.0))).abs() < 1e-12);
+        assert!((ff.FFYHWid - 0.5 * dy * (ny as f64 - 1.0)).abs() < 1e-12);
+        let ti = [le_f32(&raw, 20), le_f32(&raw, 24), le_f32(&raw, 28)];
+        let FullFieldFormat::Bladed { CWise, TI, TurbType, .. } = &ff.format else { panic!() };
+        assert!(*CWise);
+        assert_eq!(*TurbType, Some(4));
+        assert_eq!(*TI, ti);
+        // Samples: (time step, row, file column, component).
+        for &(it, iz, col, c) in &[(0, 0, 0, 0), (1, 2, 1, 1), (steps / 2, nz - 1, ny - 1, 2), (steps - 1, 3, 4, 0)] {
+            let at = 104 + 2 * (((it * nz + iz) * ny + col) * 3 + c);
+            let off = if c == 0 { 1.0 } else { 0.0 };
+            let expect = u * (off + 0.00001 * ti[c] * le_i16(&raw, at) as f64);
+            let got = ff.velocity(it, iz, ny - 1 - col)[c];
+            assert!((got - expect).abs() < 1e-12, "{f} {it} {iz} {col} {c}: {got} vs {expect}");
+        }
+    }
+}
+
+fn push_i16(v: &mut Vec<u8>, x: i16) {
+    v.extend_from_slice(&x.to_le_bytes());
+}
+fn push_i32(v: &mut Vec<u8>, x: i32) {
+    v.extend_from_slice(&x.to_le_bytes());
+}
+fn push_f32(v: &mut Vec<u8>, x: f32) {
+    v.extend_from_slice(&x.to_le_bytes());
+}
+
+/// A TurbSim file: 2 x 3 grid, 2 tower points, 4 steps.
+fn turbsim_bytes() -> Vec<u8> {
+    let mut b = Vec::new();
+    push_i16(&mut b, 7);
+    for n in [2, 3, 2, 4] {
+        push_i32(&mut b, n); // nz, ny, ntwr, nt
+    }
+    for x in [5.0f32, 4.0, 0.05, 10.0, 80.0, 77.5] {
+        push_f32(&mut b, x); // dz, dy, dt, uhub, zhub, gridbase
+    }
+    for (s, o) in [(1000.0f32, -10000.0f32), (2000.0, 0.0), (4000.0, 100.0)] {
+        push_f32(&mut b, s);
+        push_f32(&mut b, o);
+    }
+    let desc = b"Generated by a test.";
+    push_i32(&mut b, desc.len() as i32);
+    b.extend_from_slice(desc);
+    let mut k: i16 = 0;
+    for _it in 0..4 {
+        for _ in 0..(2 * 3 + 2) * 3 {
+            push_i16(&mut b, k.wrapping_mul(37));
+            k += 1;
+        }
+    }
+    b
+}
+
+#[test]
+fn turbsim_synthetic() {
+    let d = tmp("bts");
+    let p = d.join("turb.bts");
+    let bytes = turbsim_bytes();
+    std::fs::write(&p, &bytes).unwrap();
+    assert_eq!(wind_kind(&p).unwrap(), WindFileKind::TurbSim { bts: p.clone() });
+    let ff = FullFieldWind::read(&p).unwrap();
+    assert_eq!((ff.NZGrids, ff.NYGrids, ff.NTGrids, ff.NFFSteps), (2, 3, 2, 4));
+    assert_eq!((ff.FFDZ, ff.FFDY, ff.MeanFFWS, ff.RefHt, ff.GridBase), (5.0, 4.0, 10.0, 80.0, 77.5));
+    assert!((ff.FFDTime - 0.05f32 as f64).abs() < 1e-15);
+    assert_eq!(ff.format, FullFieldFormat::TurbSim { description: "Generated by a test.".into() });
+    // Values per step: grid (iz, iy, c), then tower (k, c); 24 per step.
+    let raw = |n: usize| ((n as i16).wrapping_mul(37)) as f64;
+    let scale = [(1000.0, -10000.0), (2000.0, 0.0), (4000.0, 100.0)];
+    let (it, iz, iy, c) = (2, 1, 2, 2);
+    let n = it * 24 + (iz * 3 + iy) * 3 + c;
+    assert_eq!(ff.velocity(it, iz, iy)[c], (raw(n) - scale[c].1) / scale[c].0);
+    let n = 3 * 24 + 18 + 3 + 0;
+    assert_eq!(ff.tower_velocity(3, 1)[0], (raw(n) - scale[0].1) / scale[0].0);
+    // Truncated anywhere: an error naming the file, never a panic.
+    for cut in [1, 10, 40, 70, 90, bytes.len() - 1] {
+        let e = FullFieldWind::parse_turbsim(&p, &bytes[..cut]).unwrap_err().to_string();
+        assert!(e.contains("turb.bts") && (e.contains("truncated") || e.contains("end of file")), "{cut}: {e}");
+    }
+    // Periodic TurbSim (ID 8) is not an AeroDyn 13 file.
+    let mut b8 = bytes.clone();
+    b8[0] = 8;
+    std::fs::write(&p, &b8).unwrap();
+    let e = wind_kind(&p).unwrap_err().to_string();
+    assert!(e.contains("periodic TurbSim files (ID 8)"), "{e}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+const SUM: &str = "TurbSim summary\n\n     F  Clockwise rotation when looking downwind?\n    60.000  Hub height [m]\n\n   UBar  =  10.0000 m/s\n   TI(u) =  20.0000 %\n   TI(v) =  10.0000 %\n   TI(w) =   5.0000 %\n\n   Height Offset =   2.0000 m\n";
+
+#[test]
+fn bladed_old_style_with_tower_file() {
+    let d = tmp("bladed");
+    let wnd = d.join("old.wnd");
+    // Old-style header (-3: three components): lengths in mm, speed in 0.1 m/s, 1000 nz/ny.
+    let mut b = Vec::new();
+    for x in [-3i16, 2000, 1500, 500, 2, 100, 0, 0, 0, 0, 0, 3000, 2000, 0, 0, 0, 0, 0, 0] {
+        push_i16(&mut b, x);
+    }
+    // 2 x 3 steps... header says 2*2 = 4; provide 5 steps (odd count).
+    let nvals = 5 * 3 * 2 * 3;
+    for k in 0..nvals {
+        push_i16(&mut b, (k as i16) * 100 - 2000);
+    }
+    std::fs::write(&wnd, &b).unwrap();
+    std::fs::write(d.join("old.sum"), SUM).unwrap();
+    // Tower file: dz, dx, zmax, nsteps, nz, uhub, TI x3, then data.
+    let gridbase = 60.0 - 2.0 - 0.5 * 2.0 * 2.0;
+    let mut t = Vec::new();
+    for x in [2.0f32, 0.5, gridbase as f32] {
+        push_f32(&mut t, x);
+    }
+    push_i32(&mut t, 5);
+    push_i32(&mut t, 2);
+    for x in [10.0f32, 20.0, 10.0, 5.0] {
+        push_f32(&mut t, x);
+    }
+    for k in 0..5 * 2 * 3 {
+        push_i16(&mut t, k as i16 * 10);
+    }
+    std::fs::write(d.join("old.twr"), &t).unwrap();
+
+    let kind = wind_kind(&wnd).unwrap();
+    let WindFileKind::Bladed { twr, .. } = &kind else { panic!("{kind:?}") };
+    assert!(twr.is_some());
+    let ff = FullFieldWind::read_kind(&kind).unwrap();
+    assert_eq!((ff.NZGrids, ff.NYGrids, ff.NFFSteps, ff.NTGrids), (3, 2, 5, 2));
+    assert_eq!((ff.FFDZ, ff.FFDY, ff.MeanFFWS), (2.0, 1.5, 10.0));
+    assert!((ff.FFDTime - 0.05).abs() < 1e-15);
+    assert!((ff.GridBase - gridbase).abs() < 1e-12);
+    // Counter-clockwise: file column = iy.
+    let (it, iz, iy, c) = (4, 2, 1, 1);
+    let k = ((it * 3 + iz) * 2 + iy) * 3 + c;
+    let expect = 10.0 * (0.00001 * 10.0 * ((k as i16) * 100 - 2000) as f64);
+    assert!((ff.velocity(it, iz, iy)[c] - expect).abs() < 1e-12);
+    let k = (3 * 2 + 1) * 3;
+    assert!((ff.tower_velocity(3, 1)[0] - 10.0 * (1.0 + 0.00001 * 20.0 * (k as f64 * 10.0))).abs() < 1e-12);
+
+    // The summary's UBar must match the binary speed within 0.1 m/s.
+    let sum = BladedSummary::parse(&curvefast::input::grammar::SourceFile::from_str(
+        &d.join("x.sum"),
+        &SUM.replace("10.0000 m/s", "11.0000 m/s"),
+    ))
+    .unwrap();
+    let e = FullFieldWind::parse_bladed(&wnd, &b, &sum, &d.join("x.sum")).unwrap_err().to_string();
+    assert!(e.contains("old.wnd: mean wind speed") && e.contains("UBar = 11"), "{e}");
+    // Truncated grids: an error naming the file.
+    let sum = BladedSummary::read(&d.join("old.sum")).unwrap();
+    let e = FullFieldWind::parse_bladed(&wnd, &b[..38 + 3 * 3 * 2 * 2], &sum, &d.join("old.sum")).unwrap_err().to_string();
+    assert!(e.contains("old.wnd: grid data") && e.contains("truncated"), "{e}");
+    // A tower file that does not match the grid.
+    let mut t2 = t.clone();
+    t2[12..16].copy_from_slice(&7i32.to_le_bytes());
+    let mut ff2 = FullFieldWind::parse_bladed(&wnd, &b, &sum, &d.join("old.sum")).unwrap();
+    let e = ff2.parse_bladed_tower(&d.join("old.twr"), &t2).unwrap_err().to_string();
+    assert!(e.contains("old.twr: NumOutSteps 7 does not match"), "{e}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn wind_kind_rules() {
+    let d = tmp("kind");
+    std::fs::write(d.join("steady.hh"), "!c\n0 10 0 0 0 0 0 0\n").unwrap();
+    std::fs::write(d.join("gust.wnd"), "!c\n0 10 0 0 0 0 0 0\n").unwrap();
+    std::fs::write(d.join("x.ctp"), "").unwrap();
+    assert!(matches!(wind_kind(&d.join("steady.hh")).unwrap(), WindFileKind::HubHeight { .. }));
+    assert!(matches!(wind_kind(&d.join("gust.wnd")).unwrap(), WindFileKind::HubHeight { .. }));
+    // Case-insensitive on disk, as on Windows.
+    assert!(matches!(wind_kind(&d.join("GUST.WND")).unwrap(), WindFileKind::HubHeight { .. }));
+    let e = wind_kind(&d.join("x.ctp")).unwrap_err().to_string();
+    assert!(e.contains("x.ctp: WindFile coherent-turbulence (.ctp) wind files are not supported"), "{e}");
+    let e = wind_kind(&d.join("UserWind")).unwrap_err().to_string();
+    assert!(e.contains("user-defined wind (USERWIND) is not supported"), "{e}");
+    let e = wind_kind(&d.join("nothere.wnd")).unwrap_err().to_string();
+    assert!(e.contains("nothere.wnd") && e.contains("does not exist"), "{e}");
+    // A .wnd with a .sum beside it is full-field; a text file there is not a binary file.
+    std::fs::write(d.join("gust.sum"), SUM).unwrap();
+    let e = wind_kind(&d.join("gust.wnd")).unwrap_err().to_string();
+    assert!(e.contains("unrecognized binary wind file type"), "{e}");
+    // No extension: ".wnd" appended, full field.
+    let e = wind_kind(&d.join("turb")).unwrap_err().to_string();
+    assert!(e.contains("turb.wnd does not exist"), "{e}");
+    std::fs::remove_dir_all(&d).ok();
+}
