@@ -1,2 +1,4 @@
-//! Outputs: the FAST v7 channel catalogue, Fortran edit-descriptor formatting, the `.out`
+//! Outputs: the FAST v7 channel catalogue, Fortran edit-descriptor formatting, the `.out` file
 //! writer and reader, and the summary files.
+
+pub mod channels;
