@@ -2,3 +2,4 @@
 //! writer and reader, and the summary files.
 
 pub mod channels;
+pub mod fortran_fmt;
