@@ -3,3 +3,4 @@
 
 pub mod channels;
 pub mod fortran_fmt;
+pub mod out_file;
