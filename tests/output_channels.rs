@@ -4,44 +4,27 @@
 
 use std::path::{Path, PathBuf};
 
-use curvefast::input::grammar::{items, SourceFile};
+use curvefast::input::fst::PrimaryFile;
+use curvefast::input::grammar::SourceFile;
 use curvefast::output::channels::{resolve, Channel, OutChannelSpec};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The value on the line labelled `label` (FAST's value-label layout).
-fn labelled<'a>(src: &'a SourceFile, label: &str) -> (usize, &'a str) {
-    for (i, l) in src.lines.iter().enumerate() {
-        let it = items(l);
-        if it.len() >= 2 && it[1].text.eq_ignore_ascii_case(label) {
-            return (i, it[0].text);
-        }
-    }
-    panic!("{}: no {label} line", src.path.display());
-}
-
+/// The deck's OutList and what ChckOutLst tests, from the FAST primary-file reader (no
+/// CertTest deck uses the undocumented hydrodynamics, so CompHydro is false).
 fn deck_outlist(deck: &Path) -> (OutChannelSpec, Vec<(String, usize)>) {
-    let src = SourceFile::read(deck).unwrap();
-    let int = |l: &str| labelled(&src, l).1.parse::<usize>().unwrap();
+    let p = PrimaryFile::read(deck).unwrap_or_else(|e| panic!("{e}"));
     let spec = OutChannelSpec {
-        NumBl: int("NumBl"),
-        NBlGages: int("NBlGages"),
-        NTwGages: int("NTwGages"),
-        CompAero: curvefast::input::grammar::parse_logical(labelled(&src, "CompAero").1).unwrap(),
-        CompHydro: int("PtfmModel") >= 2,
+        NumBl: p.NumBl,
+        NBlGages: p.NBlGages,
+        NTwGages: p.NTwGages,
+        CompAero: p.CompAero,
+        CompHydro: false,
         ..OutChannelSpec::default()
     };
-    // The OutList label line carries no value: its first item is the label itself.
-    let at = src
-        .lines
-        .iter()
-        .position(|l| items(l).first().is_some_and(|i| i.text == "OutList"))
-        .expect("OutList line");
-    let mut cur = src.cursor();
-    cur.skip(at + 1, "header").unwrap();
-    (spec, cur.out_list("OutList").unwrap())
+    (spec, p.OutList.iter().map(|c| (c.name.clone(), c.line)).collect())
 }
 
 /// The names and units lines of a reference `.out`, latin-1 decoded, TAB split, Time dropped.

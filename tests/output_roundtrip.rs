@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use curvefast::input::grammar::{items, parse_logical, SourceFile};
+use curvefast::input::fst::PrimaryFile;
 use curvefast::output::fortran_fmt::FortranFormat;
 use curvefast::output::out_file::{OutColumn, OutFile, OutHeader, OutWriter};
 
@@ -11,19 +11,10 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// `TabDelim` and `OutFmt` from a deck (value-label lines).
+/// `TabDelim` and `OutFmt` from the deck, read by the FAST primary-file reader.
 fn deck_layout(deck: &Path) -> (bool, FortranFormat) {
-    let src = SourceFile::read(deck).unwrap();
-    let value = |label: &str| {
-        src.lines
-            .iter()
-            .find_map(|l| {
-                let it = items(l);
-                (it.len() >= 2 && it[1].text.eq_ignore_ascii_case(label)).then(|| it[0].text.to_string())
-            })
-            .unwrap_or_else(|| panic!("{label} not in {}", deck.display()))
-    };
-    (parse_logical(&value("TabDelim")).unwrap(), FortranFormat::parse(&value("OutFmt")).unwrap())
+    let p = PrimaryFile::read(deck).unwrap_or_else(|e| panic!("{e}"));
+    (p.TabDelim, FortranFormat::parse(&p.OutFmt).unwrap())
 }
 
 fn rewrite(f: &OutFile, header: &OutHeader) -> Vec<u8> {
