@@ -2,6 +2,7 @@
 //! loads, annual energy production, parametric studies.
 
 pub mod aep;
+pub mod compare;
 pub mod fatigue;
 pub mod rainflow;
 pub mod stats;
