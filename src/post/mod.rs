@@ -6,3 +6,4 @@ pub mod compare;
 pub mod fatigue;
 pub mod rainflow;
 pub mod stats;
+pub mod crunch;
