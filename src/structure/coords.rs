@@ -1,0 +1,461 @@
+//! Coordinate systems of FAST v7 (SetCoordSy) and the small-rotation transformation of the
+//! NWTC library (SmllRotTrans).
+//!
+//! Vectors are in FAST's internal inertial frame: z1 = downwind (IEC xi), z2 = up (IEC zi),
+//! z3 = -IEC yi. Every triad below is expressed in that frame.
+
+#![allow(non_snake_case)]
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::params::*;
+
+pub type V3 = Vector3<f64>;
+
+/// Angle past which a "small" rotation is flagged (NWTC's LrgAngle, about 23 degrees).
+pub const LRG_ANGLE: f64 = 0.4;
+
+/// NWTC_Num's SmllRotTrans: the orthonormal transformation matrix for three small rotations
+/// `theta1..3` about X1, X2, X3 (rad), built so that the result stays orthonormal for any
+/// angle (the linearised matrix corrected by the closest orthonormal one). Returns the
+/// matrix and whether any angle exceeds [`LRG_ANGLE`] (FAST warns once when it does).
+pub fn smll_rot_trans(theta1: f64, theta2: f64, theta3: f64) -> (Matrix3<f64>, bool) {
+    let large = theta1.abs() > LRG_ANGLE || theta2.abs() > LRG_ANGLE || theta3.abs() > LRG_ANGLE;
+    let t11 = theta1 * theta1;
+    let t22 = theta2 * theta2;
+    let t33 = theta3 * theta3;
+    let sqrd_sum = t11 + t22 + t33;
+    let sqrt1 = (1.0 + sqrd_sum).sqrt();
+    let com_denom = sqrd_sum * sqrt1;
+    if com_denom == 0.0 {
+        return (Matrix3::identity(), large);
+    }
+    let t12s = theta1 * theta2 * (sqrt1 - 1.0);
+    let t13s = theta1 * theta3 * (sqrt1 - 1.0);
+    let t23s = theta2 * theta3 * (sqrt1 - 1.0);
+    let m = Matrix3::new(
+        (t11 * sqrt1 + t22 + t33) / com_denom,
+        (theta3 * sqrd_sum + t12s) / com_denom,
+        (-theta2 * sqrd_sum + t13s) / com_denom,
+        (-theta3 * sqrd_sum + t12s) / com_denom,
+        (t11 + t22 * sqrt1 + t33) / com_denom,
+        (theta1 * sqrd_sum + t23s) / com_denom,
+        (theta2 * sqrd_sum + t13s) / com_denom,
+        (-theta1 * sqrd_sum + t23s) / com_denom,
+        (t11 + t22 + t33 * sqrt1) / com_denom,
+    );
+    (m, large)
+}
+
+/// Applies row `r` of a transformation matrix to a triad: `T(r,1) x1 + T(r,2) x2 + T(r,3) x3`.
+#[inline]
+fn row(t: &Matrix3<f64>, r: usize, x1: &V3, x2: &V3, x3: &V3) -> V3 {
+    x1 * t[(r, 0)] + x2 * t[(r, 1)] + x3 * t[(r, 2)]
+}
+
+/// Per blade-node triads.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NodeTriads {
+    /// Element-fixed structural axes (deflected).
+    pub n1: V3,
+    pub n2: V3,
+    pub n3: V3,
+    /// Structural axes rotated back by pitch + structural twist (AeroDyn loads' frame).
+    pub m1: V3,
+    pub m2: V3,
+    pub m3: V3,
+    /// Aerodynamic chord axes (pitch + aerodynamic twist).
+    pub te1: V3,
+    pub te2: V3,
+    pub te3: V3,
+}
+
+/// The coordinate systems of FAST v7 (module CoordSys).
+#[derive(Debug, Clone)]
+pub struct CoordSys {
+    pub z1: V3,
+    pub z2: V3,
+    pub z3: V3,
+    /// Tower base / platform.
+    pub a1: V3,
+    pub a2: V3,
+    pub a3: V3,
+    /// Tower top / base plate.
+    pub b1: V3,
+    pub b2: V3,
+    pub b3: V3,
+    /// Nacelle.
+    pub d1: V3,
+    pub d2: V3,
+    pub d3: V3,
+    /// Rotor-furl and its axis.
+    pub rf1: V3,
+    pub rf2: V3,
+    pub rf3: V3,
+    pub rfa: V3,
+    /// Shaft (non-rotating).
+    pub c1: V3,
+    pub c2: V3,
+    pub c3: V3,
+    /// Azimuth (rotating).
+    pub e1: V3,
+    pub e2: V3,
+    pub e3: V3,
+    /// Teeter.
+    pub f1: V3,
+    pub f2: V3,
+    pub f3: V3,
+    /// Hub (delta-3).
+    pub g1: V3,
+    pub g2: V3,
+    pub g3: V3,
+    /// Coned, per blade.
+    pub i1: [V3; MAXBL],
+    pub i2: [V3; MAXBL],
+    pub i3: [V3; MAXBL],
+    /// Pitched, per blade.
+    pub j1: [V3; MAXBL],
+    pub j2: [V3; MAXBL],
+    pub j3: [V3; MAXBL],
+    /// Tower element-fixed, per tower node.
+    pub t1: Vec<V3>,
+    pub t2: Vec<V3>,
+    pub t3: Vec<V3>,
+    /// Blade node triads, `nodes[k][j]`.
+    pub nodes: Vec<Vec<NodeTriads>>,
+    /// Tail-furl and its axis.
+    pub tf1: V3,
+    pub tf2: V3,
+    pub tf3: V3,
+    pub tfa: V3,
+    /// Tail fin.
+    pub p1: V3,
+    pub p2: V3,
+    pub p3: V3,
+    /// Whether a small-angle rotation was large in the last evaluation (FAST warns once).
+    pub large_rotation: Option<&'static str>,
+}
+
+impl CoordSys {
+    /// Workspace sized for `p`.
+    pub fn new(p: &StructParams) -> Self {
+        let z = V3::zeros();
+        CoordSys {
+            z1: V3::x(),
+            z2: V3::y(),
+            z3: V3::z(),
+            a1: z,
+            a2: z,
+            a3: z,
+            b1: z,
+            b2: z,
+            b3: z,
+            d1: z,
+            d2: z,
+            d3: z,
+            rf1: z,
+            rf2: z,
+            rf3: z,
+            rfa: z,
+            c1: z,
+            c2: z,
+            c3: z,
+            e1: z,
+            e2: z,
+            e3: z,
+            f1: z,
+            f2: z,
+            f3: z,
+            g1: z,
+            g2: z,
+            g3: z,
+            i1: [z; MAXBL],
+            i2: [z; MAXBL],
+            i3: [z; MAXBL],
+            j1: [z; MAXBL],
+            j2: [z; MAXBL],
+            j3: [z; MAXBL],
+            t1: vec![z; p.TwrNodes],
+            t2: vec![z; p.TwrNodes],
+            t3: vec![z; p.TwrNodes],
+            nodes: vec![vec![NodeTriads::default(); p.BldNodes]; p.NumBl],
+            tf1: z,
+            tf2: z,
+            tf3: z,
+            tfa: z,
+            p1: z,
+            p2: z,
+            p3: z,
+            large_rotation: None,
+        }
+    }
+
+    /// FAST's SetCoordSy: every triad from the DOF displacements `QT`, the blade pitch
+    /// angles `BlPitch` (rad) and the teeter angle (zero for 3 blades).
+    pub fn set(&mut self, p: &StructParams, di: &DofIndex, QT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL], TeetAng: f64) {
+        self.large_rotation = None;
+        let (z1, z2, z3) = (self.z1, self.z2, self.z3);
+
+        let (tm, large) = smll_rot_trans(QT[DOF_R], QT[DOF_Y], -QT[DOF_P]);
+        if large {
+            self.large_rotation = Some("platform displacement");
+        }
+        self.a1 = row(&tm, 0, &z1, &z2, &z3);
+        self.a2 = row(&tm, 1, &z1, &z2, &z3);
+        self.a3 = row(&tm, 2, &z1, &z2, &z3);
+        let (a1, a2, a3) = (self.a1, self.a2, self.a3);
+
+        for j in 0..p.TwrNodes {
+            let sf = &p.TwrFASF[j];
+            let ss = &p.TwrSSSF[j];
+            let theta_fa = -sf[0][1] * QT[DOF_TFA1] - sf[1][1] * QT[DOF_TFA2];
+            let theta_ss = ss[0][1] * QT[DOF_TSS1] + ss[1][1] * QT[DOF_TSS2];
+            let (tm, large) = smll_rot_trans(theta_ss, 0.0, theta_fa);
+            if large {
+                self.large_rotation = Some("tower deflection");
+            }
+            self.t1[j] = row(&tm, 0, &a1, &a2, &a3);
+            self.t2[j] = row(&tm, 1, &a1, &a2, &a3);
+            self.t3[j] = row(&tm, 2, &a1, &a2, &a3);
+        }
+
+        let top = p.TwrNodes;
+        let theta_fa = -p.TwrFASF[top][0][1] * QT[DOF_TFA1] - p.TwrFASF[top][1][1] * QT[DOF_TFA2];
+        let theta_ss = p.TwrSSSF[top][0][1] * QT[DOF_TSS1] + p.TwrSSSF[top][1][1] * QT[DOF_TSS2];
+        let (tm, large) = smll_rot_trans(theta_ss, 0.0, theta_fa);
+        if large {
+            self.large_rotation = Some("tower deflection");
+        }
+        self.b1 = row(&tm, 0, &a1, &a2, &a3);
+        self.b2 = row(&tm, 1, &a1, &a2, &a3);
+        self.b3 = row(&tm, 2, &a1, &a2, &a3);
+        let (b1, b2, b3) = (self.b1, self.b2, self.b3);
+
+        let (cy, sy) = (QT[DOF_Yaw].cos(), QT[DOF_Yaw].sin());
+        self.d1 = b1 * cy - b3 * sy;
+        self.d2 = b2;
+        self.d3 = b1 * sy + b3 * cy;
+        let (d1, d2, d3) = (self.d1, self.d2, self.d3);
+
+        // Rotor-furl: rotation of the nacelle triad about the skewed, tilted furl axis.
+        let (cr, sr) = (QT[DOF_RFrl].cos(), QT[DOF_RFrl].sin());
+        self.rf1 = d1 * ((1.0 - p.CRFrlSkw2 * p.CRFrlTlt2) * cr + p.CRFrlSkw2 * p.CRFrlTlt2)
+            + d2 * (p.CRFrlSkew * p.CSRFrlTlt * (1.0 - cr) - p.SRFrlSkew * p.CRFrlTilt * sr)
+            + d3 * (p.CSRFrlSkw * p.CRFrlTlt2 * (cr - 1.0) - p.SRFrlTilt * sr);
+        self.rf2 = d1 * (p.CRFrlSkew * p.CSRFrlTlt * (1.0 - cr) + p.SRFrlSkew * p.CRFrlTilt * sr)
+            + d2 * (p.CRFrlTlt2 * cr + p.SRFrlTlt2)
+            + d3 * (p.SRFrlSkew * p.CSRFrlTlt * (cr - 1.0) + p.CRFrlSkew * p.CRFrlTilt * sr);
+        self.rf3 = d1 * (p.CSRFrlSkw * p.CRFrlTlt2 * (cr - 1.0) + p.SRFrlTilt * sr)
+            + d2 * (p.SRFrlSkew * p.CSRFrlTlt * (cr - 1.0) - p.CRFrlSkew * p.CRFrlTilt * sr)
+            + d3 * ((1.0 - p.SRFrlSkw2 * p.CRFrlTlt2) * cr + p.SRFrlSkw2 * p.CRFrlTlt2);
+        self.rfa = d1 * (p.CRFrlSkew * p.CRFrlTilt) + d2 * p.SRFrlTilt - d3 * (p.SRFrlSkew * p.CRFrlTilt);
+        let (rf1, rf2, rf3) = (self.rf1, self.rf2, self.rf3);
+
+        self.c1 = rf1 * (p.CShftSkew * p.CShftTilt) + rf2 * p.SShftTilt - rf3 * (p.SShftSkew * p.CShftTilt);
+        self.c2 = -rf1 * (p.CShftSkew * p.SShftTilt) + rf2 * p.CShftTilt + rf3 * (p.SShftSkew * p.SShftTilt);
+        self.c3 = rf1 * p.SShftSkew + rf3 * p.CShftSkew;
+        let (c1, c2, c3) = (self.c1, self.c2, self.c3);
+
+        let azim = QT[DOF_DrTr] + QT[DOF_GeAz];
+        let (ca, sa) = (azim.cos(), azim.sin());
+        self.e1 = c1;
+        self.e2 = c2 * ca + c3 * sa;
+        self.e3 = -c2 * sa + c3 * ca;
+        let (e1, e2, e3) = (self.e1, self.e2, self.e3);
+
+        let (ct, st) = (TeetAng.cos(), TeetAng.sin());
+        self.f1 = e1 * ct - e3 * st;
+        self.f2 = e2;
+        self.f3 = e1 * st + e3 * ct;
+        let (f1, f2, f3) = (self.f1, self.f2, self.f3);
+
+        self.g1 = f1;
+        self.g2 = f2 * p.CosDel3 + f3 * p.SinDel3;
+        self.g3 = -f2 * p.SinDel3 + f3 * p.CosDel3;
+        let (g1, g2, g3) = (self.g1, self.g2, self.g3);
+
+        for k in 0..p.NumBl {
+            let bp = &p.blades[k];
+            let grot = p.TwoPiNB * k as f64;
+            let (cg, sg) = (grot.cos(), grot.sin());
+            let g1p = g1;
+            let g2p = g2 * cg + g3 * sg;
+            let g3p = -g2 * sg + g3 * cg;
+            let i1 = g1p * bp.CosPreC - g3p * bp.SinPreC;
+            let i2 = g2p;
+            let i3 = g1p * bp.SinPreC + g3p * bp.CosPreC;
+            let (cp, sp) = (BlPitch[k].cos(), BlPitch[k].sin());
+            let j1 = i1 * cp - i2 * sp;
+            let j2 = i1 * sp + i2 * cp;
+            let j3 = i3;
+            self.i1[k] = i1;
+            self.i2[k] = i2;
+            self.i3[k] = i3;
+            self.j1[k] = j1;
+            self.j2[k] = j2;
+            self.j3[k] = j3;
+
+            let f1 = di.DOF_BF[k][0];
+            let f2 = di.DOF_BF[k][1];
+            let e1 = di.DOF_BE[k];
+            for j in 0..p.BldNodes {
+                let (cts, sts) = (bp.CThetaS[j], bp.SThetaS[j]);
+                let lj1 = j1 * cts - j2 * sts;
+                let lj2 = j1 * sts + j2 * cts;
+                let lj3 = j3;
+                let sf = &bp.TwistedSF[j];
+                let theta_oop = sf[0][0][1] * QT[f1] + sf[0][1][1] * QT[f2] + sf[0][2][1] * QT[e1];
+                let theta_ip = -sf[1][0][1] * QT[f1] - sf[1][1][1] * QT[f2] - sf[1][2][1] * QT[e1];
+                let theta_lxb = cts * theta_ip - sts * theta_oop;
+                let theta_lyb = sts * theta_ip + cts * theta_oop;
+                let (tm, large) = smll_rot_trans(theta_lxb, theta_lyb, 0.0);
+                if large {
+                    self.large_rotation = Some("blade deflection");
+                }
+                let n1 = row(&tm, 0, &lj1, &lj2, &lj3);
+                let n2 = row(&tm, 1, &lj1, &lj2, &lj3);
+                let n3 = row(&tm, 2, &lj1, &lj2, &lj3);
+                let cpts = cp * cts - sp * sts;
+                let spts = cp * sts + sp * cts;
+                let m1 = n1 * cpts + n2 * spts;
+                let m2 = -n1 * spts + n2 * cpts;
+                let m3 = n3;
+                let cpta = cp * p.CAeroTwst[j] - sp * p.SAeroTwst[j];
+                let spta = cp * p.SAeroTwst[j] + sp * p.CAeroTwst[j];
+                self.nodes[k][j] = NodeTriads {
+                    n1,
+                    n2,
+                    n3,
+                    m1,
+                    m2,
+                    m3,
+                    te1: m1 * cpta - m2 * spta,
+                    te2: m1 * spta + m2 * cpta,
+                    te3: m3,
+                };
+            }
+        }
+
+        let (ctf, stf) = (QT[DOF_TFrl].cos(), QT[DOF_TFrl].sin());
+        self.tf1 = d1 * ((1.0 - p.CTFrlSkw2 * p.CTFrlTlt2) * ctf + p.CTFrlSkw2 * p.CTFrlTlt2)
+            + d2 * (p.CTFrlSkew * p.CSTFrlTlt * (1.0 - ctf) - p.STFrlSkew * p.CTFrlTilt * stf)
+            + d3 * (p.CSTFrlSkw * p.CTFrlTlt2 * (ctf - 1.0) - p.STFrlTilt * stf);
+        self.tf2 = d1 * (p.CTFrlSkew * p.CSTFrlTlt * (1.0 - ctf) + p.STFrlSkew * p.CTFrlTilt * stf)
+            + d2 * (p.CTFrlTlt2 * ctf + p.STFrlTlt2)
+            + d3 * (p.STFrlSkew * p.CSTFrlTlt * (ctf - 1.0) + p.CTFrlSkew * p.CTFrlTilt * stf);
+        self.tf3 = d1 * (p.CSTFrlSkw * p.CTFrlTlt2 * (ctf - 1.0) + p.STFrlTilt * stf)
+            + d2 * (p.STFrlSkew * p.CSTFrlTlt * (ctf - 1.0) - p.CTFrlSkew * p.CTFrlTilt * stf)
+            + d3 * ((1.0 - p.STFrlSkw2 * p.CTFrlTlt2) * ctf + p.STFrlSkw2 * p.CTFrlTlt2);
+        self.tfa = d1 * (p.CTFrlSkew * p.CTFrlTilt) + d2 * p.STFrlTilt - d3 * (p.STFrlSkew * p.CTFrlTilt);
+        let (tf1, tf2, tf3) = (self.tf1, self.tf2, self.tf3);
+
+        self.p1 = tf1 * (p.CTFinSkew * p.CTFinTilt) + tf2 * p.STFinTilt - tf3 * (p.STFinSkew * p.CTFinTilt);
+        self.p2 = tf1 * (p.STFinSkew * p.STFinBank - p.CTFinSkew * p.STFinTilt * p.CTFinBank)
+            + tf2 * (p.CTFinTilt * p.CTFinBank)
+            + tf3 * (p.CTFinSkew * p.STFinBank + p.STFinSkew * p.STFinTilt * p.CTFinBank);
+        self.p3 = tf1 * (p.STFinSkew * p.CTFinBank + p.CTFinSkew * p.STFinTilt * p.STFinBank)
+            - tf2 * (p.CTFinTilt * p.STFinBank)
+            + tf3 * (p.CTFinSkew * p.CTFinBank - p.STFinSkew * p.STFinTilt * p.STFinBank);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn orthonormal(m: &Matrix3<f64>) -> f64 {
+        (m * m.transpose() - Matrix3::identity()).abs().max()
+    }
+
+    #[test]
+    fn smll_rot_trans_is_orthonormal_and_first_order_exact() {
+        let (m, large) = smll_rot_trans(0.01, -0.02, 0.03);
+        assert!(!large);
+        assert!(orthonormal(&m) < 1e-14);
+        // To first order the matrix is I + skew: T(1,2) = theta3, T(1,3) = -theta2, T(2,3) = theta1.
+        assert!((m[(0, 1)] - 0.03).abs() < 1e-3);
+        assert!((m[(0, 2)] + 0.02).abs() < 1e-3);
+        assert!((m[(1, 2)] - 0.01).abs() < 1e-3);
+        let (m, large) = smll_rot_trans(0.5, 0.0, 0.0);
+        assert!(large);
+        assert!(orthonormal(&m) < 1e-14);
+        assert_eq!(smll_rot_trans(0.0, 0.0, 0.0).0, Matrix3::identity());
+    }
+
+    #[test]
+    fn triads_stay_orthonormal_under_motion() {
+        let mut p = StructParams::blank(3, 4, 3);
+        p.set_furl_axes(0.3, 0.2, -0.4, 0.1);
+        p.CShftTilt = (-0.1f64).cos();
+        p.SShftTilt = (-0.1f64).sin();
+        for j in 0..=3 {
+            p.TwrFASF[j][0][1] = 0.01 * j as f64;
+            p.TwrSSSF[j][0][1] = 0.02 * j as f64;
+        }
+        for b in p.blades.iter_mut() {
+            b.CosPreC = (0.05f64).cos();
+            b.SinPreC = (0.05f64).sin();
+            for n in b.TwistedSF.iter_mut() {
+                n[0][0][1] = 0.1;
+                n[1][2][1] = 0.05;
+            }
+        }
+        let di = p.dof_index();
+        let mut q = [0.0; MAXDOF];
+        q[DOF_R] = 0.02;
+        q[DOF_P] = -0.03;
+        q[DOF_Y] = 0.01;
+        q[DOF_TFA1] = 0.5;
+        q[DOF_TSS1] = -0.3;
+        q[DOF_Yaw] = 0.7;
+        q[DOF_RFrl] = 0.2;
+        q[DOF_GeAz] = 1.3;
+        q[DOF_TFrl] = -0.4;
+        q[di.DOF_BF[1][0]] = 0.8;
+        q[di.DOF_BE[2]] = -0.4;
+        let mut cs = CoordSys::new(&p);
+        cs.set(&p, &di, &q, &[0.1, 0.2, 0.3], 0.0);
+        let check = |a: V3, b: V3, c: V3| {
+            assert!((a.norm() - 1.0).abs() < 1e-12);
+            assert!((b.norm() - 1.0).abs() < 1e-12);
+            assert!(a.dot(&b).abs() < 1e-12);
+            assert!((a.cross(&b) - c).norm() < 1e-12, "right-handed");
+        };
+        check(cs.a1, cs.a2, cs.a3);
+        check(cs.b1, cs.b2, cs.b3);
+        check(cs.d1, cs.d2, cs.d3);
+        check(cs.rf1, cs.rf2, cs.rf3);
+        check(cs.c1, cs.c2, cs.c3);
+        check(cs.e1, cs.e2, cs.e3);
+        check(cs.g1, cs.g2, cs.g3);
+        check(cs.tf1, cs.tf2, cs.tf3);
+        check(cs.p1, cs.p2, cs.p3);
+        for k in 0..3 {
+            check(cs.j1[k], cs.j2[k], cs.j3[k]);
+            for n in &cs.nodes[k] {
+                check(n.n1, n.n2, n.n3);
+                check(n.te1, n.te2, n.te3);
+            }
+        }
+        // The furl axis is a fixed direction of the rotation it describes.
+        assert!((cs.rfa.norm() - 1.0).abs() < 1e-12);
+        // With zero furl the rotor-furl triad is the nacelle triad.
+        let mut q0 = q;
+        q0[DOF_RFrl] = 0.0;
+        cs.set(&p, &di, &q0, &[0.0; 3], 0.0);
+        assert!((cs.rf1 - cs.d1).norm() < 1e-14 && (cs.rf3 - cs.d3).norm() < 1e-14);
+    }
+
+    #[test]
+    fn azimuth_rotates_the_rotor_about_the_shaft() {
+        let p = StructParams::blank(3, 2, 2);
+        let di = p.dof_index();
+        let mut q = [0.0; MAXDOF];
+        q[DOF_GeAz] = std::f64::consts::FRAC_PI_2;
+        let mut cs = CoordSys::new(&p);
+        cs.set(&p, &di, &q, &[0.0; 3], 0.0);
+        // At 90 degrees azimuth e2 turns into c3 (FAST: blade 1 pointing sideways).
+        assert!((cs.e2 - cs.c3).norm() < 1e-14);
+        assert!((cs.j3[0] - cs.e3).norm() < 1e-14);
+    }
+}
