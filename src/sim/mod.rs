@@ -1,1 +1,492 @@
 //! The glue: owns time stepping and calls inflow, aero, control and structure in order.
+//!
+//! [`Simulation`] is FAST v7's TimeMarch: it owns the reusable workspaces (the RtHS
+//! workspace, the integrator history, the output buffer) and nothing else; one
+//! [`Simulation::step`] runs the stages of a time step in order and times each:
+//!
+//! 1. **integrate** (FAST's Solver): Runge-Kutta start-up then Adams-Bashforth-Moulton; each
+//!    right-hand-side evaluation runs *control*, *kinematics*, *loads* (aerodynamics and the
+//!    control torques through [`SimForcing`]), *assembly* and *solve* (RtHS);
+//! 2. the azimuth wrap and the divergence checks;
+//! 3. **outputs** (CalcOuts) on the rows that are written (TStart, DecFact).
+//!
+//! Aerodynamics and controls are reached only through [`SimForcing`], so that the structure
+//! never calls AeroDyn: the glue passes kinematics one way and loads the other.
+
+#![allow(non_snake_case)]
+
+use std::time::{Duration, Instant};
+
+use crate::error::SimError;
+use crate::output::calcouts::{calc_outs, AllOuts, OutputInputs, OutputParams};
+use crate::structure::params::*;
+use crate::structure::rths::{Forcing, RtHS, StructInputs};
+use crate::structure::solver::Integrator;
+
+/// Aerodynamics and controls as the time loop sees them: the RtHS hooks of [`Forcing`],
+/// plus the non-structural values CalcOuts reports (hub-height wind, generator torque, ...).
+pub trait SimForcing: Forcing {
+    /// The values for CalcOuts at `time`, after the step.
+    fn output_inputs(&mut self, time: f64, rths: &RtHS) -> OutputInputs;
+}
+
+/// Where written output rows go (the `.out` writer, a buffer in tests).
+pub trait OutputSink {
+    fn row(&mut self, time: f64, outs: &AllOuts) -> crate::Result<()>;
+}
+
+/// Collects rows in memory (tests, the scoreboard).
+#[derive(Debug, Default)]
+pub struct MemorySink {
+    /// Slots of the channels to keep, with their signs.
+    pub channels: Vec<crate::output::calcouts::Selected>,
+    pub times: Vec<f64>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl OutputSink for MemorySink {
+    fn row(&mut self, time: f64, outs: &AllOuts) -> crate::Result<()> {
+        self.times.push(time);
+        self.rows.push(self.channels.iter().map(|c| c.sign * outs.values[c.slot]).collect());
+        Ok(())
+    }
+}
+
+/// Time-stepping controls from the primary file.
+#[derive(Debug, Clone, Copy)]
+pub struct RunConfig {
+    pub DT: f64,
+    pub TMax: f64,
+    pub TStart: f64,
+    pub DecFact: u64,
+    pub SttsTime: f64,
+}
+
+/// Wall time per stage over a run.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StageTimes {
+    pub control: Duration,
+    pub kinematics: Duration,
+    pub loads: Duration,
+    pub assembly: Duration,
+    pub solve: Duration,
+    /// Integrator bookkeeping outside RtHS.
+    pub integrate: Duration,
+    pub outputs: Duration,
+    pub rths_evaluations: u64,
+}
+
+/// FAST's closing run-time report.
+#[derive(Debug, Clone, Copy)]
+pub struct RunReport {
+    pub simulated: f64,
+    pub wall: Duration,
+    pub steps: u64,
+    pub rows: u64,
+    pub stages: StageTimes,
+}
+
+impl RunReport {
+    /// Simulated seconds per wall-clock second.
+    pub fn ratio(&self) -> f64 {
+        let w = self.wall.as_secs_f64();
+        if w > 0.0 {
+            self.simulated / w
+        } else {
+            f64::INFINITY
+        }
+    }
+    /// Wall time per step.
+    pub fn per_step(&self) -> Duration {
+        if self.steps == 0 {
+            Duration::ZERO
+        } else {
+            self.wall / self.steps as u32
+        }
+    }
+}
+
+/// The time loop and its workspaces.
+pub struct Simulation {
+    pub p: StructParams,
+    pub op: OutputParams,
+    pub dofs: Dofs,
+    pub integ: Integrator,
+    pub rths: RtHS,
+    pub outs: AllOuts,
+    pub cfg: RunConfig,
+    /// Time of the last status message (TiLstPrn).
+    last_status: f64,
+    integrate_time: Duration,
+    output_time: Duration,
+    rows: u64,
+}
+
+impl Simulation {
+    /// A simulation at t = 0 from the initial displacements `q0` and velocities `qd0` (FAST's
+    /// Initialize), the initial controller inputs and the enabled DOFs.
+    pub fn new(p: StructParams, op: OutputParams, dofs: Dofs, q0: &[f64; MAXDOF], qd0: &[f64; MAXDOF], inputs: StructInputs, cfg: RunConfig) -> crate::Result<Self> {
+        p.validate().map_err(|m| crate::Error::Unsupported(format!("inconsistent structural model: {m}")))?;
+        if !(cfg.DT > 0.0) || cfg.DecFact == 0 {
+            return Err(crate::Error::Unsupported(format!("invalid time step DT = {} or DecFact = {}", cfg.DT, cfg.DecFact)));
+        }
+        let di = p.dof_index();
+        let mut rths = RtHS::new(&p);
+        rths.inputs = inputs;
+        Ok(Simulation {
+            integ: Integrator::new(cfg.DT, di.NDOF, q0, qd0),
+            rths,
+            outs: AllOuts::new(),
+            p,
+            op,
+            dofs,
+            cfg,
+            last_status: 0.0,
+            integrate_time: Duration::ZERO,
+            output_time: Duration::ZERO,
+            rows: 0,
+        })
+    }
+
+    /// The current simulated time (Step*DT).
+    pub fn time(&self) -> f64 {
+        self.integ.Step as f64 * self.cfg.DT
+    }
+
+    /// One time step: integrate, wrap the azimuth, check for divergence, and write the
+    /// outputs of the new time when it is an output row. Returns the new time.
+    pub fn step(&mut self, forcing: &mut dyn SimForcing, sink: &mut dyn OutputSink) -> crate::Result<f64> {
+        let t0 = Instant::now();
+        let time = self.time();
+        let before = self.rths.timing;
+        self.integ.step(&self.p, &mut self.dofs, &mut self.rths, forcing, time)?;
+        let rths_dt = (self.rths.timing.control + self.rths.timing.kinematics + self.rths.timing.loads + self.rths.timing.assembly + self.rths.timing.solve)
+            - (before.control + before.kinematics + before.loads + before.assembly + before.solve);
+        {
+            let q = self.integ.q_mut();
+            if q[DOF_GeAz] + q[DOF_DrTr] >= std::f64::consts::TAU {
+                q[DOF_GeAz] -= std::f64::consts::TAU;
+            }
+        }
+        let time = self.time();
+        self.check_bounds(time)?;
+        self.integrate_time += t0.elapsed().saturating_sub(rths_dt);
+
+        if time >= self.cfg.TStart && self.integ.Step % self.cfg.DecFact == 0 {
+            let t1 = Instant::now();
+            let oi = forcing.output_inputs(time, &self.rths);
+            let (q, qd) = (*self.integ.q(), *self.integ.qd());
+            calc_outs(&mut self.outs, time, &self.p, &self.op, &self.rths, &q, &qd, &oi);
+            sink.row(time, &self.outs)?;
+            self.rows += 1;
+            self.output_time += t1.elapsed();
+        }
+        Ok(time)
+    }
+
+    /// A diverging run stops here: non-finite states, or deflections past physical bounds.
+    fn check_bounds(&self, time: f64) -> crate::Result<()> {
+        let di = &self.rths.di;
+        let (q, qd) = (self.integ.q(), self.integ.qd());
+        let name = |i: usize| di.name(self.p.NumBl, i);
+        for i in 0..di.NDOF {
+            if !q[i].is_finite() || !qd[i].is_finite() {
+                return Err(SimError { time, dof: name(i), reason: format!("the state is not finite (q = {}, qdot = {})", q[i], qd[i]) }.into());
+            }
+        }
+        let blade_limit = self.p.BldFlexL;
+        for k in 0..self.p.NumBl {
+            for i in [di.DOF_BF[k][0], di.DOF_BF[k][1], di.DOF_BE[k]] {
+                if q[i].abs() > blade_limit {
+                    return Err(SimError {
+                        time,
+                        dof: name(i),
+                        reason: format!("the blade deflection {:.3} m exceeds the flexible blade length {:.3} m", q[i], blade_limit),
+                    }
+                    .into());
+                }
+            }
+        }
+        let twr_limit = self.p.RefTwrHt.abs().max(1.0);
+        for i in [DOF_TFA1, DOF_TSS1, DOF_TFA2, DOF_TSS2] {
+            if q[i].abs() > twr_limit {
+                return Err(SimError { time, dof: name(i), reason: format!("the tower-top deflection {:.3} m exceeds the tower height {:.3} m", q[i], twr_limit) }.into());
+            }
+        }
+        for i in [DOF_R, DOF_P] {
+            if q[i].abs() > std::f64::consts::FRAC_PI_2 {
+                return Err(SimError { time, dof: name(i), reason: format!("the platform tilt {:.1} deg exceeds 90 deg", q[i].to_degrees()) }.into());
+            }
+        }
+        Ok(())
+    }
+
+    /// FAST's TimeMarch: steps until the time passes TMax, with a status message every
+    /// SttsTime and the closing run-time report. Rows written before an error stay written.
+    pub fn run(&mut self, forcing: &mut dyn SimForcing, sink: &mut dyn OutputSink) -> crate::Result<RunReport> {
+        let start = Instant::now();
+        let t_begin = self.time();
+        self.last_status = t_begin;
+        log::info!("Timestep: {:>8.3} of {} seconds.", t_begin, self.cfg.TMax);
+        loop {
+            let time = self.step(forcing, sink)?;
+            if time - self.last_status >= self.cfg.SttsTime {
+                self.last_status = time;
+                let elapsed = start.elapsed().as_secs_f64();
+                let done = (time - t_begin).max(1e-12);
+                let left = elapsed * (self.cfg.TMax - time).max(0.0) / done;
+                log::info!("Timestep: {:>8.3} of {} seconds. Estimated time left: {:.1} s.", time, self.cfg.TMax, left);
+            }
+            if time > self.cfg.TMax {
+                break;
+            }
+        }
+        let report = self.report(start.elapsed(), self.time() - t_begin);
+        log::info!(
+            "Total real time: {:.3} s; simulated time: {:.3} s; time ratio (simulated/real): {:.2}",
+            report.wall.as_secs_f64(),
+            report.simulated,
+            report.ratio()
+        );
+        Ok(report)
+    }
+
+    fn report(&self, wall: Duration, simulated: f64) -> RunReport {
+        let t = self.rths.timing;
+        RunReport {
+            simulated,
+            wall,
+            steps: self.integ.Step,
+            rows: self.rows,
+            stages: StageTimes {
+                control: t.control,
+                kinematics: t.kinematics,
+                loads: t.loads,
+                assembly: t.assembly,
+                solve: t.solve,
+                integrate: self.integrate_time,
+                outputs: self.output_time,
+                rths_evaluations: t.evaluations,
+            },
+        }
+    }
+}
+
+/// Deck features the simulation does not provide, checked before anything runs:
+/// linearization (AnalMode 2) and offshore platforms (PtfmModel 2, 3) are Unsupported;
+/// ADAMSPrep 2 or 3 runs the simulation and warns that no ADAMS dataset is written.
+pub fn check_supported(fst: &crate::input::fst::PrimaryFile) -> crate::Result<()> {
+    let name = fst.path.display();
+    if fst.AnalMode == 2 {
+        return Err(crate::Error::Unsupported(format!(
+            "{name}: AnalMode = 2 (linearization) is not supported yet; only time-marching simulation (AnalMode = 1) is"
+        )));
+    }
+    if fst.PtfmModel == 2 || fst.PtfmModel == 3 {
+        return Err(crate::Error::Unsupported(format!(
+            "{name}: PtfmModel = {} (offshore platform) is not supported; PtfmModel 0 or 1 is",
+            fst.PtfmModel
+        )));
+    }
+    if fst.TorsDOF {
+        return Err(crate::Error::Unsupported(format!("{name}: TorsDOF (the CurveFAST blade torsion DOF) is not supported yet")));
+    }
+    if fst.ADAMSPrep == 2 || fst.ADAMSPrep == 3 {
+        log::warn!("{name}: ADAMSPrep = {}: no ADAMS dataset is written; running the FAST simulation only", fst.ADAMSPrep);
+    }
+    Ok(())
+}
+
+/// FAST's Initialize for the DOF states: initial displacements, velocities and enabled DOFs
+/// from the primary-file initial conditions (angles in radians, rotor speed in rad/s) and the
+/// initial blade deflections of InitBlDefl (per blade: flap 1, flap 2, edge 1).
+#[derive(Debug, Clone, Default)]
+pub struct InitialStates {
+    pub Q: [f64; MAXDOF],
+    pub QD: [f64; MAXDOF],
+    pub dofs: Dofs,
+}
+
+/// Deck flags and initial conditions [`initial_states`] reads (radians, rad/s, metres).
+#[derive(Debug, Clone, Default)]
+pub struct InitialConditions {
+    pub NumBl: usize,
+    pub FlapDOF1: bool,
+    pub FlapDOF2: bool,
+    pub EdgeDOF: bool,
+    pub TeetDOF: bool,
+    pub DrTrDOF: bool,
+    pub GenDOF: bool,
+    pub YawDOF: bool,
+    pub TwFADOF1: bool,
+    pub TwFADOF2: bool,
+    pub TwSSDOF1: bool,
+    pub TwSSDOF2: bool,
+    pub RFrlDOF: bool,
+    pub TFrlDOF: bool,
+    pub PtfmSgDOF: bool,
+    pub PtfmSwDOF: bool,
+    pub PtfmHvDOF: bool,
+    pub PtfmRDOF: bool,
+    pub PtfmPDOF: bool,
+    pub PtfmYDOF: bool,
+    pub TeetDefl: f64,
+    /// Azimuth and AzimB1Up in degrees, as in the deck.
+    pub Azimuth: f64,
+    pub AzimB1Up: f64,
+    pub RotSpeed: f64,
+    pub RotFurl: f64,
+    pub TailFurl: f64,
+    pub NacYaw: f64,
+    pub TTDspFA: f64,
+    pub TTDspSS: f64,
+    pub PtfmSurge: f64,
+    pub PtfmSway: f64,
+    pub PtfmHeave: f64,
+    pub PtfmRoll: f64,
+    pub PtfmPitch: f64,
+    pub PtfmYaw: f64,
+    /// InitBlDefl's result per blade: (InitQF1, InitQF2, InitQE1).
+    pub blade_defl: Vec<(f64, f64, f64)>,
+}
+
+/// FAST's Initialize (the DOF part).
+pub fn initial_states(ic: &InitialConditions, di: &DofIndex) -> InitialStates {
+    let mut s = InitialStates::default();
+    let f = &mut s.dofs.DOF_Flag;
+    for k in 0..ic.NumBl {
+        let (qf1, qf2, qe1) = ic.blade_defl.get(k).copied().unwrap_or_default();
+        s.Q[di.DOF_BF[k][0]] = qf1;
+        s.Q[di.DOF_BF[k][1]] = qf2;
+        s.Q[di.DOF_BE[k]] = qe1;
+        f[di.DOF_BF[k][0]] = ic.FlapDOF1;
+        f[di.DOF_BF[k][1]] = ic.FlapDOF2;
+        f[di.DOF_BE[k]] = ic.EdgeDOF;
+    }
+    if ic.NumBl == 2 {
+        s.Q[di.DOF_Teet] = ic.TeetDefl;
+        f[di.DOF_Teet] = ic.TeetDOF;
+    }
+    f[DOF_DrTr] = ic.DrTrDOF;
+    let azim = (ic.Azimuth - ic.AzimB1Up + 270.0 + 360.0) % 360.0;
+    s.Q[DOF_GeAz] = azim.to_radians();
+    s.QD[DOF_GeAz] = ic.RotSpeed;
+    f[DOF_GeAz] = ic.GenDOF;
+    s.Q[DOF_RFrl] = ic.RotFurl;
+    f[DOF_RFrl] = ic.RFrlDOF;
+    s.Q[DOF_TFrl] = ic.TailFurl;
+    f[DOF_TFrl] = ic.TFrlDOF;
+    s.Q[DOF_Yaw] = ic.NacYaw;
+    f[DOF_Yaw] = ic.YawDOF;
+    if ic.TwFADOF1 {
+        s.Q[DOF_TFA1] = ic.TTDspFA;
+    } else if ic.TwFADOF2 {
+        s.Q[DOF_TFA2] = ic.TTDspFA;
+    }
+    if ic.TwSSDOF1 {
+        s.Q[DOF_TSS1] = -ic.TTDspSS;
+    } else if ic.TwSSDOF2 {
+        s.Q[DOF_TSS2] = -ic.TTDspSS;
+    }
+    f[DOF_TFA1] = ic.TwFADOF1;
+    f[DOF_TSS1] = ic.TwSSDOF1;
+    f[DOF_TFA2] = ic.TwFADOF2;
+    f[DOF_TSS2] = ic.TwSSDOF2;
+    s.Q[DOF_Sg] = ic.PtfmSurge;
+    s.Q[DOF_Sw] = ic.PtfmSway;
+    s.Q[DOF_Hv] = ic.PtfmHeave;
+    s.Q[DOF_R] = ic.PtfmRoll;
+    s.Q[DOF_P] = ic.PtfmPitch;
+    s.Q[DOF_Y] = ic.PtfmYaw;
+    f[DOF_Sg] = ic.PtfmSgDOF;
+    f[DOF_Sw] = ic.PtfmSwDOF;
+    f[DOF_Hv] = ic.PtfmHvDOF;
+    f[DOF_R] = ic.PtfmRDOF;
+    f[DOF_P] = ic.PtfmPDOF;
+    f[DOF_Y] = ic.PtfmYDOF;
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::output::calcouts::select;
+    use crate::structure::rths::{Loads, NoForcing};
+
+    struct Quiet;
+    impl Forcing for Quiet {
+        fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], i: &mut StructInputs, d: &mut Dofs) -> crate::Result<()> {
+            NoForcing.control(t, q, qd, i, d)
+        }
+        fn loads(&mut self, t: f64, k: &RtHS, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], l: &mut Loads) -> crate::Result<()> {
+            NoForcing.loads(t, k, q, qd, l)
+        }
+    }
+    impl SimForcing for Quiet {
+        fn output_inputs(&mut self, _: f64, _: &RtHS) -> OutputInputs {
+            OutputInputs::default()
+        }
+    }
+
+    fn rotor() -> StructParams {
+        let mut p = StructParams::blank(3, 4, 3);
+        p.RefTwrHt = 20.0;
+        p.HubRad = 1.0;
+        p.BldFlexL = 8.0;
+        p.YawBrMass = 100.0;
+        for j in 0..4 {
+            p.RNodes[j] = 1.0 + 2.0 * j as f64;
+            p.DRNodes[j] = 2.0;
+        }
+        for b in p.blades.iter_mut() {
+            for j in 0..4 {
+                b.MassB[j] = 10.0;
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn fixed_speed_rotor_turns_and_rows_follow_tstart_and_decfact() {
+        let p = rotor();
+        let di = p.dof_index();
+        let ic = InitialConditions { NumBl: 3, RotSpeed: 2.0, Azimuth: 0.0, ..Default::default() };
+        let s0 = initial_states(&ic, &di);
+        // FAST's azimuth origin: blade 1 up is 270 deg of the internal azimuth.
+        assert!((s0.Q[DOF_GeAz] - 270f64.to_radians()).abs() < 1e-12);
+        let cfg = RunConfig { DT: 0.01, TMax: 2.0, TStart: 1.0, DecFact: 5, SttsTime: 1.0 };
+        let mut sim = Simulation::new(p, OutputParams::default(), s0.dofs.clone(), &s0.Q, &s0.QD, StructInputs::default(), cfg).unwrap();
+        let mut sink = MemorySink::default();
+        for n in ["LSSTipVxa", "LSSTipPxa", "RootFzc1"] {
+            sink.channels.push(select(n).unwrap().2);
+        }
+        let report = sim.run(&mut Quiet, &mut sink).unwrap();
+        // As FAST, the loop ends once the time passes TMax: 200 * 0.01 is exactly 2.0.
+        assert_eq!(report.steps, 201);
+        // Rows at 1.00, 1.05, ..., 2.00.
+        assert_eq!(sink.times.len(), 21);
+        assert!((sink.times[0] - 1.0).abs() < 1e-9 && (sink.times[20] - 2.0).abs() < 1e-9);
+        for (t, row) in sink.times.iter().zip(&sink.rows) {
+            assert!((row[0] - 2.0 * 60.0 / std::f64::consts::TAU).abs() < 1e-9);
+            // Output azimuth: Azimuth at t = 0 plus the angle turned.
+            let az = (2.0 * t).to_degrees() % 360.0;
+            assert!((row[1] - az).abs() < 1e-6, "{} vs {az} at {t}", row[1]);
+        }
+        assert!(report.stages.rths_evaluations >= 200);
+    }
+
+    #[test]
+    fn zero_mass_dof_stops_with_a_sim_error_and_keeps_rows() {
+        let mut p = StructParams::blank(3, 4, 3);
+        p.RefTwrHt = 20.0;
+        p.BldFlexL = 8.0;
+        let mut dofs = Dofs::default();
+        dofs.DOF_Flag[DOF_TFA1] = true;
+        let cfg = RunConfig { DT: 0.01, TMax: 1.0, TStart: 0.0, DecFact: 1, SttsTime: 10.0 };
+        let q = [0.0; MAXDOF];
+        let mut sim = Simulation::new(p, OutputParams::default(), dofs, &q, &q, StructInputs::default(), cfg).unwrap();
+        let mut sink = MemorySink::default();
+        let e = sim.run(&mut Quiet, &mut sink).unwrap_err();
+        assert!(e.to_string().contains("DOF_TFA1"), "{e}");
+    }
+}

@@ -461,6 +461,19 @@ pub struct RtHS {
     pub warned_large_rotation: bool,
     /// The gearbox ratio (FixHSSBrTq needs it with the AugMat it modifies).
     pub GBRatio: f64,
+    /// Wall time spent in each stage of the evaluations so far.
+    pub timing: RtHSTiming,
+}
+
+/// Accumulated wall time of the RtHS stages and the number of evaluations.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RtHSTiming {
+    pub evaluations: u64,
+    pub control: std::time::Duration,
+    pub kinematics: std::time::Duration,
+    pub loads: std::time::Duration,
+    pub assembly: std::time::Duration,
+    pub solve: std::time::Duration,
 }
 
 #[inline]
@@ -633,6 +646,7 @@ impl RtHS {
             GBoxEffFac: 1.0,
             warned_large_rotation: false,
             GBRatio: p.GBRatio,
+            timing: RtHSTiming::default(),
         }
     }
 
@@ -647,11 +661,14 @@ impl RtHS {
         QDT: &[f64; MAXDOF],
         forcing: &mut dyn Forcing,
     ) -> crate::Result<()> {
+        use std::time::Instant;
+        let t0 = Instant::now();
         if time > 0.0 {
             let mut inputs = self.inputs;
             forcing.control(time, QT, QDT, &mut inputs, dofs)?;
             self.inputs = inputs;
         }
+        let t1 = Instant::now();
         self.sets.set(p, &self.di, dofs);
         self.kinematics(p, QT, QDT);
         if let Some(what) = self.cs.large_rotation {
@@ -663,12 +680,24 @@ impl RtHS {
                 );
             }
         }
+        let t2 = Instant::now();
         let mut loads = std::mem::replace(&mut self.loads, Loads::new_empty());
         let r = forcing.loads(time, self, QT, QDT, &mut loads);
         self.loads = loads;
         r?;
+        let t3 = Instant::now();
         self.assemble(p, dofs, QT, QDT);
-        self.solve(time)
+        let t4 = Instant::now();
+        let r = self.solve(time);
+        let t5 = Instant::now();
+        let tm = &mut self.timing;
+        tm.evaluations += 1;
+        tm.control += t1 - t0;
+        tm.kinematics += t2 - t1;
+        tm.loads += t3 - t2;
+        tm.assembly += t4 - t3;
+        tm.solve += t5 - t4;
+        r
     }
 
     /// Positions, angular and linear velocities, partial velocities and the QD2T-independent
