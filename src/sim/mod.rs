@@ -15,6 +15,8 @@
 
 #![allow(non_snake_case)]
 
+pub mod driver;
+
 use std::time::{Duration, Instant};
 
 use crate::error::SimError;

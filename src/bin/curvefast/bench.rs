@@ -1,14 +1,65 @@
-//! `curvefast bench`.
+//! `curvefast bench`: wall time, simulated-to-wall ratio and time per step of the CertTest
+//! decks Test13 (WindPACT, turbulence), Test15 (SWRT, furl) and Test17 (SWRT, turbulence).
+//! For reference, FAST v7 built with gfortran -O2 takes about 2.4 s for Test13 and 4.1 s for
+//! Test15 on the project machine.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
+
+use curvefast::sim::driver::{run_deck, RunOptions};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Arguments (this subcommand is not available yet).
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    pub rest: Vec<String>,
+    /// Comma-separated test numbers (default 13,15,17).
+    #[arg(long, value_delimiter = ',', default_values_t = vec![13u32, 15, 17])]
+    pub tests: Vec<u32>,
+    /// The project root holding legacy_inputs/ (default: the current directory, then the
+    /// source tree this program was built from).
+    #[arg(long)]
+    pub root: Option<PathBuf>,
 }
 
-pub fn main(_args: Args) -> curvefast::Result<ExitCode> {
-    Err(curvefast::Error::Unsupported("`curvefast bench` is not available yet".into()))
+pub fn main(args: Args) -> curvefast::Result<ExitCode> {
+    let root = [args.root.clone(), std::env::current_dir().ok(), Some(PathBuf::from(env!("CARGO_MANIFEST_DIR")))]
+        .into_iter()
+        .flatten()
+        .find(|r| r.join("legacy_inputs/fast-v7.00.01a-certtest").is_dir())
+        .ok_or_else(|| curvefast::Error::Unsupported("cannot find legacy_inputs/fast-v7.00.01a-certtest (use --root)".into()))?;
+    let scratch = std::env::temp_dir().join(format!("curvefast-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).map_err(|e| curvefast::Error::io(&scratch, e))?;
+    let mut code = ExitCode::SUCCESS;
+    for n in &args.tests {
+        let deck = root.join(format!("legacy_inputs/fast-v7.00.01a-certtest/Test{n:02}.fst"));
+        match run_deck(&deck, &RunOptions { out_dir: Some(scratch.clone()) }) {
+            Ok(o) => {
+                let r = o.report;
+                let s = &r.stages;
+                println!(
+                    "Test{n:02}: wall {:.3} s, simulated {:.2} s, ratio {:.1}, {:.1} us/step ({} steps, {} RtHS calls)",
+                    r.wall.as_secs_f64(),
+                    r.simulated,
+                    r.ratio(),
+                    r.per_step().as_secs_f64() * 1e6,
+                    r.steps,
+                    s.rths_evaluations
+                );
+                println!(
+                    "        control {:.3} s, kinematics {:.3} s, loads {:.3} s, assembly {:.3} s, solve {:.3} s, integrate {:.3} s, outputs {:.3} s",
+                    s.control.as_secs_f64(),
+                    s.kinematics.as_secs_f64(),
+                    s.loads.as_secs_f64(),
+                    s.assembly.as_secs_f64(),
+                    s.solve.as_secs_f64(),
+                    s.integrate.as_secs_f64(),
+                    s.outputs.as_secs_f64()
+                );
+            }
+            Err(e) => {
+                println!("Test{n:02}: {e}");
+                code = ExitCode::FAILURE;
+            }
+        }
+    }
+    std::fs::remove_dir_all(&scratch).ok();
+    Ok(code)
 }
