@@ -1,558 +1,21 @@
 //! FAST v7's CalcOuts: every output channel from the state of the last RtHS evaluation.
 //!
-//! Values go into [`AllOuts`], one slot per FAST output parameter (the primary names of FAST's
-//! ChckOutLst, [`CHANNELS`]); aliases (OoPDefl1, RootMOoP1, ...) resolve to their primary
-//! channel, a leading `-` or `M` negates, as FAST reads OutList.
+//! Values go into [`AllOuts`], one slot per FAST output parameter, indexed as FAST's `AllOuts`
+//! array by [`Channel::index`] (slot 0 is the time), so that an OutList resolved by
+//! [`crate::output::channels::resolve`] reads its values with `OutParam::value`.
 //! Units follow FAST: loads in kN and kN m, angles in degrees, speeds in rpm.
 
 #![allow(non_snake_case)]
 
 use std::collections::HashMap;
 
+use crate::output::channels::Channel;
 use crate::structure::coords::V3;
 use crate::structure::params::*;
 use crate::structure::rths::RtHS;
 
 const R2D: f64 = 180.0 / std::f64::consts::PI;
 const RPS2RPM: f64 = 60.0 / std::f64::consts::TAU;
-
-/// Every FAST v7 output parameter: primary name, the (upper-case) names that select it in
-/// OutList, and its units as FAST writes them.
-pub static CHANNELS: &[(&str, &[&str], &str)] = &[
-    ("TipDxc1", &["TIPDXC1", "OOPDEFL1"], "(m)"),
-    ("TipDyc1", &["TIPDYC1", "IPDEFL1"], "(m)"),
-    ("TipDzc1", &["TIPDZC1", "TIPDZB1"], "(m)"),
-    ("TipDxb1", &["TIPDXB1"], "(m)"),
-    ("TipDyb1", &["TIPDYB1"], "(m)"),
-    ("TipALxb1", &["TIPALXB1"], "(m/sec^2)"),
-    ("TipALyb1", &["TIPALYB1"], "(m/sec^2)"),
-    ("TipALzb1", &["TIPALZB1"], "(m/sec^2)"),
-    ("TipRDxb1", &["TIPRDXB1", "ROLLDEFL1"], "(deg)"),
-    ("TipRDyb1", &["TIPRDYB1", "PTCHDEFL1"], "(deg)"),
-    ("TipRDzc1", &["TIPRDZC1", "TIPRDZB1", "TWSTDEFL1"], "(deg)"),
-    ("TipClrnc1", &["TIPCLRNC1", "TWRCLRNC1", "TIP2TWR1"], "(m)"),
-    ("Spn1ALxb1", &["SPN1ALXB1"], "(m/sec^2)"),
-    ("Spn1ALyb1", &["SPN1ALYB1"], "(m/sec^2)"),
-    ("Spn1ALzb1", &["SPN1ALZB1"], "(m/sec^2)"),
-    ("Spn2ALxb1", &["SPN2ALXB1"], "(m/sec^2)"),
-    ("Spn2ALyb1", &["SPN2ALYB1"], "(m/sec^2)"),
-    ("Spn2ALzb1", &["SPN2ALZB1"], "(m/sec^2)"),
-    ("Spn3ALxb1", &["SPN3ALXB1"], "(m/sec^2)"),
-    ("Spn3ALyb1", &["SPN3ALYB1"], "(m/sec^2)"),
-    ("Spn3ALzb1", &["SPN3ALZB1"], "(m/sec^2)"),
-    ("Spn4ALxb1", &["SPN4ALXB1"], "(m/sec^2)"),
-    ("Spn4ALyb1", &["SPN4ALYB1"], "(m/sec^2)"),
-    ("Spn4ALzb1", &["SPN4ALZB1"], "(m/sec^2)"),
-    ("Spn5ALxb1", &["SPN5ALXB1"], "(m/sec^2)"),
-    ("Spn5ALyb1", &["SPN5ALYB1"], "(m/sec^2)"),
-    ("Spn5ALzb1", &["SPN5ALZB1"], "(m/sec^2)"),
-    ("Spn6ALxb1", &["SPN6ALXB1"], "(m/sec^2)"),
-    ("Spn6ALyb1", &["SPN6ALYB1"], "(m/sec^2)"),
-    ("Spn6ALzb1", &["SPN6ALZB1"], "(m/sec^2)"),
-    ("Spn7ALxb1", &["SPN7ALXB1"], "(m/sec^2)"),
-    ("Spn7ALyb1", &["SPN7ALYB1"], "(m/sec^2)"),
-    ("Spn7ALzb1", &["SPN7ALZB1"], "(m/sec^2)"),
-    ("Spn8ALxb1", &["SPN8ALXB1"], "(m/sec^2)"),
-    ("Spn8ALyb1", &["SPN8ALYB1"], "(m/sec^2)"),
-    ("Spn8ALzb1", &["SPN8ALZB1"], "(m/sec^2)"),
-    ("Spn9ALxb1", &["SPN9ALXB1"], "(m/sec^2)"),
-    ("Spn9ALyb1", &["SPN9ALYB1"], "(m/sec^2)"),
-    ("Spn9ALzb1", &["SPN9ALZB1"], "(m/sec^2)"),
-    ("TipDxc2", &["TIPDXC2", "OOPDEFL2"], "(m)"),
-    ("TipDyc2", &["TIPDYC2", "IPDEFL2"], "(m)"),
-    ("TipDzc2", &["TIPDZC2", "TIPDZB2"], "(m)"),
-    ("TipDxb2", &["TIPDXB2"], "(m)"),
-    ("TipDyb2", &["TIPDYB2"], "(m)"),
-    ("TipALxb2", &["TIPALXB2"], "(m/sec^2)"),
-    ("TipALyb2", &["TIPALYB2"], "(m/sec^2)"),
-    ("TipALzb2", &["TIPALZB2"], "(m/sec^2)"),
-    ("TipRDxb2", &["TIPRDXB2", "ROLLDEFL2"], "(deg)"),
-    ("TipRDyb2", &["TIPRDYB2", "PTCHDEFL2"], "(deg)"),
-    ("TipRDzc2", &["TIPRDZC2", "TIPRDZB2", "TWSTDEFL2"], "(deg)"),
-    ("TipClrnc2", &["TIPCLRNC2", "TWRCLRNC2", "TIP2TWR2"], "(m)"),
-    ("Spn1ALxb2", &["SPN1ALXB2"], "(m/sec^2)"),
-    ("Spn1ALyb2", &["SPN1ALYB2"], "(m/sec^2)"),
-    ("Spn1ALzb2", &["SPN1ALZB2"], "(m/sec^2)"),
-    ("Spn2ALxb2", &["SPN2ALXB2"], "(m/sec^2)"),
-    ("Spn2ALyb2", &["SPN2ALYB2"], "(m/sec^2)"),
-    ("Spn2ALzb2", &["SPN2ALZB2"], "(m/sec^2)"),
-    ("Spn3ALxb2", &["SPN3ALXB2"], "(m/sec^2)"),
-    ("Spn3ALyb2", &["SPN3ALYB2"], "(m/sec^2)"),
-    ("Spn3ALzb2", &["SPN3ALZB2"], "(m/sec^2)"),
-    ("Spn4ALxb2", &["SPN4ALXB2"], "(m/sec^2)"),
-    ("Spn4ALyb2", &["SPN4ALYB2"], "(m/sec^2)"),
-    ("Spn4ALzb2", &["SPN4ALZB2"], "(m/sec^2)"),
-    ("Spn5ALxb2", &["SPN5ALXB2"], "(m/sec^2)"),
-    ("Spn5ALyb2", &["SPN5ALYB2"], "(m/sec^2)"),
-    ("Spn5ALzb2", &["SPN5ALZB2"], "(m/sec^2)"),
-    ("Spn6ALxb2", &["SPN6ALXB2"], "(m/sec^2)"),
-    ("Spn6ALyb2", &["SPN6ALYB2"], "(m/sec^2)"),
-    ("Spn6ALzb2", &["SPN6ALZB2"], "(m/sec^2)"),
-    ("Spn7ALxb2", &["SPN7ALXB2"], "(m/sec^2)"),
-    ("Spn7ALyb2", &["SPN7ALYB2"], "(m/sec^2)"),
-    ("Spn7ALzb2", &["SPN7ALZB2"], "(m/sec^2)"),
-    ("Spn8ALxb2", &["SPN8ALXB2"], "(m/sec^2)"),
-    ("Spn8ALyb2", &["SPN8ALYB2"], "(m/sec^2)"),
-    ("Spn8ALzb2", &["SPN8ALZB2"], "(m/sec^2)"),
-    ("Spn9ALxb2", &["SPN9ALXB2"], "(m/sec^2)"),
-    ("Spn9ALyb2", &["SPN9ALYB2"], "(m/sec^2)"),
-    ("Spn9ALzb2", &["SPN9ALZB2"], "(m/sec^2)"),
-    ("TipDxc3", &["TIPDXC3", "OOPDEFL3"], "(m)"),
-    ("TipDyc3", &["TIPDYC3", "IPDEFL3"], "(m)"),
-    ("TipDzc3", &["TIPDZC3", "TIPDZB3"], "(m)"),
-    ("TipDxb3", &["TIPDXB3"], "(m)"),
-    ("TipDyb3", &["TIPDYB3"], "(m)"),
-    ("TipALxb3", &["TIPALXB3"], "(m/sec^2)"),
-    ("TipALyb3", &["TIPALYB3"], "(m/sec^2)"),
-    ("TipALzb3", &["TIPALZB3"], "(m/sec^2)"),
-    ("TipRDxb3", &["TIPRDXB3", "ROLLDEFL3"], "(deg)"),
-    ("TipRDyb3", &["TIPRDYB3", "PTCHDEFL3"], "(deg)"),
-    ("TipRDzc3", &["TIPRDZC3", "TIPRDZB3", "TWSTDEFL3"], "(deg)"),
-    ("TipClrnc3", &["TIPCLRNC3", "TWRCLRNC3", "TIP2TWR3"], "(m)"),
-    ("Spn1ALxb3", &["SPN1ALXB3"], "(m/sec^2)"),
-    ("Spn1ALyb3", &["SPN1ALYB3"], "(m/sec^2)"),
-    ("Spn1ALzb3", &["SPN1ALZB3"], "(m/sec^2)"),
-    ("Spn2ALxb3", &["SPN2ALXB3"], "(m/sec^2)"),
-    ("Spn2ALyb3", &["SPN2ALYB3"], "(m/sec^2)"),
-    ("Spn2ALzb3", &["SPN2ALZB3"], "(m/sec^2)"),
-    ("Spn3ALxb3", &["SPN3ALXB3"], "(m/sec^2)"),
-    ("Spn3ALyb3", &["SPN3ALYB3"], "(m/sec^2)"),
-    ("Spn3ALzb3", &["SPN3ALZB3"], "(m/sec^2)"),
-    ("Spn4ALxb3", &["SPN4ALXB3"], "(m/sec^2)"),
-    ("Spn4ALyb3", &["SPN4ALYB3"], "(m/sec^2)"),
-    ("Spn4ALzb3", &["SPN4ALZB3"], "(m/sec^2)"),
-    ("Spn5ALxb3", &["SPN5ALXB3"], "(m/sec^2)"),
-    ("Spn5ALyb3", &["SPN5ALYB3"], "(m/sec^2)"),
-    ("Spn5ALzb3", &["SPN5ALZB3"], "(m/sec^2)"),
-    ("Spn6ALxb3", &["SPN6ALXB3"], "(m/sec^2)"),
-    ("Spn6ALyb3", &["SPN6ALYB3"], "(m/sec^2)"),
-    ("Spn6ALzb3", &["SPN6ALZB3"], "(m/sec^2)"),
-    ("Spn7ALxb3", &["SPN7ALXB3"], "(m/sec^2)"),
-    ("Spn7ALyb3", &["SPN7ALYB3"], "(m/sec^2)"),
-    ("Spn7ALzb3", &["SPN7ALZB3"], "(m/sec^2)"),
-    ("Spn8ALxb3", &["SPN8ALXB3"], "(m/sec^2)"),
-    ("Spn8ALyb3", &["SPN8ALYB3"], "(m/sec^2)"),
-    ("Spn8ALzb3", &["SPN8ALZB3"], "(m/sec^2)"),
-    ("Spn9ALxb3", &["SPN9ALXB3"], "(m/sec^2)"),
-    ("Spn9ALyb3", &["SPN9ALYB3"], "(m/sec^2)"),
-    ("Spn9ALzb3", &["SPN9ALZB3"], "(m/sec^2)"),
-    ("PtchPMzc1", &["PTCHPMZC1", "PTCHPMZB1", "BLDPITCH1", "BLPITCH1"], "(deg)"),
-    ("PtchPMzc2", &["PTCHPMZC2", "PTCHPMZB2", "BLDPITCH2", "BLPITCH2"], "(deg)"),
-    ("PtchPMzc3", &["PTCHPMZC3", "PTCHPMZB3", "BLDPITCH3", "BLPITCH3"], "(deg)"),
-    ("TeetPya", &["TEETPYA", "ROTTEETP", "TEETDEFL"], "(deg)"),
-    ("TeetVya", &["TEETVYA", "ROTTEETV"], "(deg/sec)"),
-    ("TeetAya", &["TEETAYA", "ROTTEETA"], "(deg/sec2)"),
-    ("LSSTipPxa", &["LSSTIPPXA", "LSSTIPPXS", "LSSTIPP", "AZIMUTH"], "(deg)"),
-    ("LSSTipVxa", &["LSSTIPVXA", "LSSTIPVXS", "LSSTIPV", "ROTSPEED"], "(rpm)"),
-    ("LSSTipAxa", &["LSSTIPAXA", "LSSTIPAXS", "LSSTIPA", "ROTACCEL"], "(deg/sec2)"),
-    ("LSSGagPxa", &["LSSGAGPXA", "LSSGAGPXS", "LSSGAGP"], "(deg)"),
-    ("LSSGagVxa", &["LSSGAGVXA", "LSSGAGVXS", "LSSGAGV"], "(rpm)"),
-    ("LSSGagAxa", &["LSSGAGAXA", "LSSGAGAXS", "LSSGAGA"], "(deg/sec2)"),
-    ("HSShftV", &["HSSHFTV", "GENSPEED"], "(rpm)"),
-    ("HSShftA", &["HSSHFTA", "GENACCEL"], "(deg/sec2)"),
-    ("TipSpdRat", &["TIPSPDRAT", "TSR"], "(-)"),
-    ("NcIMUTVxs", &["NCIMUTVXS"], "(m/sec)"),
-    ("NcIMUTVys", &["NCIMUTVYS"], "(m/sec)"),
-    ("NcIMUTVzs", &["NCIMUTVZS"], "(m/sec)"),
-    ("NcIMUTAxs", &["NCIMUTAXS"], "(m/sec^2)"),
-    ("NcIMUTAys", &["NCIMUTAYS"], "(m/sec^2)"),
-    ("NcIMUTAzs", &["NCIMUTAZS"], "(m/sec^2)"),
-    ("NcIMURVxs", &["NCIMURVXS"], "(deg/sec)"),
-    ("NcIMURVys", &["NCIMURVYS"], "(deg/sec)"),
-    ("NcIMURVzs", &["NCIMURVZS"], "(deg/sec)"),
-    ("NcIMURAxs", &["NCIMURAXS"], "(deg/sec2)"),
-    ("NcIMURAys", &["NCIMURAYS"], "(deg/sec2)"),
-    ("NcIMURAzs", &["NCIMURAZS"], "(deg/sec2)"),
-    ("RotFurlP", &["ROTFURLP", "ROTFURL"], "(deg)"),
-    ("RotFurlV", &["ROTFURLV"], "(deg/sec)"),
-    ("RotFurlA", &["ROTFURLA"], "(deg/sec2)"),
-    ("YawPzn", &["YAWPZN", "YAWPZP", "NACYAWP", "NACYAW", "YAWPOS"], "(deg)"),
-    ("YawVzn", &["YAWVZN", "YAWVZP", "NACYAWV", "YAWRATE"], "(deg/sec)"),
-    ("YawAzn", &["YAWAZN", "YAWAZP", "NACYAWA", "YAWACCEL"], "(deg/sec2)"),
-    ("NacYawErr", &["NACYAWERR"], "(deg)"),
-    ("YawBrTDxp", &["YAWBRTDXP"], "(m)"),
-    ("YawBrTDyp", &["YAWBRTDYP"], "(m)"),
-    ("YawBrTDzp", &["YAWBRTDZP"], "(m)"),
-    ("YawBrTDxt", &["YAWBRTDXT", "TTDSPFA"], "(m)"),
-    ("YawBrTDyt", &["YAWBRTDYT", "TTDSPSS"], "(m)"),
-    ("YawBrTDzt", &["YAWBRTDZT", "TTDSPAX"], "(m)"),
-    ("YawBrTAxp", &["YAWBRTAXP"], "(m/sec^2)"),
-    ("YawBrTAyp", &["YAWBRTAYP"], "(m/sec^2)"),
-    ("YawBrTAzp", &["YAWBRTAZP"], "(m/sec^2)"),
-    ("YawBrRDxt", &["YAWBRRDXT", "TTDSPROLL"], "(deg)"),
-    ("YawBrRDyt", &["YAWBRRDYT", "TTDSPPTCH"], "(deg)"),
-    ("YawBrRDzt", &["YAWBRRDZT", "TTDSPTWST"], "(deg)"),
-    ("YawBrRVxp", &["YAWBRRVXP"], "(deg/sec)"),
-    ("YawBrRVyp", &["YAWBRRVYP"], "(deg/sec)"),
-    ("YawBrRVzp", &["YAWBRRVZP"], "(deg/sec)"),
-    ("YawBrRAxp", &["YAWBRRAXP"], "(deg/sec2)"),
-    ("YawBrRAyp", &["YAWBRRAYP"], "(deg/sec2)"),
-    ("YawBrRAzp", &["YAWBRRAZP"], "(deg/sec2)"),
-    ("TailFurlP", &["TAILFURLP", "TAILFURL"], "(deg)"),
-    ("TailFurlV", &["TAILFURLV"], "(deg/sec)"),
-    ("TailFurlA", &["TAILFURLA"], "(deg/sec2)"),
-    ("TwHt1ALxt", &["TWHT1ALXT"], "(m/sec^2)"),
-    ("TwHt1ALyt", &["TWHT1ALYT"], "(m/sec^2)"),
-    ("TwHt1ALzt", &["TWHT1ALZT"], "(m/sec^2)"),
-    ("TwHt2ALxt", &["TWHT2ALXT"], "(m/sec^2)"),
-    ("TwHt2ALyt", &["TWHT2ALYT"], "(m/sec^2)"),
-    ("TwHt2ALzt", &["TWHT2ALZT"], "(m/sec^2)"),
-    ("TwHt3ALxt", &["TWHT3ALXT"], "(m/sec^2)"),
-    ("TwHt3ALyt", &["TWHT3ALYT"], "(m/sec^2)"),
-    ("TwHt3ALzt", &["TWHT3ALZT"], "(m/sec^2)"),
-    ("TwHt4ALxt", &["TWHT4ALXT"], "(m/sec^2)"),
-    ("TwHt4ALyt", &["TWHT4ALYT"], "(m/sec^2)"),
-    ("TwHt4ALzt", &["TWHT4ALZT"], "(m/sec^2)"),
-    ("TwHt5ALxt", &["TWHT5ALXT"], "(m/sec^2)"),
-    ("TwHt5ALyt", &["TWHT5ALYT"], "(m/sec^2)"),
-    ("TwHt5ALzt", &["TWHT5ALZT"], "(m/sec^2)"),
-    ("TwHt6ALxt", &["TWHT6ALXT"], "(m/sec^2)"),
-    ("TwHt6ALyt", &["TWHT6ALYT"], "(m/sec^2)"),
-    ("TwHt6ALzt", &["TWHT6ALZT"], "(m/sec^2)"),
-    ("TwHt7ALxt", &["TWHT7ALXT"], "(m/sec^2)"),
-    ("TwHt7ALyt", &["TWHT7ALYT"], "(m/sec^2)"),
-    ("TwHt7ALzt", &["TWHT7ALZT"], "(m/sec^2)"),
-    ("TwHt8ALxt", &["TWHT8ALXT"], "(m/sec^2)"),
-    ("TwHt8ALyt", &["TWHT8ALYT"], "(m/sec^2)"),
-    ("TwHt8ALzt", &["TWHT8ALZT"], "(m/sec^2)"),
-    ("TwHt9ALxt", &["TWHT9ALXT"], "(m/sec^2)"),
-    ("TwHt9ALyt", &["TWHT9ALYT"], "(m/sec^2)"),
-    ("TwHt9ALzt", &["TWHT9ALZT"], "(m/sec^2)"),
-    ("PtfmTDxt", &["PTFMTDXT"], "(m)"),
-    ("PtfmTDyt", &["PTFMTDYT"], "(m)"),
-    ("PtfmTDzt", &["PTFMTDZT"], "(m)"),
-    ("PtfmTDxi", &["PTFMTDXI", "PTFMSURGE"], "(m)"),
-    ("PtfmTDyi", &["PTFMTDYI", "PTFMSWAY"], "(m)"),
-    ("PtfmTDzi", &["PTFMTDZI", "PTFMHEAVE"], "(m)"),
-    ("PtfmTVxt", &["PTFMTVXT"], "(m/sec)"),
-    ("PtfmTVyt", &["PTFMTVYT"], "(m/sec)"),
-    ("PtfmTVzt", &["PTFMTVZT"], "(m/sec)"),
-    ("PtfmTVxi", &["PTFMTVXI"], "(m/sec)"),
-    ("PtfmTVyi", &["PTFMTVYI"], "(m/sec)"),
-    ("PtfmTVzi", &["PTFMTVZI"], "(m/sec)"),
-    ("PtfmTAxt", &["PTFMTAXT"], "(m/sec^2)"),
-    ("PtfmTAyt", &["PTFMTAYT"], "(m/sec^2)"),
-    ("PtfmTAzt", &["PTFMTAZT"], "(m/sec^2)"),
-    ("PtfmTAxi", &["PTFMTAXI"], "(m/sec^2)"),
-    ("PtfmTAyi", &["PTFMTAYI"], "(m/sec^2)"),
-    ("PtfmTAzi", &["PTFMTAZI"], "(m/sec^2)"),
-    ("PtfmRDxi", &["PTFMRDXI", "PTFMROLL"], "(deg)"),
-    ("PtfmRDyi", &["PTFMRDYI", "PTFMPITCH"], "(deg)"),
-    ("PtfmRDzi", &["PTFMRDZI", "PTFMYAW"], "(deg)"),
-    ("PtfmRVxt", &["PTFMRVXT"], "(deg/sec)"),
-    ("PtfmRVyt", &["PTFMRVYT"], "(deg/sec)"),
-    ("PtfmRVzt", &["PTFMRVZT"], "(deg/sec)"),
-    ("PtfmRVxi", &["PTFMRVXI"], "(deg/sec)"),
-    ("PtfmRVyi", &["PTFMRVYI"], "(deg/sec)"),
-    ("PtfmRVzi", &["PTFMRVZI"], "(deg/sec)"),
-    ("PtfmRAxt", &["PTFMRAXT"], "(deg/sec2)"),
-    ("PtfmRAyt", &["PTFMRAYT"], "(deg/sec2)"),
-    ("PtfmRAzt", &["PTFMRAZT"], "(deg/sec2)"),
-    ("PtfmRAxi", &["PTFMRAXI"], "(deg/sec2)"),
-    ("PtfmRAyi", &["PTFMRAYI"], "(deg/sec2)"),
-    ("PtfmRAzi", &["PTFMRAZI"], "(deg/sec2)"),
-    ("RootFxc1", &["ROOTFXC1"], "(kN)"),
-    ("RootFyc1", &["ROOTFYC1"], "(kN)"),
-    ("RootFzc1", &["ROOTFZC1", "ROOTFZB1"], "(kN)"),
-    ("RootFxb1", &["ROOTFXB1"], "(kN)"),
-    ("RootFyb1", &["ROOTFYB1"], "(kN)"),
-    ("RootMxc1", &["ROOTMXC1", "ROOTMIP1"], "(kN\u{b7}m)"),
-    ("RootMyc1", &["ROOTMYC1", "ROOTMOOP1"], "(kN\u{b7}m)"),
-    ("RootMzc1", &["ROOTMZC1", "ROOTMZB1"], "(kN\u{b7}m)"),
-    ("RootMxb1", &["ROOTMXB1", "ROOTMEDG1"], "(kN\u{b7}m)"),
-    ("RootMyb1", &["ROOTMYB1", "ROOTMFLP1"], "(kN\u{b7}m)"),
-    ("Spn1MLxb1", &["SPN1MLXB1"], "(kN\u{b7}m)"),
-    ("Spn1MLyb1", &["SPN1MLYB1"], "(kN\u{b7}m)"),
-    ("Spn1MLzb1", &["SPN1MLZB1"], "(kN\u{b7}m)"),
-    ("Spn2MLxb1", &["SPN2MLXB1"], "(kN\u{b7}m)"),
-    ("Spn2MLyb1", &["SPN2MLYB1"], "(kN\u{b7}m)"),
-    ("Spn2MLzb1", &["SPN2MLZB1"], "(kN\u{b7}m)"),
-    ("Spn3MLxb1", &["SPN3MLXB1"], "(kN\u{b7}m)"),
-    ("Spn3MLyb1", &["SPN3MLYB1"], "(kN\u{b7}m)"),
-    ("Spn3MLzb1", &["SPN3MLZB1"], "(kN\u{b7}m)"),
-    ("Spn4MLxb1", &["SPN4MLXB1"], "(kN\u{b7}m)"),
-    ("Spn4MLyb1", &["SPN4MLYB1"], "(kN\u{b7}m)"),
-    ("Spn4MLzb1", &["SPN4MLZB1"], "(kN\u{b7}m)"),
-    ("Spn5MLxb1", &["SPN5MLXB1"], "(kN\u{b7}m)"),
-    ("Spn5MLyb1", &["SPN5MLYB1"], "(kN\u{b7}m)"),
-    ("Spn5MLzb1", &["SPN5MLZB1"], "(kN\u{b7}m)"),
-    ("Spn6MLxb1", &["SPN6MLXB1"], "(kN\u{b7}m)"),
-    ("Spn6MLyb1", &["SPN6MLYB1"], "(kN\u{b7}m)"),
-    ("Spn6MLzb1", &["SPN6MLZB1"], "(kN\u{b7}m)"),
-    ("Spn7MLxb1", &["SPN7MLXB1"], "(kN\u{b7}m)"),
-    ("Spn7MLyb1", &["SPN7MLYB1"], "(kN\u{b7}m)"),
-    ("Spn7MLzb1", &["SPN7MLZB1"], "(kN\u{b7}m)"),
-    ("Spn8MLxb1", &["SPN8MLXB1"], "(kN\u{b7}m)"),
-    ("Spn8MLyb1", &["SPN8MLYB1"], "(kN\u{b7}m)"),
-    ("Spn8MLzb1", &["SPN8MLZB1"], "(kN\u{b7}m)"),
-    ("Spn9MLxb1", &["SPN9MLXB1"], "(kN\u{b7}m)"),
-    ("Spn9MLyb1", &["SPN9MLYB1"], "(kN\u{b7}m)"),
-    ("Spn9MLzb1", &["SPN9MLZB1"], "(kN\u{b7}m)"),
-    ("RootFxc2", &["ROOTFXC2"], "(kN)"),
-    ("RootFyc2", &["ROOTFYC2"], "(kN)"),
-    ("RootFzc2", &["ROOTFZC2", "ROOTFZB2"], "(kN)"),
-    ("RootFxb2", &["ROOTFXB2"], "(kN)"),
-    ("RootFyb2", &["ROOTFYB2"], "(kN)"),
-    ("RootMxc2", &["ROOTMXC2", "ROOTMIP2"], "(kN\u{b7}m)"),
-    ("RootMyc2", &["ROOTMYC2", "ROOTMOOP2"], "(kN\u{b7}m)"),
-    ("RootMzc2", &["ROOTMZC2", "ROOTMZB2"], "(kN\u{b7}m)"),
-    ("RootMxb2", &["ROOTMXB2", "ROOTMEDG2"], "(kN\u{b7}m)"),
-    ("RootMyb2", &["ROOTMYB2", "ROOTMFLP2"], "(kN\u{b7}m)"),
-    ("Spn1MLxb2", &["SPN1MLXB2"], "(kN\u{b7}m)"),
-    ("Spn1MLyb2", &["SPN1MLYB2"], "(kN\u{b7}m)"),
-    ("Spn1MLzb2", &["SPN1MLZB2"], "(kN\u{b7}m)"),
-    ("Spn2MLxb2", &["SPN2MLXB2"], "(kN\u{b7}m)"),
-    ("Spn2MLyb2", &["SPN2MLYB2"], "(kN\u{b7}m)"),
-    ("Spn2MLzb2", &["SPN2MLZB2"], "(kN\u{b7}m)"),
-    ("Spn3MLxb2", &["SPN3MLXB2"], "(kN\u{b7}m)"),
-    ("Spn3MLyb2", &["SPN3MLYB2"], "(kN\u{b7}m)"),
-    ("Spn3MLzb2", &["SPN3MLZB2"], "(kN\u{b7}m)"),
-    ("Spn4MLxb2", &["SPN4MLXB2"], "(kN\u{b7}m)"),
-    ("Spn4MLyb2", &["SPN4MLYB2"], "(kN\u{b7}m)"),
-    ("Spn4MLzb2", &["SPN4MLZB2"], "(kN\u{b7}m)"),
-    ("Spn5MLxb2", &["SPN5MLXB2"], "(kN\u{b7}m)"),
-    ("Spn5MLyb2", &["SPN5MLYB2"], "(kN\u{b7}m)"),
-    ("Spn5MLzb2", &["SPN5MLZB2"], "(kN\u{b7}m)"),
-    ("Spn6MLxb2", &["SPN6MLXB2"], "(kN\u{b7}m)"),
-    ("Spn6MLyb2", &["SPN6MLYB2"], "(kN\u{b7}m)"),
-    ("Spn6MLzb2", &["SPN6MLZB2"], "(kN\u{b7}m)"),
-    ("Spn7MLxb2", &["SPN7MLXB2"], "(kN\u{b7}m)"),
-    ("Spn7MLyb2", &["SPN7MLYB2"], "(kN\u{b7}m)"),
-    ("Spn7MLzb2", &["SPN7MLZB2"], "(kN\u{b7}m)"),
-    ("Spn8MLxb2", &["SPN8MLXB2"], "(kN\u{b7}m)"),
-    ("Spn8MLyb2", &["SPN8MLYB2"], "(kN\u{b7}m)"),
-    ("Spn8MLzb2", &["SPN8MLZB2"], "(kN\u{b7}m)"),
-    ("Spn9MLxb2", &["SPN9MLXB2"], "(kN\u{b7}m)"),
-    ("Spn9MLyb2", &["SPN9MLYB2"], "(kN\u{b7}m)"),
-    ("Spn9MLzb2", &["SPN9MLZB2"], "(kN\u{b7}m)"),
-    ("RootFxc3", &["ROOTFXC3"], "(kN)"),
-    ("RootFyc3", &["ROOTFYC3"], "(kN)"),
-    ("RootFzc3", &["ROOTFZC3", "ROOTFZB3"], "(kN)"),
-    ("RootFxb3", &["ROOTFXB3"], "(kN)"),
-    ("RootFyb3", &["ROOTFYB3"], "(kN)"),
-    ("RootMxc3", &["ROOTMXC3", "ROOTMIP3"], "(kN\u{b7}m)"),
-    ("RootMyc3", &["ROOTMYC3", "ROOTMOOP3"], "(kN\u{b7}m)"),
-    ("RootMzc3", &["ROOTMZC3", "ROOTMZB3"], "(kN\u{b7}m)"),
-    ("RootMxb3", &["ROOTMXB3", "ROOTMEDG3"], "(kN\u{b7}m)"),
-    ("RootMyb3", &["ROOTMYB3", "ROOTMFLP3"], "(kN\u{b7}m)"),
-    ("Spn1MLxb3", &["SPN1MLXB3"], "(kN\u{b7}m)"),
-    ("Spn1MLyb3", &["SPN1MLYB3"], "(kN\u{b7}m)"),
-    ("Spn1MLzb3", &["SPN1MLZB3"], "(kN\u{b7}m)"),
-    ("Spn2MLxb3", &["SPN2MLXB3"], "(kN\u{b7}m)"),
-    ("Spn2MLyb3", &["SPN2MLYB3"], "(kN\u{b7}m)"),
-    ("Spn2MLzb3", &["SPN2MLZB3"], "(kN\u{b7}m)"),
-    ("Spn3MLxb3", &["SPN3MLXB3"], "(kN\u{b7}m)"),
-    ("Spn3MLyb3", &["SPN3MLYB3"], "(kN\u{b7}m)"),
-    ("Spn3MLzb3", &["SPN3MLZB3"], "(kN\u{b7}m)"),
-    ("Spn4MLxb3", &["SPN4MLXB3"], "(kN\u{b7}m)"),
-    ("Spn4MLyb3", &["SPN4MLYB3"], "(kN\u{b7}m)"),
-    ("Spn4MLzb3", &["SPN4MLZB3"], "(kN\u{b7}m)"),
-    ("Spn5MLxb3", &["SPN5MLXB3"], "(kN\u{b7}m)"),
-    ("Spn5MLyb3", &["SPN5MLYB3"], "(kN\u{b7}m)"),
-    ("Spn5MLzb3", &["SPN5MLZB3"], "(kN\u{b7}m)"),
-    ("Spn6MLxb3", &["SPN6MLXB3"], "(kN\u{b7}m)"),
-    ("Spn6MLyb3", &["SPN6MLYB3"], "(kN\u{b7}m)"),
-    ("Spn6MLzb3", &["SPN6MLZB3"], "(kN\u{b7}m)"),
-    ("Spn7MLxb3", &["SPN7MLXB3"], "(kN\u{b7}m)"),
-    ("Spn7MLyb3", &["SPN7MLYB3"], "(kN\u{b7}m)"),
-    ("Spn7MLzb3", &["SPN7MLZB3"], "(kN\u{b7}m)"),
-    ("Spn8MLxb3", &["SPN8MLXB3"], "(kN\u{b7}m)"),
-    ("Spn8MLyb3", &["SPN8MLYB3"], "(kN\u{b7}m)"),
-    ("Spn8MLzb3", &["SPN8MLZB3"], "(kN\u{b7}m)"),
-    ("Spn9MLxb3", &["SPN9MLXB3"], "(kN\u{b7}m)"),
-    ("Spn9MLyb3", &["SPN9MLYB3"], "(kN\u{b7}m)"),
-    ("Spn9MLzb3", &["SPN9MLZB3"], "(kN\u{b7}m)"),
-    ("LSShftFxa", &["LSSHFTFXA", "LSSHFTFXS", "LSSGAGFXA", "LSSGAGFXS", "ROTTHRUST"], "(kN)"),
-    ("LSShftFya", &["LSSHFTFYA", "LSSGAGFYA"], "(kN)"),
-    ("LSShftFza", &["LSSHFTFZA", "LSSGAGFZA"], "(kN)"),
-    ("LSShftFys", &["LSSHFTFYS", "LSSGAGFYS"], "(kN)"),
-    ("LSShftFzs", &["LSSHFTFZS", "LSSGAGFZS"], "(kN)"),
-    ("LSShftMxa", &["LSSHFTMXA", "LSSHFTMXS", "LSSGAGMXA", "LSSGAGMXS", "ROTTORQ", "LSSHFTTQ"], "(kN\u{b7}m)"),
-    ("LSSTipMya", &["LSSTIPMYA"], "(kN\u{b7}m)"),
-    ("LSSTipMza", &["LSSTIPMZA"], "(kN\u{b7}m)"),
-    ("LSSTipMys", &["LSSTIPMYS"], "(kN\u{b7}m)"),
-    ("LSSTipMzs", &["LSSTIPMZS"], "(kN\u{b7}m)"),
-    ("CThrstAzm", &["CTHRSTAZM"], "(deg)"),
-    ("CThrstRad", &["CTHRSTRAD", "CTHRSTARM"], "(-)"),
-    ("RotPwr", &["ROTPWR", "LSSHFTPWR"], "(kW)"),
-    ("RotCq", &["ROTCQ", "LSSHFTCQ"], "(-)"),
-    ("RotCp", &["ROTCP", "LSSHFTCP"], "(-)"),
-    ("RotCt", &["ROTCT", "LSSHFTCT"], "(-)"),
-    ("LSSGagMya", &["LSSGAGMYA"], "(kN\u{b7}m)"),
-    ("LSSGagMza", &["LSSGAGMZA"], "(kN\u{b7}m)"),
-    ("LSSGagMys", &["LSSGAGMYS"], "(kN\u{b7}m)"),
-    ("LSSGagMzs", &["LSSGAGMZS"], "(kN\u{b7}m)"),
-    ("HSShftTq", &["HSSHFTTQ"], "(kN\u{b7}m)"),
-    ("HSShftPwr", &["HSSHFTPWR"], "(kW)"),
-    ("HSShftCq", &["HSSHFTCQ"], "(-)"),
-    ("HSShftCp", &["HSSHFTCP"], "(-)"),
-    ("HSSBrTq", &["HSSBRTQ"], "(kN\u{b7}m)"),
-    ("GenTq", &["GENTQ"], "(kN\u{b7}m)"),
-    ("GenPwr", &["GENPWR"], "(kW)"),
-    ("GenCq", &["GENCQ"], "(-)"),
-    ("GenCp", &["GENCP"], "(-)"),
-    ("RFrlBrM", &["RFRLBRM"], "(kN\u{b7}m)"),
-    ("YawBrFxn", &["YAWBRFXN"], "(kN)"),
-    ("YawBrFyn", &["YAWBRFYN"], "(kN)"),
-    ("YawBrFzn", &["YAWBRFZN", "YAWBRFZP"], "(kN)"),
-    ("YawBrFxp", &["YAWBRFXP"], "(kN)"),
-    ("YawBrFyp", &["YAWBRFYP"], "(kN)"),
-    ("YawBrMxn", &["YAWBRMXN"], "(kN\u{b7}m)"),
-    ("YawBrMyn", &["YAWBRMYN"], "(kN\u{b7}m)"),
-    ("YawBrMzn", &["YAWBRMZN", "YAWBRMZP", "YAWMOM"], "(kN\u{b7}m)"),
-    ("YawBrMxp", &["YAWBRMXP"], "(kN\u{b7}m)"),
-    ("YawBrMyp", &["YAWBRMYP"], "(kN\u{b7}m)"),
-    ("TwrBsFxt", &["TWRBSFXT"], "(kN)"),
-    ("TwrBsFyt", &["TWRBSFYT"], "(kN)"),
-    ("TwrBsFzt", &["TWRBSFZT"], "(kN)"),
-    ("TwrBsMxt", &["TWRBSMXT"], "(kN\u{b7}m)"),
-    ("TwrBsMyt", &["TWRBSMYT"], "(kN\u{b7}m)"),
-    ("TwrBsMzt", &["TWRBSMZT"], "(kN\u{b7}m)"),
-    ("TFrlBrM", &["TFRLBRM"], "(kN\u{b7}m)"),
-    ("TwHt1MLxt", &["TWHT1MLXT"], "(kN\u{b7}m)"),
-    ("TwHt1MLyt", &["TWHT1MLYT"], "(kN\u{b7}m)"),
-    ("TwHt1MLzt", &["TWHT1MLZT"], "(kN\u{b7}m)"),
-    ("TwHt2MLxt", &["TWHT2MLXT"], "(kN\u{b7}m)"),
-    ("TwHt2MLyt", &["TWHT2MLYT"], "(kN\u{b7}m)"),
-    ("TwHt2MLzt", &["TWHT2MLZT"], "(kN\u{b7}m)"),
-    ("TwHt3MLxt", &["TWHT3MLXT"], "(kN\u{b7}m)"),
-    ("TwHt3MLyt", &["TWHT3MLYT"], "(kN\u{b7}m)"),
-    ("TwHt3MLzt", &["TWHT3MLZT"], "(kN\u{b7}m)"),
-    ("TwHt4MLxt", &["TWHT4MLXT"], "(kN\u{b7}m)"),
-    ("TwHt4MLyt", &["TWHT4MLYT"], "(kN\u{b7}m)"),
-    ("TwHt4MLzt", &["TWHT4MLZT"], "(kN\u{b7}m)"),
-    ("TwHt5MLxt", &["TWHT5MLXT"], "(kN\u{b7}m)"),
-    ("TwHt5MLyt", &["TWHT5MLYT"], "(kN\u{b7}m)"),
-    ("TwHt5MLzt", &["TWHT5MLZT"], "(kN\u{b7}m)"),
-    ("TwHt6MLxt", &["TWHT6MLXT"], "(kN\u{b7}m)"),
-    ("TwHt6MLyt", &["TWHT6MLYT"], "(kN\u{b7}m)"),
-    ("TwHt6MLzt", &["TWHT6MLZT"], "(kN\u{b7}m)"),
-    ("TwHt7MLxt", &["TWHT7MLXT"], "(kN\u{b7}m)"),
-    ("TwHt7MLyt", &["TWHT7MLYT"], "(kN\u{b7}m)"),
-    ("TwHt7MLzt", &["TWHT7MLZT"], "(kN\u{b7}m)"),
-    ("TwHt8MLxt", &["TWHT8MLXT"], "(kN\u{b7}m)"),
-    ("TwHt8MLyt", &["TWHT8MLYT"], "(kN\u{b7}m)"),
-    ("TwHt8MLzt", &["TWHT8MLZT"], "(kN\u{b7}m)"),
-    ("TwHt9MLxt", &["TWHT9MLXT"], "(kN\u{b7}m)"),
-    ("TwHt9MLyt", &["TWHT9MLYT"], "(kN\u{b7}m)"),
-    ("TwHt9MLzt", &["TWHT9MLZT"], "(kN\u{b7}m)"),
-    ("PtfmFxt", &["PTFMFXT"], "(kN)"),
-    ("PtfmFyt", &["PTFMFYT"], "(kN)"),
-    ("PtfmFzt", &["PTFMFZT"], "(kN)"),
-    ("PtfmFxi", &["PTFMFXI"], "(kN)"),
-    ("PtfmFyi", &["PTFMFYI"], "(kN)"),
-    ("PtfmFzi", &["PTFMFZI"], "(kN)"),
-    ("PtfmMxt", &["PTFMMXT"], "(kN\u{b7}m)"),
-    ("PtfmMyt", &["PTFMMYT"], "(kN\u{b7}m)"),
-    ("PtfmMzt", &["PTFMMZT"], "(kN\u{b7}m)"),
-    ("PtfmMxi", &["PTFMMXI"], "(kN\u{b7}m)"),
-    ("PtfmMyi", &["PTFMMYI"], "(kN\u{b7}m)"),
-    ("PtfmMzi", &["PTFMMZI"], "(kN\u{b7}m)"),
-    ("Fair1Ten", &["FAIR1TEN"], "(kN)"),
-    ("Fair1Ang", &["FAIR1ANG"], "(deg)"),
-    ("Anch1Ten", &["ANCH1TEN"], "(kN)"),
-    ("Anch1Ang", &["ANCH1ANG"], "(deg)"),
-    ("Fair2Ten", &["FAIR2TEN"], "(kN)"),
-    ("Fair2Ang", &["FAIR2ANG"], "(deg)"),
-    ("Anch2Ten", &["ANCH2TEN"], "(kN)"),
-    ("Anch2Ang", &["ANCH2ANG"], "(deg)"),
-    ("Fair3Ten", &["FAIR3TEN"], "(kN)"),
-    ("Fair3Ang", &["FAIR3ANG"], "(deg)"),
-    ("Anch3Ten", &["ANCH3TEN"], "(kN)"),
-    ("Anch3Ang", &["ANCH3ANG"], "(deg)"),
-    ("Fair4Ten", &["FAIR4TEN"], "(kN)"),
-    ("Fair4Ang", &["FAIR4ANG"], "(deg)"),
-    ("Anch4Ten", &["ANCH4TEN"], "(kN)"),
-    ("Anch4Ang", &["ANCH4ANG"], "(deg)"),
-    ("Fair5Ten", &["FAIR5TEN"], "(kN)"),
-    ("Fair5Ang", &["FAIR5ANG"], "(deg)"),
-    ("Anch5Ten", &["ANCH5TEN"], "(kN)"),
-    ("Anch5Ang", &["ANCH5ANG"], "(deg)"),
-    ("Fair6Ten", &["FAIR6TEN"], "(kN)"),
-    ("Fair6Ang", &["FAIR6ANG"], "(deg)"),
-    ("Anch6Ten", &["ANCH6TEN"], "(kN)"),
-    ("Anch6Ang", &["ANCH6ANG"], "(deg)"),
-    ("Fair7Ten", &["FAIR7TEN"], "(kN)"),
-    ("Fair7Ang", &["FAIR7ANG"], "(deg)"),
-    ("Anch7Ten", &["ANCH7TEN"], "(kN)"),
-    ("Anch7Ang", &["ANCH7ANG"], "(deg)"),
-    ("Fair8Ten", &["FAIR8TEN"], "(kN)"),
-    ("Fair8Ang", &["FAIR8ANG"], "(deg)"),
-    ("Anch8Ten", &["ANCH8TEN"], "(kN)"),
-    ("Anch8Ang", &["ANCH8ANG"], "(deg)"),
-    ("Fair9Ten", &["FAIR9TEN"], "(kN)"),
-    ("Fair9Ang", &["FAIR9ANG"], "(deg)"),
-    ("Anch9Ten", &["ANCH9TEN"], "(kN)"),
-    ("Anch9Ang", &["ANCH9ANG"], "(deg)"),
-    ("WindVxi", &["WINDVXI", "UWIND"], "(m/sec)"),
-    ("WindVyi", &["WINDVYI", "VWIND"], "(m/sec)"),
-    ("WindVzi", &["WINDVZI", "WWIND"], "(m/sec)"),
-    ("TotWindV", &["TOTWINDV"], "(m/sec)"),
-    ("HorWindV", &["HORWINDV"], "(m/sec)"),
-    ("HorWndDir", &["HORWNDDIR"], "(deg)"),
-    ("VerWndDir", &["VERWNDDIR"], "(deg)"),
-    ("TFinAlpha", &["TFINALPHA"], "(deg)"),
-    ("TFinCLift", &["TFINCLIFT"], "(-)"),
-    ("TFinCDrag", &["TFINCDRAG"], "(-)"),
-    ("TFinDnPrs", &["TFINDNPRS"], "(Pa)"),
-    ("TFinCPFx", &["TFINCPFX"], "(kN)"),
-    ("TFinCPFy", &["TFINCPFY"], "(kN)"),
-    ("WaveElev", &["WAVEELEV"], "(m)"),
-    ("Wave1Vxi", &["WAVE1VXI"], "(m/sec)"),
-    ("Wave1Vyi", &["WAVE1VYI"], "(m/sec)"),
-    ("Wave1Vzi", &["WAVE1VZI"], "(m/sec)"),
-    ("Wave1Axi", &["WAVE1AXI"], "(m/sec^2)"),
-    ("Wave1Ayi", &["WAVE1AYI"], "(m/sec^2)"),
-    ("Wave1Azi", &["WAVE1AZI"], "(m/sec^2)"),
-    ("Wave2Vxi", &["WAVE2VXI"], "(m/sec)"),
-    ("Wave2Vyi", &["WAVE2VYI"], "(m/sec)"),
-    ("Wave2Vzi", &["WAVE2VZI"], "(m/sec)"),
-    ("Wave2Axi", &["WAVE2AXI"], "(m/sec^2)"),
-    ("Wave2Ayi", &["WAVE2AYI"], "(m/sec^2)"),
-    ("Wave2Azi", &["WAVE2AZI"], "(m/sec^2)"),
-    ("Wave3Vxi", &["WAVE3VXI"], "(m/sec)"),
-    ("Wave3Vyi", &["WAVE3VYI"], "(m/sec)"),
-    ("Wave3Vzi", &["WAVE3VZI"], "(m/sec)"),
-    ("Wave3Axi", &["WAVE3AXI"], "(m/sec^2)"),
-    ("Wave3Ayi", &["WAVE3AYI"], "(m/sec^2)"),
-    ("Wave3Azi", &["WAVE3AZI"], "(m/sec^2)"),
-    ("Wave4Vxi", &["WAVE4VXI"], "(m/sec)"),
-    ("Wave4Vyi", &["WAVE4VYI"], "(m/sec)"),
-    ("Wave4Vzi", &["WAVE4VZI"], "(m/sec)"),
-    ("Wave4Axi", &["WAVE4AXI"], "(m/sec^2)"),
-    ("Wave4Ayi", &["WAVE4AYI"], "(m/sec^2)"),
-    ("Wave4Azi", &["WAVE4AZI"], "(m/sec^2)"),
-    ("Wave5Vxi", &["WAVE5VXI"], "(m/sec)"),
-    ("Wave5Vyi", &["WAVE5VYI"], "(m/sec)"),
-    ("Wave5Vzi", &["WAVE5VZI"], "(m/sec)"),
-    ("Wave5Axi", &["WAVE5AXI"], "(m/sec^2)"),
-    ("Wave5Ayi", &["WAVE5AYI"], "(m/sec^2)"),
-    ("Wave5Azi", &["WAVE5AZI"], "(m/sec^2)"),
-    ("Wave6Vxi", &["WAVE6VXI"], "(m/sec)"),
-    ("Wave6Vyi", &["WAVE6VYI"], "(m/sec)"),
-    ("Wave6Vzi", &["WAVE6VZI"], "(m/sec)"),
-    ("Wave6Axi", &["WAVE6AXI"], "(m/sec^2)"),
-    ("Wave6Ayi", &["WAVE6AYI"], "(m/sec^2)"),
-    ("Wave6Azi", &["WAVE6AZI"], "(m/sec^2)"),
-    ("Wave7Vxi", &["WAVE7VXI"], "(m/sec)"),
-    ("Wave7Vyi", &["WAVE7VYI"], "(m/sec)"),
-    ("Wave7Vzi", &["WAVE7VZI"], "(m/sec)"),
-    ("Wave7Axi", &["WAVE7AXI"], "(m/sec^2)"),
-    ("Wave7Ayi", &["WAVE7AYI"], "(m/sec^2)"),
-    ("Wave7Azi", &["WAVE7AZI"], "(m/sec^2)"),
-    ("Wave8Vxi", &["WAVE8VXI"], "(m/sec)"),
-    ("Wave8Vyi", &["WAVE8VYI"], "(m/sec)"),
-    ("Wave8Vzi", &["WAVE8VZI"], "(m/sec)"),
-    ("Wave8Axi", &["WAVE8AXI"], "(m/sec^2)"),
-    ("Wave8Ayi", &["WAVE8AYI"], "(m/sec^2)"),
-    ("Wave8Azi", &["WAVE8AZI"], "(m/sec^2)"),
-    ("Wave9Vxi", &["WAVE9VXI"], "(m/sec)"),
-    ("Wave9Vyi", &["WAVE9VYI"], "(m/sec)"),
-    ("Wave9Vzi", &["WAVE9VZI"], "(m/sec)"),
-    ("Wave9Axi", &["WAVE9AXI"], "(m/sec^2)"),
-    ("Wave9Ayi", &["WAVE9AYI"], "(m/sec^2)"),
-    ("Wave9Azi", &["WAVE9AZI"], "(m/sec^2)"),
-];
 
 /// Output parameters CalcOuts needs beyond the structural ones (FAST's SetParameters).
 #[derive(Debug, Clone, Default)]
@@ -589,10 +52,11 @@ pub struct OutputInputs {
     pub ElecPwr: f64,
 }
 
-/// The values of every channel at one time.
+/// The values of every channel at one time (FAST's `AllOuts(0:533)`).
 #[derive(Debug, Clone)]
 pub struct AllOuts {
     pub time: f64,
+    /// Indexed by [`Channel::index`]; `values[0]` is the time.
     pub values: Vec<f64>,
     index: HashMap<&'static str, usize>,
 }
@@ -603,36 +67,24 @@ impl Default for AllOuts {
     }
 }
 
-/// A channel selected by an OutList entry: which slot, and its sign.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Selected {
-    pub slot: usize,
-    pub sign: f64,
-}
-
 impl AllOuts {
     pub fn new() -> Self {
-        let index = CHANNELS.iter().enumerate().map(|(i, c)| (c.0, i)).collect();
-        AllOuts { time: 0.0, values: vec![0.0; CHANNELS.len()], index }
+        let index = Channel::all().map(|c| (c.name(), c.index())).collect();
+        AllOuts { time: 0.0, values: vec![0.0; Channel::COUNT], index }
     }
 
-    /// Slot of a primary channel name.
-    pub fn slot(&self, name: &str) -> Option<usize> {
-        self.index.get(name).copied()
-    }
-
-    /// The current value of a primary channel ("Time" gives the time).
+    /// The current value of a channel by its primary name ("Time" gives the time).
     pub fn get(&self, name: &str) -> Option<f64> {
         if name.eq_ignore_ascii_case("time") {
             return Some(self.time);
         }
-        self.slot(name).map(|i| self.values[i])
+        Channel::lookup(name).map(|c| self.values[c.index()])
     }
 
     #[inline]
     fn set(&mut self, name: &'static str, v: f64) {
-        // A misspelt name is a programming error caught by the unit tests (every name set
-        // here must be in CHANNELS); at run time it is ignored rather than panicking.
+        // Every name set here must be a FAST channel (checked by the unit tests in debug
+        // builds); at run time a miss is ignored rather than panicking.
         if let Some(&i) = self.index.get(name) {
             self.values[i] = v;
         } else {
@@ -644,19 +96,6 @@ impl AllOuts {
     fn val(&self, name: &'static str) -> f64 {
         self.index.get(name).map(|&i| self.values[i]).unwrap_or(0.0)
     }
-}
-
-/// Resolves an OutList entry as FAST's ChckOutLst does: case-insensitive, aliases allowed,
-/// a leading `-`, `_`, `m` or `M` negates (`_` and `m` as FAST v7 accepts them). Returns the
-/// primary name, its units, and the selection.
-pub fn select(entry: &str) -> Option<(&'static str, &'static str, Selected)> {
-    let up = entry.trim().to_ascii_uppercase();
-    let find = |n: &str| CHANNELS.iter().enumerate().find(|(_, c)| c.1.contains(&n));
-    if let Some((i, c)) = find(&up) {
-        return Some((c.0, c.2, Selected { slot: i, sign: 1.0 }));
-    }
-    let rest = up.strip_prefix('-').or_else(|| up.strip_prefix('_')).or_else(|| up.strip_prefix('M'))?;
-    find(rest).map(|(i, c)| (c.0, c.2, Selected { slot: i, sign: -1.0 }))
 }
 
 macro_rules! bl {
@@ -699,6 +138,7 @@ pub fn calc_outs(
         *v = 0.0;
     }
     out.time = time;
+    out.values[0] = time;
     let di = &r.di;
     let cs = &r.cs;
     let QD2T = &r.QD2T;
@@ -1107,24 +547,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn aliases_and_signs_resolve() {
-        let (n, u, s) = select("RootMOoP1").unwrap();
-        assert_eq!((n, u, s.sign), ("RootMyc1", "(kN\u{b7}m)", 1.0));
-        let (n, _, s) = select("-TipDxc2").unwrap();
-        assert_eq!((n, s.sign), ("TipDxc2", -1.0));
-        let (n, _, _) = select("oopdefl1").unwrap();
-        assert_eq!(n, "TipDxc1");
-        assert!(select("NoSuchChannel").is_none());
-    }
-
-    #[test]
-    fn channel_table_is_consistent() {
+    fn slots_follow_fast_allouts_indices() {
         let outs = AllOuts::new();
-        assert_eq!(CHANNELS.len(), 533);
-        assert_eq!(outs.index.len(), CHANNELS.len(), "primary names are unique");
-        for c in CHANNELS {
-            assert!(c.1.contains(&c.0.to_ascii_uppercase().as_str()), "{} selects itself", c.0);
-        }
+        assert_eq!(outs.values.len(), Channel::COUNT);
+        assert_eq!(outs.index["RootMyc1"], Channel::RootMyc1.index());
+        assert_eq!(outs.index.len(), Channel::COUNT, "primary names are unique");
     }
 
     fn loaded_turbine(nb: usize) -> StructParams {

@@ -21,6 +21,7 @@ use std::time::{Duration, Instant};
 
 use crate::error::SimError;
 use crate::output::calcouts::{calc_outs, AllOuts, OutputInputs, OutputParams};
+use crate::output::channels::OutParam;
 use crate::structure::params::*;
 use crate::structure::rths::{Forcing, RtHS, StructInputs};
 use crate::structure::solver::Integrator;
@@ -40,8 +41,8 @@ pub trait OutputSink {
 /// Collects rows in memory (tests, the scoreboard).
 #[derive(Debug, Default)]
 pub struct MemorySink {
-    /// Slots of the channels to keep, with their signs.
-    pub channels: Vec<crate::output::calcouts::Selected>,
+    /// The channels to keep (a resolved OutList).
+    pub channels: Vec<OutParam>,
     pub times: Vec<f64>,
     pub rows: Vec<Vec<f64>>,
 }
@@ -49,7 +50,30 @@ pub struct MemorySink {
 impl OutputSink for MemorySink {
     fn row(&mut self, time: f64, outs: &AllOuts) -> crate::Result<()> {
         self.times.push(time);
-        self.rows.push(self.channels.iter().map(|c| c.sign * outs.values[c.slot]).collect());
+        self.rows.push(self.channels.iter().map(|c| c.value(&outs.values)).collect());
+        Ok(())
+    }
+}
+
+/// Writes rows to a FAST `.out` file (WrOutput).
+pub struct OutFileSink {
+    pub channels: Vec<OutParam>,
+    pub writer: crate::output::out_file::OutWriter,
+    row: Vec<f64>,
+}
+
+impl OutFileSink {
+    pub fn new(channels: Vec<OutParam>, writer: crate::output::out_file::OutWriter) -> Self {
+        let row = Vec::with_capacity(channels.len());
+        OutFileSink { channels, writer, row }
+    }
+}
+
+impl OutputSink for OutFileSink {
+    fn row(&mut self, time: f64, outs: &AllOuts) -> crate::Result<()> {
+        self.row.clear();
+        self.row.extend(self.channels.iter().map(|c| c.value(&outs.values)));
+        self.writer.write_row(time, &self.row)?;
         Ok(())
     }
 }
@@ -412,7 +436,7 @@ pub fn initial_states(ic: &InitialConditions, di: &DofIndex) -> InitialStates {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::output::calcouts::select;
+    use crate::output::channels::{resolve, OutChannelSpec};
     use crate::structure::rths::{Loads, NoForcing};
 
     struct Quiet;
@@ -459,9 +483,8 @@ mod tests {
         let cfg = RunConfig { DT: 0.01, TMax: 2.0, TStart: 1.0, DecFact: 5, SttsTime: 1.0 };
         let mut sim = Simulation::new(p, OutputParams::default(), s0.dofs.clone(), &s0.Q, &s0.QD, StructInputs::default(), cfg).unwrap();
         let mut sink = MemorySink::default();
-        for n in ["LSSTipVxa", "LSSTipPxa", "RootFzc1"] {
-            sink.channels.push(select(n).unwrap().2);
-        }
+        let names: Vec<(String, usize)> = ["LSSTipVxa", "LSSTipPxa", "RootFzc1"].iter().map(|n| (n.to_string(), 1)).collect();
+        sink.channels = resolve(&names, &OutChannelSpec::default(), std::path::Path::new("test.fst")).unwrap();
         let report = sim.run(&mut Quiet, &mut sink).unwrap();
         // As FAST, the loop ends once the time passes TMax: 200 * 0.01 is exactly 2.0.
         assert_eq!(report.steps, 201);
