@@ -374,7 +374,7 @@ mod tests {
         assert!(orthonormal(&m) < 1e-14);
         // To first order the matrix is I + skew: T(1,2) = theta3, T(1,3) = -theta2, T(2,3) = theta1.
         assert!((m[(0, 1)] - 0.03).abs() < 1e-3);
-        assert!((m[(0, 2)] + 0.02).abs() < 1e-3);
+        assert!((m[(0, 2)] - 0.02).abs() < 1e-3);
         assert!((m[(1, 2)] - 0.01).abs() < 1e-3);
         let (m, large) = smll_rot_trans(0.5, 0.0, 0.0);
         assert!(large);
