@@ -1,7 +1,11 @@
-//! `curvefast check DECK.fst`.
+//! `curvefast check DECK.fst`: reads and validates a deck and every file it names, then prints
+//! a short summary. Exit status 0 when the deck is good; bad input is returned as an error
+//! (main prints it and exits non-zero).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use curvefast::input::deck::Deck;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -9,6 +13,73 @@ pub struct Args {
     pub deck: PathBuf,
 }
 
+/// The enabled degrees of freedom, by their FAST flag names.
+fn dofs(d: &Deck) -> Vec<&'static str> {
+    let p = &d.primary;
+    let mut v = Vec::new();
+    let mut add = |on: bool, name: &'static str| {
+        if on {
+            v.push(name)
+        }
+    };
+    add(p.FlapDOF1, "FlapDOF1");
+    add(p.FlapDOF2, "FlapDOF2");
+    add(p.EdgeDOF, "EdgeDOF");
+    add(p.TorsDOF, "TorsDOF");
+    add(p.TeetDOF, "TeetDOF");
+    add(p.DrTrDOF, "DrTrDOF");
+    add(p.GenDOF, "GenDOF");
+    add(p.YawDOF, "YawDOF");
+    add(p.TwFADOF1, "TwFADOF1");
+    add(p.TwFADOF2, "TwFADOF2");
+    add(p.TwSSDOF1, "TwSSDOF1");
+    add(p.TwSSDOF2, "TwSSDOF2");
+    if let Some(f) = &d.furl {
+        add(f.RFrlDOF, "RFrlDOF");
+        add(f.TFrlDOF, "TFrlDOF");
+    }
+    if let Some(pf) = &d.platform {
+        add(pf.PtfmSgDOF, "PtfmSgDOF");
+        add(pf.PtfmSwDOF, "PtfmSwDOF");
+        add(pf.PtfmHvDOF, "PtfmHvDOF");
+        add(pf.PtfmRDOF, "PtfmRDOF");
+        add(pf.PtfmPDOF, "PtfmPDOF");
+        add(pf.PtfmYDOF, "PtfmYDOF");
+    }
+    v
+}
+
+/// The summary lines printed for a good deck.
+pub fn summary(d: &Deck) -> Vec<String> {
+    let p = &d.primary;
+    let dof = dofs(d);
+    let mut out = vec![
+        format!("{}: deck OK", d.fst_path.display()),
+        format!("  title:      {}", p.FTitle),
+        format!("  rotor:      NumBl {}, TipRad {} m, HubHt {:.4} m", p.NumBl, p.TipRad, p.hub_height()),
+        format!(
+            "  DOFs:       {} enabled{}{}",
+            dof.len(),
+            if dof.is_empty() { "" } else { ": " },
+            dof.join(" ")
+        ),
+        format!("  nodes:      TwrNodes {}", p.TwrNodes),
+        format!("  outputs:    {} channels", p.OutList.len()),
+        format!(
+            "  analysis:   {}",
+            if p.AnalMode == 2 { "linearization (AnalMode 2)" } else { "time-marching simulation (AnalMode 1)" }
+        ),
+    ];
+    if p.ADAMSPrep != 1 {
+        out.push(format!("  note:       ADAMSPrep {} (no ADAMS dataset is built by this program)", p.ADAMSPrep));
+    }
+    out
+}
+
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
-    Err(curvefast::Error::Unsupported(format!("{}: deck checking is not available yet", args.deck.display())))
+    let deck = Deck::load(&args.deck)?;
+    for l in summary(&deck) {
+        println!("{l}");
+    }
+    Ok(ExitCode::SUCCESS)
 }
