@@ -166,64 +166,54 @@ impl BladeFile {
         t.com("distributed blade parameters")?;
         t.com("distributed-blade-parameter names")?;
         t.com("distributed-blade-parameter units")?;
+        // Each station needs a line: the capacity is bounded by the file, whatever the count says.
         let remaining = src.lines.len().saturating_sub(t.cur.line_no() - 1);
-        if NBlInpSt > remaining {
-            return Err(t.invalid(
-                "NBlInpSt",
-                format!("is {NBlInpSt} but only {remaining} lines follow the table header"),
-            ));
-        }
-        let mut stations = Vec::with_capacity(NBlInpSt);
+        let mut stations = Vec::with_capacity(NBlInpSt.min(remaining));
         let mut prev = 0.0;
         for i in 1..=NBlInpSt {
             let ncols = if adams || t.peek_reals(17).len() >= 17 { 17 } else { 6 };
             let r = t.row("BlFract", i, ncols)?;
-            let row = format!("BlFract({i})");
             let col = |c: &str| format!("{c}({i})");
             check_fraction(&t, "BlFract", i, NBlInpSt, r[0], prev)?;
             prev = r[0];
-            let bad = |msg: String| t.invalid(&row, msg);
+            // Column problems are reported at the row's line under the column's name.
+            let bad = |c: &str, msg: String| t.invalid(&col(c), msg);
             if !(0.0..=1.0).contains(&r[1]) {
-                return Err(bad(format!("{} must be between 0 and 1 (inclusive), found {}", col("AeroCent"), r[1])));
+                return Err(bad("AeroCent", format!("must be between 0 and 1 (inclusive), found {}", r[1])));
             }
             if !(r[2] > -180.0 && r[2] <= 180.0) {
-                return Err(bad(format!(
-                    "{} must be greater than -180 and less than or equal to 180, found {}",
-                    col("StrcTwst"),
-                    r[2]
-                )));
+                return Err(bad("StrcTwst", format!("must be greater than -180 and less than or equal to 180, found {}", r[2])));
             }
             for (j, c) in ["BMassDen", "FlpStff", "EdgStff"].iter().enumerate() {
                 if r[j + 3] <= 0.0 {
-                    return Err(bad(format!("{} must be greater than zero, found {}", col(c), r[j + 3])));
+                    return Err(bad(c, format!("must be greater than zero, found {}", r[j + 3])));
                 }
             }
             let adams_cols = if ncols == 17 {
                 if adams {
                     for (j, c) in ["GJStff", "EAStff"].iter().enumerate() {
                         if r[j + 6] <= 0.0 {
-                            return Err(bad(format!("{} must be greater than zero, found {}", col(c), r[j + 6])));
+                            return Err(bad(c, format!("must be greater than zero, found {}", r[j + 6])));
                         }
                     }
                     if !(r[8] > -1.0 && r[8] < 1.0) {
-                        return Err(bad(format!(
-                            "{} (the blade flap/twist coupling coefficient) must be between -1 and 1 (exclusive), found {}",
-                            col("Alpha"),
-                            r[8]
-                        )));
+                        return Err(bad(
+                            "Alpha",
+                            format!("(the blade flap/twist coupling coefficient) must be between -1 and 1 (exclusive), found {}", r[8]),
+                        ));
                     }
                     for (j, c) in ["FlpIner", "EdgIner"].iter().enumerate() {
                         if r[j + 9] < 0.0 {
-                            return Err(bad(format!("{} must not be less than zero, found {}", col(c), r[j + 9])));
+                            return Err(bad(c, format!("must not be less than zero, found {}", r[j + 9])));
                         }
                     }
                     // The reference axis must start on the pitch axis (FAST tests row 1's
                     // offsets on every row; they can only fail at row 1).
                     if i == 1 && (r[11] != 0.0 || r[12] != 0.0) {
-                        return Err(bad(format!(
-                            "both PrecrvRef(1) and PreswpRef(1) must be zero, found {} and {}",
-                            r[11], r[12]
-                        )));
+                        return Err(bad(
+                            "PrecrvRef",
+                            format!("and PreswpRef(1) must both be zero, found {} and {}", r[11], r[12]),
+                        ));
                     }
                 }
                 Some(BladeAdamsCols {

@@ -413,11 +413,11 @@ impl PrimaryFile {
         }
 
         // Header: two lines skipped, the title, one line skipped (`READ (UnIn,'(//,A,/)')`).
-        t.cur.skip(2, "file header")?;
+        t.cur.skip(2, "FTitle")?;
         let (_, title) = t.cur.line("FTitle")?;
         let FTitle = title.trim().to_string();
         t.lines.insert("FTitle", t.cur.last_line_no());
-        t.cur.skip(1, "file header")?;
+        t.cur.skip(1, "FTitle")?;
 
         // Simulation control.
         t.com("simulation control parameters")?;
@@ -915,7 +915,7 @@ impl PrimaryFile {
                 &src.path,
                 Some(t.cur.last_line_no().max(1)),
                 "OutList",
-                "no output channels specified",
+                "must list at least one output channel for a time-marching simulation (none specified)",
             ));
         }
 

@@ -138,7 +138,8 @@ fn fortran_int(input: &str) -> IResult<&str, &str> {
 pub fn parse_real(token: &str) -> Option<f64> {
     let t = token.trim();
     match fortran_real(t) {
-        Ok(("", s)) => s.replace(['d', 'D', 'q', 'Q'], "e").parse::<f64>().ok(),
+        // Out-of-range exponents (1E999) overflow in Fortran too: refused, never infinite.
+        Ok(("", s)) => s.replace(['d', 'D', 'q', 'Q'], "e").parse::<f64>().ok().filter(|v| v.is_finite()),
         _ => None,
     }
 }
@@ -371,7 +372,7 @@ impl<'a> Cursor<'a> {
                 // A blank line inside the list: Fortran's list-directed read skips it.
                 continue;
             };
-            if first.text.len() >= 3 && first.text[..3].eq_ignore_ascii_case("END") {
+            if first.text.get(..3).is_some_and(|s| s.eq_ignore_ascii_case("END")) {
                 return Ok(names);
             }
             for w in first.text.split([' ', '\t', ',', ';', '"', '\'']) {
@@ -685,7 +686,7 @@ mod tests {
         ] {
             assert_eq!(parse_real(s), Some(v), "{s}");
         }
-        for s in ["abc", "1.0.0", "", "1e", "e5", "--1", "1,0", "nan", "inf"] {
+        for s in ["abc", "1.0.0", "", "1e", "e5", "--1", "1,0", "nan", "inf", "1e999", "-1D400"] {
             assert_eq!(parse_real(s), None, "{s}");
         }
     }

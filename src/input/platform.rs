@@ -637,27 +637,24 @@ impl PlatformFile {
             t.com("mooring line parameter names")?;
             t.com("mooring line parameter units")?;
             if LineMod == 1 {
-                let remaining = t.cur.source().lines.len().saturating_sub(t.cur.line_no() - 1);
-                if NumLines > remaining {
-                    return Err(t.invalid("NumLines", format!("is {NumLines} but only {remaining} lines follow")));
-                }
                 for i in 1..=NumLines {
                     let r = t.row("LRadAnch", i, 12)?;
-                    let row = format!("LRadAnch({i})");
-                    let msgs: [(bool, String, f64); 8] = [
-                        (r[0] >= 0.0, format!("LRadAnch({i}) must not be less than zero"), r[0]),
-                        (r[3] >= 0.0, format!("LRadFair({i}) must not be less than zero"), r[3]),
-                        (r[5] >= twr_draft, format!("LDrftFair({i}) must not be less than TwrDraft"), r[5]),
-                        (r[2] >= r[5], format!("LDpthAnch({i}) must not be less than LDrftFair({i})"), r[2]),
-                        (r[6] > 0.0, format!("LUnstrLen({i}) must be greater than zero"), r[6]),
-                        (r[7] >= 0.0, format!("LDiam({i}) must not be less than zero"), r[7]),
-                        (r[8] >= 0.0, format!("LMassDen({i}) must not be less than zero"), r[8]),
-                        (r[9] > 0.0, format!("LEAStff({i}) must be greater than zero"), r[9]),
+                    // Column problems are reported at the row's line under the column's name.
+                    let v = |c: &str| format!("{c}({i})");
+                    let checks: [(bool, &str, String, f64); 9] = [
+                        (r[0] >= 0.0, "LRadAnch", "must not be less than zero".into(), r[0]),
+                        (r[3] >= 0.0, "LRadFair", "must not be less than zero".into(), r[3]),
+                        (r[5] >= twr_draft, "LDrftFair", format!("must not be less than TwrDraft ({twr_draft})"), r[5]),
+                        (r[2] >= r[5], "LDpthAnch", format!("must not be less than LDrftFair({i}) ({})", r[5]), r[2]),
+                        (r[6] > 0.0, "LUnstrLen", "must be greater than zero".into(), r[6]),
+                        (r[7] >= 0.0, "LDiam", "must not be less than zero".into(), r[7]),
+                        (r[8] >= 0.0, "LMassDen", "must not be less than zero".into(), r[8]),
+                        (r[9] > 0.0, "LEAStff", "must be greater than zero".into(), r[9]),
+                        (r[11] > 0.0, "LTenTol", "must be greater than zero".into(), r[11]),
                     ];
-                    for (ok, msg, v) in msgs {
-                        check(t, ok, &row, &msg, v)?;
+                    for (ok, c, msg, x) in checks {
+                        check(t, ok, &v(c), &msg, x)?;
                     }
-                    check(t, r[11] > 0.0, &row, &format!("LTenTol({i}) must be greater than zero"), r[11])?;
                     lines.push(MooringLine {
                         LRadAnch: r[0],
                         LAngAnch: r[1] * D2R,

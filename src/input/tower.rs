@@ -189,14 +189,9 @@ impl TowerFile {
         t.com("distributed-tower-parameter names")?;
         t.com("distributed-tower-parameter units")?;
         // Guard the allocation against absurd counts: each station needs a line.
+        // Each station needs a line: the capacity is bounded by the file, whatever the count says.
         let remaining = src.lines.len().saturating_sub(t.cur.line_no() - 1);
-        if NTwInpSt > remaining {
-            return Err(t.invalid(
-                "NTwInpSt",
-                format!("is {NTwInpSt} but only {remaining} lines follow the table header"),
-            ));
-        }
-        let mut stations = Vec::with_capacity(NTwInpSt);
+        let mut stations = Vec::with_capacity(NTwInpSt.min(remaining));
         let mut prev = 0.0;
         for i in 1..=NTwInpSt {
             let ncols = if adams || t.peek_reals(10).len() >= 10 { 10 } else { 4 };
@@ -206,19 +201,19 @@ impl TowerFile {
             prev = r[0];
             for (j, c) in ["TMassDen", "TwFAStif", "TwSSStif"].iter().enumerate() {
                 if r[j + 1] <= 0.0 {
-                    return Err(t.invalid(&row_name("HtFract"), format!("{} must be greater than zero, found {}", row_name(c), r[j + 1])));
+                    return Err(t.invalid(&row_name(c), format!("must be greater than zero, found {}", r[j + 1])));
                 }
             }
             let adams_cols = if ncols == 10 {
                 if adams {
                     for (j, c) in ["TwGJStif", "TwEAStif"].iter().enumerate() {
                         if r[j + 4] <= 0.0 {
-                            return Err(t.invalid(&row_name("HtFract"), format!("{} must be greater than zero, found {}", row_name(c), r[j + 4])));
+                            return Err(t.invalid(&row_name(c), format!("must be greater than zero, found {}", r[j + 4])));
                         }
                     }
                     for (j, c) in ["TwFAIner", "TwSSIner"].iter().enumerate() {
                         if r[j + 6] < 0.0 {
-                            return Err(t.invalid(&row_name("HtFract"), format!("{} must not be less than zero, found {}", row_name(c), r[j + 6])));
+                            return Err(t.invalid(&row_name(c), format!("must not be less than zero, found {}", r[j + 6])));
                         }
                     }
                 }
