@@ -163,9 +163,18 @@ fn primary_output_list_limits() {
 
 // ------------------------------------------------------------------ deck and referenced files
 
+/// A temporary directory removed when dropped.
+struct TmpDir(PathBuf);
+
+impl Drop for TmpDir {
+    fn drop(&mut self) {
+        std::fs::remove_dir_all(&self.0).ok();
+    }
+}
+
 /// Test NN's primary file in a fresh temporary directory, its file names made absolute (so
 /// that the other files are found where they are), after `edit`.
-fn deck_copy(n: u32, tag: &str, edit: impl Fn(String) -> String) -> (PathBuf, PathBuf) {
+fn deck_copy(n: u32, tag: &str, edit: impl Fn(String) -> String) -> (PathBuf, TmpDir) {
     let tmp = std::env::temp_dir().join(format!("cf_readers_bad_{}_{tag}", std::process::id()));
     std::fs::create_dir_all(&tmp).unwrap();
     let src = edit(text(&format!("Test{n:02}.fst")));
@@ -187,7 +196,7 @@ fn deck_copy(n: u32, tag: &str, edit: impl Fn(String) -> String) -> (PathBuf, Pa
     }
     let fst = tmp.join(format!("Test{n:02}.fst"));
     std::fs::write(&fst, out.chars().map(|c| c as u8).collect::<Vec<u8>>()).unwrap();
-    (fst, tmp)
+    (fst, TmpDir(tmp))
 }
 
 /// The error of loading a deck that must not load (no Debug dump of a whole deck on success).
@@ -203,52 +212,49 @@ fn deck_missing_files() {
     // The primary file itself.
     starts(deck_err(Path::new("no/such/Deck.fst")), "no/such/Deck.fst: file cannot be read");
     // The tower file.
-    let (fst, tmp) = deck_copy(1, "twr", |t| set_line(&t, 135, "\"NoTower.dat\"   TwrFile"));
+    let (fst, _tmp) = deck_copy(1, "twr", |t| set_line(&t, 135, "\"NoTower.dat\"   TwrFile"));
     starts(
         deck_err(&fst),
         &format!("{}:135: TwrFile names file \"NoTower.dat\", which does not exist", fst.display()),
     );
     // A blade file (blade 2 differs from blade 1).
-    let (fst2, _) = deck_copy(1, "bld", |t| set_line(&t, 158, "\"..\\Blades\\Gone.dat\"  BldFile(2)"));
+    let (fst2, _gfst2) = deck_copy(1, "bld", |t| set_line(&t, 158, "\"..\\Blades\\Gone.dat\"  BldFile(2)"));
     starts(
         deck_err(&fst2),
         &format!("{}:158: BldFile(2) names file \"..\\Blades\\Gone.dat\", which does not exist", fst2.display()),
     );
     // The platform file when PtfmModel = 1.
-    let (fst3, _) = deck_copy(1, "ptfm", |t| set_line(&set_line(&t, 131, "1 PtfmModel"), 132, "\"NoPlatform.dat\" PtfmFile"));
+    let (fst3, _gfst3) = deck_copy(1, "ptfm", |t| set_line(&set_line(&t, 131, "1 PtfmModel"), 132, "\"NoPlatform.dat\" PtfmFile"));
     starts(deck_err(&fst3), &format!("{}:132: PtfmFile names file \"NoPlatform.dat\"", fst3.display()));
     // The furling file when Furling.
-    let (fst4, _) = deck_copy(15, "furl", |t| t.replacen("\"SWRT_Furl.dat\"", "\"NoFurl.dat\"", 1));
+    let (fst4, _gfst4) = deck_copy(15, "furl", |t| t.replacen("\"SWRT_Furl.dat\"", "\"NoFurl.dat\"", 1));
     let e = deck_err(&fst4);
     assert!(e.contains(": FurlFile names file \"NoFurl.dat\", which does not exist"), "{e}");
     // The linearization file when AnalMode = 2 (Test01 names AWT_Linear.dat, which exists,
     // so name a missing one).
-    let (fst5, _) = deck_copy(14, "lin", |t| t.replacen("\"Baseline_Linear.dat\"", "\"NoLinear.dat\"", 1));
+    let (fst5, _gfst5) = deck_copy(14, "lin", |t| t.replacen("\"Baseline_Linear.dat\"", "\"NoLinear.dat\"", 1));
     let e = deck_err(&fst5);
     assert!(e.contains(": LinFile names file \"NoLinear.dat\", which does not exist"), "{e}");
-    std::fs::remove_dir_all(&tmp).ok();
 }
 
 #[test]
 fn deck_linearization_conditions() {
-    let (fst, tmp) = deck_copy(14, "lincond", |t| t.replacen("   0        YCMode", "   1        YCMode", 1));
+    let (fst, _tmp) = deck_copy(14, "lincond", |t| t.replacen("   0        YCMode", "   1        YCMode", 1));
     let e = deck_err(&fst);
     assert!(e.contains(".fst:13: YCMode FAST can't linearize a model with yaw control enabled"), "{e}");
-    let (fst, _) = deck_copy(14, "lincond2", |t| {
+    let (fst, _gfst) = deck_copy(14, "lincond2", |t| {
         let p = PrimaryFile::parse(&SourceFile::from_str(Path::new("x.fst"), &t)).unwrap();
         let n = p.line_of("THSSBrDp").unwrap();
         set_line(&t, n, "0.0 THSSBrDp")
     });
     let e = deck_err(&fst);
     assert!(e.contains("THSSBrDp FAST can't linearize a model during a high-speed shaft brake shutdown event"), "{e}");
-    std::fs::remove_dir_all(&tmp).ok();
 }
 
 #[test]
 fn deck_rigid_base_above_tower_top() {
-    let (fst, tmp) = deck_copy(1, "rbht", |t| set_line(&t, 89, "50.0 TwrRBHt"));
+    let (fst, _tmp) = deck_copy(1, "rbht", |t| set_line(&t, 89, "50.0 TwrRBHt"));
     starts(deck_err(&fst), &format!("{}:89: TwrRBHt must be less than TowerHt + TwrDraft", fst.display()));
-    std::fs::remove_dir_all(&tmp).ok();
 }
 
 // ------------------------------------------------------------------ tower file
@@ -441,4 +447,31 @@ fn linear_bad_input() {
     let e = LinearFile::parse(&SourceFile::from_str(Path::new("AWT_Linear.dat"), &set_line(&t, 14, "4,5,6")), &uneven)
         .unwrap_err();
     starts(e, "AWT_Linear.dat:14: CntrlInpt all blade pitch angles (BlPitch) must be identical");
+}
+
+#[test]
+fn deck_checks_against_aerodyn_and_channel_catalogue() {
+    // Test01's AeroDyn file has 10 blade elements.
+    let (fst, _tmp) = deck_copy(1, "gage", |t| set_line(&t, 182, " 3,5,11      BldGagNd"));
+    starts(
+        deck_err(&fst),
+        &format!("{}:182: BldGagNd values must be between 1 and 10 (BldNodes, inclusive), found 11", fst.display()),
+    );
+    let (fst, _gfst) = deck_copy(1, "pspn", |t| set_line(&t, 80, "   0        PSpnElN"));
+    starts(deck_err(&fst), &format!("{}:80: PSpnElN must be between 1 and 10 (BldNodes, inclusive), found 0", fst.display()));
+    let (fst, _gfst) = deck_copy(1, "chan", |t| set_line(&t, 194, "\"RotTorq, NoSuchChan\""));
+    starts(deck_err(&fst), &format!("{}:194: OutList NoSuchChan is not an available output channel", fst.display()));
+}
+
+#[test]
+fn deck_tail_fin_airfoil_must_exist() {
+    let tmp = std::env::temp_dir().join(format!("cf_readers_bad_{}_tfin", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let furl = set_line(&text("SWRT_Furl.dat"), 72, "   99       TFinNFoil");
+    let furl_path = tmp.join("Furl.dat");
+    std::fs::write(&furl_path, furl).unwrap();
+    let fp = furl_path.display().to_string();
+    let (fst, _gfst) = deck_copy(15, "tfin", move |t| t.replacen("\"SWRT_Furl.dat\"", &format!("\"{fp}\""), 1));
+    let e = deck_err(&fst);
+    assert!(e.starts_with(&format!("{}:72: TFinNFoil must be between 1 and NumFoil", furl_path.display())), "{e}");
 }

@@ -8,6 +8,10 @@
 //! datasets; ADAMSPrep 2/3 is reported at run time). The same blade file named for several
 //! blades is read once and shared, as FAST does.
 //!
+//! The AeroDyn file is read whatever CompAero says, as FAST's `AeroInput` is: the structural
+//! model is discretized at AeroDyn's blade elements (BldNodes, RNodes) even without
+//! aerodynamic loads, so [`Deck::aerodyn`] is always `Some` after [`Deck::load`].
+//!
 //! Not read here: the noise file (CompNoise; no noise model in this program, its path is only
 //! resolved so that a missing file is reported).
 #![allow(non_snake_case)]
@@ -15,6 +19,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::InputError;
+use crate::input::aerodyn::{AeroDynInput, InfModel, StallMod};
 use crate::input::blade::BladeFile;
 use crate::input::fst::PrimaryFile;
 use crate::input::furl::FurlFile;
@@ -22,6 +27,7 @@ use crate::input::linear::{LinContext, LinearFile};
 use crate::input::paths;
 use crate::input::platform::{PlatformFile, PtfmContext};
 use crate::input::tower::TowerFile;
+use crate::output::channels::{self, OutChannelSpec, OutParam};
 
 /// The resolved paths of every file the deck names and this program reads (or checks).
 #[derive(Debug, Clone, PartialEq)]
@@ -38,7 +44,7 @@ pub struct DeckPaths {
 }
 
 /// A FAST v7 deck read and checked.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Deck {
     /// The primary file as given.
     pub fst_path: PathBuf,
@@ -52,6 +58,8 @@ pub struct Deck {
     pub platform: Option<PlatformFile>,
     /// Present when AnalMode = 2.
     pub linear: Option<LinearFile>,
+    /// The AeroDyn input and the files it names; always read (see the module doc).
+    pub aerodyn: Option<AeroDynInput>,
     pub paths: DeckPaths,
 }
 
@@ -85,6 +93,7 @@ impl Deck {
         let tower = TowerFile::read_for(&tower_path, adams_prep)?;
 
         let aerodyn_path = resolve(&primary, "ADFile", &primary.ADFile)?;
+        let aerodyn = AeroDynInput::read(&aerodyn_path)?;
 
         // Blades: a file named again for the next blade is not read again.
         let mut blades: Vec<BladeFile> = Vec::with_capacity(primary.NumBl);
@@ -118,6 +127,7 @@ impl Deck {
             furl,
             platform,
             linear,
+            aerodyn: Some(aerodyn),
             paths: DeckPaths {
                 tower: tower_path,
                 blades: blade_paths,
@@ -145,10 +155,71 @@ impl Deck {
             ));
         }
 
+        if let Some(ad) = &self.aerodyn {
+            // Input(): the tail-fin airfoil must exist (TFinNFoil is 1 when there is no furling file).
+            if let Some(f) = &self.furl {
+                if f.TFinNFoil < 1 || f.TFinNFoil as usize > ad.NumFoil {
+                    return Err(f.error(
+                        "TFinNFoil",
+                        format!("must be between 1 and NumFoil ({}, inclusive), found {}", ad.NumFoil, f.TFinNFoil),
+                    ));
+                }
+            }
+            for v in &p.BldGagNd {
+                if *v < 1 || *v as usize > ad.BldNodes {
+                    return Err(p.error(
+                        "BldGagNd",
+                        format!("values must be between 1 and {} (BldNodes, inclusive), found {v}", ad.BldNodes),
+                    ));
+                }
+            }
+            // FAST v7 skips the PSpnElN line and checks its default, 1; a value written there is
+            // checked the same way so that a deck meant for a later FAST is not silently accepted.
+            if let Some(v) = p.PSpnElN {
+                if v < 1 || v as usize > ad.BldNodes {
+                    return Err(p.error(
+                        "PSpnElN",
+                        format!("must be between 1 and {} (BldNodes, inclusive), found {v}", ad.BldNodes),
+                    ));
+                }
+            }
+        }
+
         if p.AnalMode == 2 && p.ADAMSPrep != 2 {
             self.check_linearization()?;
         }
+
+        // ChckOutLst: every name must be a channel of FAST's catalogue.
+        self.resolve_outputs()?;
         Ok(())
+    }
+
+    /// What FAST's ChckOutLst needs to know of the turbine to flag invalid channels.
+    pub fn out_channel_spec(&self) -> OutChannelSpec {
+        let p = &self.primary;
+        let (hydro, nwk, nlines) = match &self.platform {
+            Some(pf) => (
+                pf.CompHydro,
+                pf.monopile.as_ref().map(|m| m.NWaveKin).or(pf.floating.as_ref().map(|f| f.NWaveKin)).unwrap_or(0),
+                pf.floating.as_ref().map(|f| f.NumLines).unwrap_or(0),
+            ),
+            None => (false, 0, 0),
+        };
+        OutChannelSpec {
+            NumBl: p.NumBl,
+            NBlGages: p.NBlGages,
+            NTwGages: p.NTwGages,
+            CompAero: p.CompAero,
+            CompHydro: hydro,
+            NWaveKin: nwk,
+            NumLines: nlines,
+        }
+    }
+
+    /// The output list resolved against FAST's channel catalogue (ChckOutLst).
+    pub fn resolve_outputs(&self) -> Result<Vec<OutParam>, InputError> {
+        let names: Vec<(String, usize)> = self.primary.OutList.iter().map(|c| (c.name.clone(), c.line)).collect();
+        channels::resolve(&names, &self.out_channel_spec(), &self.primary.path)
     }
 
     /// The conditions FAST's `Input()` puts on a deck to be linearized (AnalMode = 2).
@@ -217,7 +288,41 @@ impl Deck {
                 }
             }
         }
+        if let (Some(ad), true) = (&self.aerodyn, p.CompAero) {
+            if ad.StallMod == StallMod::Beddoes {
+                return Err(InputError::invalid(
+                    &ad.path,
+                    ad.line_of("StallMod"),
+                    "StallMod",
+                    "FAST can't linearize the model when dynamic stall is engaged; set StallMod to STEADY",
+                ));
+            }
+            if ad.InfModel == InfModel::Dynin {
+                return Err(InputError::invalid(
+                    &ad.path,
+                    ad.line_of("InfModel"),
+                    "InfModel",
+                    "FAST can't linearize the model when DYNamic INflow is engaged; set InfModel to EQUIL",
+                ));
+            }
+        }
+        if let Some(ad) = &self.aerodyn {
+            if ad.AToler > 1.0e-6 {
+                // FAST tightens AToler itself (the model must use Deck::effective_atoler).
+                log::info!(
+                    "{}: AToler changed from {} to 1E-6 in order to reduce numerical errors during FAST linearization",
+                    ad.path.display(),
+                    ad.AToler
+                );
+            }
+        }
         Ok(())
+    }
+
+    /// The AeroDyn induction tolerance FAST uses: with AnalMode 2 `Input()` lowers AToler to
+    /// 1E-6 when it is larger; otherwise AeroDyn's own value.
+    pub fn effective_atoler(&self) -> Option<f64> {
+        self.aerodyn.as_ref().map(|ad| if self.primary.AnalMode == 2 { ad.AToler.min(1.0e-6) } else { ad.AToler })
     }
 
     /// Output channel names with their lines in the primary file.

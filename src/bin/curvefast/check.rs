@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use curvefast::input::deck::Deck;
+use curvefast::input::ff_wind::WindFileKind;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -49,8 +50,17 @@ fn dofs(d: &Deck) -> Vec<&'static str> {
     v
 }
 
+fn wind_kind_name(k: &WindFileKind) -> &'static str {
+    match k {
+        WindFileKind::HubHeight { .. } => "hub-height",
+        WindFileKind::Bladed { twr: Some(_), .. } => "full-field Bladed-style, with tower file",
+        WindFileKind::Bladed { .. } => "full-field Bladed-style",
+        WindFileKind::TurbSim { .. } => "full-field TurbSim",
+    }
+}
+
 /// The summary lines printed for a good deck.
-pub fn summary(d: &Deck) -> Vec<String> {
+pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
     let p = &d.primary;
     let dof = dofs(d);
     let mut out = vec![
@@ -63,22 +73,41 @@ pub fn summary(d: &Deck) -> Vec<String> {
             if dof.is_empty() { "" } else { ": " },
             dof.join(" ")
         ),
-        format!("  nodes:      TwrNodes {}", p.TwrNodes),
-        format!("  outputs:    {} channels", p.OutList.len()),
+        match &d.aerodyn {
+            Some(ad) => format!("  nodes:      BldNodes {}, TwrNodes {}", ad.BldNodes, p.TwrNodes),
+            None => format!("  nodes:      TwrNodes {}", p.TwrNodes),
+        },
+        {
+            let outs = d.resolve_outputs()?;
+            let invalid = outs.iter().filter(|o| o.invalid).count();
+            if invalid > 0 {
+                format!("  outputs:    {} channels ({invalid} invalid for this turbine, written as zero)", outs.len())
+            } else {
+                format!("  outputs:    {} channels", outs.len())
+            }
+        },
         format!(
             "  analysis:   {}",
             if p.AnalMode == 2 { "linearization (AnalMode 2)" } else { "time-marching simulation (AnalMode 1)" }
         ),
     ];
+    if let Some(ad) = &d.aerodyn {
+        out.push(format!(
+            "  wind:       {} ({}){}",
+            ad.WindFile,
+            wind_kind_name(&ad.Wind),
+            if p.CompAero { "" } else { "; CompAero is False, no aerodynamic loads" }
+        ));
+    }
     if p.ADAMSPrep != 1 {
         out.push(format!("  note:       ADAMSPrep {} (no ADAMS dataset is built by this program)", p.ADAMSPrep));
     }
-    out
+    Ok(out)
 }
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let deck = Deck::load(&args.deck)?;
-    for l in summary(&deck) {
+    for l in summary(&deck)? {
         println!("{l}");
     }
     Ok(ExitCode::SUCCESS)
