@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use crate::error::InputError;
 use crate::input::airfoil::{AirfoilFile, AirfoilOptions};
 use crate::input::ff_wind::{wind_kind_named, WindFileKind};
-use crate::input::grammar::{items, parse_int, parse_real, parse_reals, Cursor, SourceFile};
+use crate::input::grammar::{items, parse_int, parse_real, parse_reals, Cursor, LineMap, SourceFile};
 use crate::input::paths;
 
 const D2R: f64 = PI / 180.0;
@@ -248,8 +248,8 @@ pub struct AeroDynInput {
     /// Multiple-table option (the optional line after the element table).
     pub MultiTab: MultiTab,
     /// 1-based line of each variable (for later consistency checks by other modules), by name:
-    /// `Title`, `SysUnits`, ..., `BldNodes`, and `RNodes(i)` for element rows.
-    pub lines: Vec<(String, usize)>,
+    /// `Title`, `SysUnits`, ..., `FoilNm(i)`, `BldNodes`, and `RNodes(i)` for element rows.
+    pub lines: LineMap,
 }
 
 impl AeroDynInput {
@@ -266,7 +266,7 @@ impl AeroDynInput {
 
     /// The 1-based line a variable was read from, if recorded.
     pub fn line_of(&self, variable: &str) -> Option<usize> {
-        self.lines.iter().find(|(n, _)| n == variable).map(|&(_, l)| l)
+        self.lines.find(variable)
     }
 
     /// Parses an AeroDyn file already in memory; named files are resolved relative to `src.path`.
@@ -276,8 +276,8 @@ impl AeroDynInput {
             return Err(InputError::invalid(path, None, "Title", "expected, found an empty file"));
         }
         let mut c = src.cursor();
-        let mut lines: Vec<(String, usize)> = Vec::new();
-        let mut at = |name: &str, c: &Cursor| lines.push((name.to_string(), c.last_line_no()));
+        let mut lines = LineMap::default();
+        let mut at = |name: &str, c: &Cursor| lines.insert(name, c.last_line_no());
 
         let Title = c.line("Title")?.1.trim_end().to_string();
         at("Title", &c);
