@@ -67,7 +67,9 @@ fn aerodyn_bad_values() {
     // AeroDyn replaces TwrShad >= 1 and ShadHWid <= 0 (warning), as here.
     let a = parse_as("Test01_AD.ipt", &with_line(&with_line(&t, 12, "1.5 TwrShad"), 13, "-2 ShadHWid")).unwrap();
     assert_eq!(a.Tower, TowerInfluence::Shadow { TwrShad: 0.3, ShadHWid: 1.0, T_Shad_Refpt: 2.432 });
-    has(&err(&with_line(&t, 14, "0.0 T_Shad_Refpt")), "Test01_AD.ipt:14: T_Shad_Refpt must not be 0");
+    // T_Shad_Refpt = 0: AeroDyn's wake strength TShadC2 is zero, the shadow is off.
+    let a = parse_as("Test01_AD.ipt", &with_line(&t, 14, "0.0 T_Shad_Refpt")).unwrap();
+    assert_eq!(a.Tower.shadow_constants().unwrap().1, 0.0);
     has(&err(&with_line(&t, 15, "-1 AirDens")), "Test01_AD.ipt:15: AirDens must not be negative, found -1");
     // Zero density turns DYNIN off, as in AeroDyn.
     assert_eq!(parse_as("Test01_AD.ipt", &with_line(&t, 15, "0 AirDens")).unwrap().InfModel, InfModel::Equil);

@@ -145,7 +145,8 @@ pub enum TowerInfluence {
 
 impl TowerInfluence {
     /// AeroDyn's `TShadC1 = ShadHWid / sqrt(|T_Shad_Refpt|)` and `TShadC2 = TwrShad sqrt(|T_Shad_Refpt|)`
-    /// for the AeroDyn 12 model (`None` for NEWTOWER).
+    /// for the AeroDyn 12 model (`None` for NEWTOWER). AeroDyn applies the shadow only when
+    /// `TShadC2 > 0`; with `T_Shad_Refpt = 0`, `TShadC1` is infinite and `TShadC2` zero.
     pub fn shadow_constants(&self) -> Option<(f64, f64)> {
         match *self {
             TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt } => {
@@ -201,7 +202,7 @@ pub struct BladeElement {
 }
 
 /// An AeroDyn 12.x/13 primary input file with the files it names.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct AeroDynInput {
     /// The AeroDyn file read.
     pub path: PathBuf,
@@ -426,9 +427,14 @@ impl AeroDynInput {
             }
             let T_Shad_Refpt = c.real("T_Shad_Refpt")?;
             at("T_Shad_Refpt", &c);
-            // TShadC1 divides by sqrt(|T_Shad_Refpt|): zero would give an infinite wake width.
+            // TShadC2 = TwrShad sqrt(|T_Shad_Refpt|) vanishes with T_Shad_Refpt, and AeroDyn then
+            // skips the shadow altogether (TShadC1 becomes infinite but is never used).
             if T_Shad_Refpt == 0.0 && TwrShad > 0.0 {
-                return Err(c.error("T_Shad_Refpt", "must not be 0 when TwrShad > 0 (the wake width divides by its square root)"));
+                log::warn!(
+                    "{}:{}: T_Shad_Refpt = 0 turns the tower shadow off (AeroDyn's wake strength is TwrShad*sqrt(|T_Shad_Refpt|))",
+                    path.display(),
+                    c.last_line_no()
+                );
             }
             TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt }
         };

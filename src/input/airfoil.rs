@@ -192,6 +192,15 @@ impl AirfoilFile {
 
         // The rows, to end of file.
         let per = if opts.use_cm { 3 } else { 2 };
+        if !opts.use_cm && n > 1 && detect_cm(src) {
+            // AeroDyn reads the first 2 NTables values after AL as CL, CD pairs, so the tables
+            // of a file with CM columns are misaligned under NO_CM: as AeroDyn does, but said.
+            log::warn!(
+                "{}: the rows seem to hold CM columns, but NO_CM reads them as CL, CD pairs (as AeroDyn does); \
+                 the tables after the first are then misread",
+                path.display()
+            );
+        }
         let ncol = 1 + per * n;
         let var = if opts.use_cm { "AL, CL, CD, CM" } else { "AL, CL, CD" };
         let mut al = Vec::new();

@@ -5,6 +5,10 @@
 //! m/s, horizontal linear shear -, vertical power-law shear exponent -, vertical linear shear -,
 //! gust speed m/s); further items on a row are ignored and blank lines are skipped.
 //!
+//! The shears are scaled at evaluation time by InflowWind's reference height and width, which
+//! AeroDyn 13 sets to its `HH` and to the rotor diameter `2 R` (AeroDyn.f90, `AD_Init`); they are
+//! not in the file.
+//!
 //! HH_Init reads rows until the first one that fails, silently dropping anything after it, and
 //! lets a short row borrow values from the next line. This reader keeps the first rule for
 //! trailing text (logged) but refuses a short row, and refuses data rows found after a row that
