@@ -74,7 +74,7 @@ fn test01_values() {
 #[test]
 fn test06_backslashes_and_upper_case_dat() {
     let a = ad(6);
-    assert_eq!(a.FoilNm[0], "AeroData\\AOC\\S814_1.DAT ");
+    assert_eq!(a.FoilNm[0], "AeroData\\AOC\\S814_1.DAT");
     assert!(a.airfoils[0].path.ends_with("AeroData/AOC/S814_1.dat"));
     let f = &a.airfoils[0];
     // First row has a trailing comment; last row too.

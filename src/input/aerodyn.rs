@@ -238,7 +238,7 @@ pub struct AeroDynInput {
     pub DTAero: f64,
     /// Number of airfoil files.
     pub NumFoil: usize,
-    /// Airfoil file names as written.
+    /// Airfoil file names as written (trailing blanks dropped, as Fortran does).
     pub FoilNm: Vec<String>,
     /// The airfoil files, indexed like `FoilNm` (element `NFoil` n uses `airfoils[n - 1]`).
     pub airfoils: Vec<AirfoilFile>,
@@ -367,7 +367,7 @@ impl AeroDynInput {
             };
         }
 
-        let WindFile = c.string("WindFile")?;
+        let WindFile = c.string("WindFile")?.trim_end().to_string();
         at("WindFile", &c);
         let wind_line = c.last_line_no();
 
@@ -385,7 +385,7 @@ impl AeroDynInput {
             at("TwrPotent", &c);
             let TwrShadow = c.logical("TwrShadow")?;
             at("TwrShadow", &c);
-            let TwrFile = c.string("TwrFile")?;
+            let TwrFile = c.string("TwrFile")?.trim_end().to_string();
             at("TwrFile", &c);
             let tln = c.last_line_no();
             // Read after the airfoils in AeroDyn; the order does not matter for the result.
@@ -475,7 +475,8 @@ impl AeroDynInput {
         let mut foil_lines = Vec::with_capacity(NumFoil);
         for i in 0..NumFoil {
             let var = format!("FoilNm({})", i + 1);
-            FoilNm.push(c.string(&var)?);
+            // Fortran character variables cannot keep trailing blanks.
+            FoilNm.push(c.string(&var)?.trim_end().to_string());
             foil_lines.push(c.last_line_no());
             at(&var, &c);
         }
