@@ -255,3 +255,81 @@ fn wind_kind_rules() {
     assert!(e.contains("turb.wnd does not exist"), "{e}");
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// New-style header of turbulence type 1 (one component, TI from the summary file) or
+/// 7 (three components, two extra coherence reals).
+fn new_style(tt: i16, ncomp: usize, ny: i32, nz: i32, half_steps: i32, steps: usize) -> Vec<u8> {
+    let mut b = Vec::new();
+    push_i16(&mut b, -99);
+    push_i16(&mut b, tt);
+    if tt == 7 {
+        push_i32(&mut b, 0);
+        push_i32(&mut b, ncomp as i32);
+    }
+    for x in [3.0f32, 2.0, 1.0] {
+        push_f32(&mut b, x); // dz, dy, dx
+    }
+    push_i32(&mut b, half_steps);
+    push_f32(&mut b, 10.0);
+    for _ in 0..3 {
+        push_f32(&mut b, 50.0);
+    }
+    push_i32(&mut b, 0);
+    push_i32(&mut b, 1234);
+    push_i32(&mut b, nz);
+    push_i32(&mut b, ny);
+    if ncomp == 3 {
+        for _ in 0..6 {
+            push_f32(&mut b, 20.0);
+        }
+    }
+    if tt == 7 {
+        push_f32(&mut b, 12.0);
+        push_f32(&mut b, 0.0035);
+    }
+    for k in 0..steps * ny as usize * nz as usize * ncomp {
+        push_i16(&mut b, (k % 3000) as i16 - 1500);
+    }
+    b
+}
+
+#[test]
+fn bladed_new_style_types_1_and_7() {
+    let d = tmp("types");
+    let sum_path = d.join("t.sum");
+    std::fs::write(&sum_path, SUM.replace("     F  Clockwise", "     T  Clockwise")).unwrap();
+    let sum = BladedSummary::read(&sum_path).unwrap();
+    assert!(sum.CWise);
+    // Type 1: u only, header says 2 steps and the file holds 2 (even count).
+    let b = new_style(1, 1, 3, 2, 1, 2);
+    let ff = FullFieldWind::parse_bladed(&d.join("t.wnd"), &b, &sum, &sum_path).unwrap();
+    assert_eq!((ff.NFFComp, ff.NYGrids, ff.NZGrids, ff.NFFSteps), (1, 3, 2, 2));
+    let FullFieldFormat::Bladed { TI, TurbType, .. } = &ff.format else { panic!() };
+    assert_eq!((*TI, *TurbType), ([20.0, 10.0, 5.0], Some(1)));
+    // Header is 2+2+12+4+4+12+8+8 = 52 bytes; clockwise: file column 0 is iy = ny - 1.
+    let raw = |k: usize| ((k % 3000) as i16 - 1500) as f64;
+    let (it, iz, col) = (1, 1, 0);
+    let k = (it * 2 + iz) * 3 + col;
+    let v = ff.velocity(it, iz, 3 - 1 - col);
+    assert!((v[0] - 10.0 * (1.0 + 0.00001 * 20.0 * raw(k))).abs() < 1e-12);
+    assert_eq!((v[1], v[2]), (0.0, 0.0));
+    // Type 7: three components; odd step count (header 2, file 3).
+    let b = new_style(7, 3, 2, 2, 1, 3);
+    let ff = FullFieldWind::parse_bladed(&d.join("t.wnd"), &b, &sum, &sum_path).unwrap();
+    assert_eq!((ff.NFFComp, ff.NFFSteps), (3, 3));
+    let (it, iz, col, c) = (2, 0, 1, 2);
+    let k = ((it * 2 + iz) * 2 + col) * 3 + c;
+    assert!((ff.velocity(it, iz, 2 - 1 - col)[c] - 10.0 * 0.00001 * 5.0 * raw(k)).abs() < 1e-12);
+    // Unknown turbulence type, absurd grid, fewer steps than the header says.
+    let mut bad = new_style(1, 1, 3, 2, 1, 2);
+    bad[2] = 9;
+    let e = FullFieldWind::parse_bladed(&d.join("t.wnd"), &bad, &sum, &sum_path).unwrap_err().to_string();
+    assert!(e.contains("t.wnd: turbulence type 9 is not a full-field turbulence type"), "{e}");
+    let big = new_style(1, 1, 30000, 30000, 1, 0);
+    let e = FullFieldWind::parse_bladed(&d.join("t.wnd"), &big, &sum, &sum_path).unwrap_err().to_string();
+    assert!(e.contains("t.wnd: grid data") && e.contains("truncated"), "{e}");
+    let short = new_style(1, 1, 3, 2, 2, 3);
+    let e = FullFieldWind::parse_bladed(&d.join("t.wnd"), &short, &sum, &sum_path).unwrap_err().to_string();
+    assert!(e.contains("t.wnd: grid data 4 time steps") && e.contains("truncated"), "{e}");
+    std::fs::remove_dir_all(&d).ok();
+}

@@ -95,7 +95,13 @@ fn classify(path: &Path) -> Result<WindFileKind, String> {
     if file_name.get(..8).is_some_and(|h| h.eq_ignore_ascii_case("USERWIND")) {
         return Err("user-defined wind (USERWIND) is not supported".to_string());
     }
-    let find = |p: &Path| paths::find_existing(p).ok_or_else(|| format!("file {} does not exist", p.display()));
+    let find = |p: &Path| -> Result<PathBuf, String> {
+        let f = paths::find_existing(p).ok_or_else(|| format!("file {} does not exist", p.display()))?;
+        if f != p {
+            log::info!("wind file {} found as {} (case-insensitive match)", p.display(), f.display());
+        }
+        Ok(f)
+    };
     let Some(dot) = file_name.rfind('.') else {
         // No extension: a Bladed-style full-field file with ".wnd" appended.
         let wnd = find(&path.with_file_name(format!("{file_name}.wnd")))?;
