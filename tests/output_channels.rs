@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use curvefast::input::fst::PrimaryFile;
 use curvefast::input::grammar::SourceFile;
-use curvefast::output::channels::{resolve, Channel, OutChannelSpec};
+use curvefast::output::channels::{resolve, resolve_primary, Channel, OutChannelSpec};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -45,6 +45,9 @@ fn certtest_outlists_reproduce_reference_headers() {
         let deck = root().join(format!("legacy_inputs/fast-v7.00.01a-certtest/Test{n:02}.fst"));
         let (spec, names) = deck_outlist(&deck);
         let params = resolve(&names, &spec, &deck).unwrap_or_else(|e| panic!("{e}"));
+        let primary = PrimaryFile::read(&deck).unwrap();
+        assert_eq!(OutChannelSpec::from_primary(&primary), spec);
+        assert_eq!(resolve_primary(&primary).unwrap(), params);
         let (ref_names, ref_units) = reference_header(&out);
         let got_names: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
         let got_units: Vec<&str> = params.iter().map(|p| p.units.as_str()).collect();

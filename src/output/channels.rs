@@ -7,6 +7,12 @@
 //! `SELECT CASE` spells them) and the rule by which ChckOutLst declares it invalid for a turbine
 //! configuration.
 //!
+//! Primary names are FAST's parameter names (`LSSTipVxa`, `PtchPMzc1`, `HSShftV`); the familiar
+//! spellings (`RotSpeed`, `BldPitch1`, `GenSpeed`) are aliases, also available as associated
+//! constants (`Channel::RotSpeed == Channel::LSSTipVxa`). [`AllOuts`] is FAST's array of every
+//! channel's value at one time, indexed by `Channel`; [`resolve`] turns a deck's OutList into
+//! [`OutParam`]s and [`AllOuts::select`] gives the row to write.
+//!
 //! Units use U+00B7 (`\u{B7}`, the middle dot of `kN·m`) as one char: files are latin-1, one
 //! byte per char, so the `.out` writer turns it into the single byte 0xB7 FAST wrote.
 //!
@@ -679,6 +685,136 @@ channel_table! {
     Wave9Azi = 533, "(m/sec^2)", WaveKin(9), [];
 }
 
+/// FAST's other names for channels, spelled as OutList.txt spells them, so that code can say
+/// `Channel::RotSpeed` for `LSSTipVxa` or `Channel::BldPitch1` for `PtchPMzc1`.
+#[allow(non_upper_case_globals)]
+impl Channel {
+    pub const OoPDefl1: Channel = Channel::TipDxc1;
+    pub const IPDefl1: Channel = Channel::TipDyc1;
+    pub const TipDzb1: Channel = Channel::TipDzc1;
+    pub const RollDefl1: Channel = Channel::TipRDxb1;
+    pub const PtchDefl1: Channel = Channel::TipRDyb1;
+    pub const TipRDzb1: Channel = Channel::TipRDzc1;
+    pub const TwstDefl1: Channel = Channel::TipRDzc1;
+    pub const TwrClrnc1: Channel = Channel::TipClrnc1;
+    pub const Tip2Twr1: Channel = Channel::TipClrnc1;
+    pub const OoPDefl2: Channel = Channel::TipDxc2;
+    pub const IPDefl2: Channel = Channel::TipDyc2;
+    pub const TipDzb2: Channel = Channel::TipDzc2;
+    pub const RollDefl2: Channel = Channel::TipRDxb2;
+    pub const PtchDefl2: Channel = Channel::TipRDyb2;
+    pub const TipRDzb2: Channel = Channel::TipRDzc2;
+    pub const TwstDefl2: Channel = Channel::TipRDzc2;
+    pub const TwrClrnc2: Channel = Channel::TipClrnc2;
+    pub const Tip2Twr2: Channel = Channel::TipClrnc2;
+    pub const OoPDefl3: Channel = Channel::TipDxc3;
+    pub const IPDefl3: Channel = Channel::TipDyc3;
+    pub const TipDzb3: Channel = Channel::TipDzc3;
+    pub const RollDefl3: Channel = Channel::TipRDxb3;
+    pub const PtchDefl3: Channel = Channel::TipRDyb3;
+    pub const TipRDzb3: Channel = Channel::TipRDzc3;
+    pub const TwstDefl3: Channel = Channel::TipRDzc3;
+    pub const TwrClrnc3: Channel = Channel::TipClrnc3;
+    pub const Tip2Twr3: Channel = Channel::TipClrnc3;
+    pub const PtchPMzb1: Channel = Channel::PtchPMzc1;
+    pub const BldPitch1: Channel = Channel::PtchPMzc1;
+    pub const BlPitch1: Channel = Channel::PtchPMzc1;
+    pub const PtchPMzb2: Channel = Channel::PtchPMzc2;
+    pub const BldPitch2: Channel = Channel::PtchPMzc2;
+    pub const BlPitch2: Channel = Channel::PtchPMzc2;
+    pub const PtchPMzb3: Channel = Channel::PtchPMzc3;
+    pub const BldPitch3: Channel = Channel::PtchPMzc3;
+    pub const BlPitch3: Channel = Channel::PtchPMzc3;
+    pub const RotTeetP: Channel = Channel::TeetPya;
+    pub const TeetDefl: Channel = Channel::TeetPya;
+    pub const RotTeetV: Channel = Channel::TeetVya;
+    pub const RotTeetA: Channel = Channel::TeetAya;
+    pub const LSSTipPxs: Channel = Channel::LSSTipPxa;
+    pub const LSSTipP: Channel = Channel::LSSTipPxa;
+    pub const Azimuth: Channel = Channel::LSSTipPxa;
+    pub const LSSTipVxs: Channel = Channel::LSSTipVxa;
+    pub const LSSTipV: Channel = Channel::LSSTipVxa;
+    pub const RotSpeed: Channel = Channel::LSSTipVxa;
+    pub const LSSTipAxs: Channel = Channel::LSSTipAxa;
+    pub const LSSTipA: Channel = Channel::LSSTipAxa;
+    pub const RotAccel: Channel = Channel::LSSTipAxa;
+    pub const LSSGagPxs: Channel = Channel::LSSGagPxa;
+    pub const LSSGagP: Channel = Channel::LSSGagPxa;
+    pub const LSSGagVxs: Channel = Channel::LSSGagVxa;
+    pub const LSSGagV: Channel = Channel::LSSGagVxa;
+    pub const LSSGagAxs: Channel = Channel::LSSGagAxa;
+    pub const LSSGagA: Channel = Channel::LSSGagAxa;
+    pub const GenSpeed: Channel = Channel::HSShftV;
+    pub const GenAccel: Channel = Channel::HSShftA;
+    pub const TSR: Channel = Channel::TipSpdRat;
+    pub const RotFurl: Channel = Channel::RotFurlP;
+    pub const YawPzp: Channel = Channel::YawPzn;
+    pub const NacYawP: Channel = Channel::YawPzn;
+    pub const NacYaw: Channel = Channel::YawPzn;
+    pub const YawPos: Channel = Channel::YawPzn;
+    pub const YawVzp: Channel = Channel::YawVzn;
+    pub const NacYawV: Channel = Channel::YawVzn;
+    pub const YawRate: Channel = Channel::YawVzn;
+    pub const YawAzp: Channel = Channel::YawAzn;
+    pub const NacYawA: Channel = Channel::YawAzn;
+    pub const YawAccel: Channel = Channel::YawAzn;
+    pub const TTDspFA: Channel = Channel::YawBrTDxt;
+    pub const TTDspSS: Channel = Channel::YawBrTDyt;
+    pub const TTDspAx: Channel = Channel::YawBrTDzt;
+    pub const TTDspRoll: Channel = Channel::YawBrRDxt;
+    pub const TTDspPtch: Channel = Channel::YawBrRDyt;
+    pub const TTDspTwst: Channel = Channel::YawBrRDzt;
+    pub const TailFurl: Channel = Channel::TailFurlP;
+    pub const PtfmSurge: Channel = Channel::PtfmTDxi;
+    pub const PtfmSway: Channel = Channel::PtfmTDyi;
+    pub const PtfmHeave: Channel = Channel::PtfmTDzi;
+    pub const PtfmRoll: Channel = Channel::PtfmRDxi;
+    pub const PtfmPitch: Channel = Channel::PtfmRDyi;
+    pub const PtfmYaw: Channel = Channel::PtfmRDzi;
+    pub const RootFzb1: Channel = Channel::RootFzc1;
+    pub const RootMIP1: Channel = Channel::RootMxc1;
+    pub const RootMOoP1: Channel = Channel::RootMyc1;
+    pub const RootMzb1: Channel = Channel::RootMzc1;
+    pub const RootMEdg1: Channel = Channel::RootMxb1;
+    pub const RootMFlp1: Channel = Channel::RootMyb1;
+    pub const RootFzb2: Channel = Channel::RootFzc2;
+    pub const RootMIP2: Channel = Channel::RootMxc2;
+    pub const RootMOoP2: Channel = Channel::RootMyc2;
+    pub const RootMzb2: Channel = Channel::RootMzc2;
+    pub const RootMEdg2: Channel = Channel::RootMxb2;
+    pub const RootMFlp2: Channel = Channel::RootMyb2;
+    pub const RootFzb3: Channel = Channel::RootFzc3;
+    pub const RootMIP3: Channel = Channel::RootMxc3;
+    pub const RootMOoP3: Channel = Channel::RootMyc3;
+    pub const RootMzb3: Channel = Channel::RootMzc3;
+    pub const RootMEdg3: Channel = Channel::RootMxb3;
+    pub const RootMFlp3: Channel = Channel::RootMyb3;
+    pub const LSShftFxs: Channel = Channel::LSShftFxa;
+    pub const LSSGagFxa: Channel = Channel::LSShftFxa;
+    pub const LSSGagFxs: Channel = Channel::LSShftFxa;
+    pub const RotThrust: Channel = Channel::LSShftFxa;
+    pub const LSSGagFya: Channel = Channel::LSShftFya;
+    pub const LSSGagFza: Channel = Channel::LSShftFza;
+    pub const LSSGagFys: Channel = Channel::LSShftFys;
+    pub const LSSGagFzs: Channel = Channel::LSShftFzs;
+    pub const LSShftMxs: Channel = Channel::LSShftMxa;
+    pub const LSSGagMxa: Channel = Channel::LSShftMxa;
+    pub const LSSGagMxs: Channel = Channel::LSShftMxa;
+    pub const RotTorq: Channel = Channel::LSShftMxa;
+    pub const LSShftTq: Channel = Channel::LSShftMxa;
+    pub const CThrstArm: Channel = Channel::CThrstRad;
+    pub const LSShftPwr: Channel = Channel::RotPwr;
+    pub const LSShftCq: Channel = Channel::RotCq;
+    pub const LSShftCp: Channel = Channel::RotCp;
+    pub const LSShftCt: Channel = Channel::RotCt;
+    pub const YawBrFzp: Channel = Channel::YawBrFzn;
+    pub const YawBrMzp: Channel = Channel::YawBrMzn;
+    pub const YawMom: Channel = Channel::YawBrMzn;
+    pub const uWind: Channel = Channel::WindVxi;
+    pub const vWind: Channel = Channel::WindVyi;
+    pub const wWind: Channel = Channel::WindVzi;
+}
+
 impl Channel {
     /// Number of channels, `Time` included (FAST's `AllOuts(0:533)`).
     pub const COUNT: usize = 534;
@@ -758,6 +894,77 @@ impl OutParam {
     }
 }
 
+/// FAST's `AllOuts`: every channel's value at one output time, indexed by [`Channel`]. CalcOuts
+/// fills it; [`AllOuts::select`] picks the deck's channels with their signs (`OutData`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AllOuts {
+    values: Vec<f64>,
+}
+
+impl Default for AllOuts {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl AllOuts {
+    /// All zeros, as CalcOuts starts each time (so invalid channels stay zero).
+    pub fn new() -> Self {
+        AllOuts { values: vec![0.0; Channel::COUNT] }
+    }
+
+    /// Back to all zeros.
+    pub fn clear(&mut self) {
+        self.values.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    pub fn as_slice(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The selected channels' values in OutList order (`OutData(I) = OutSign(I)*AllOuts(OutInd(I))`,
+    /// zero for invalid channels), written into `out`.
+    pub fn select(&self, params: &[OutParam], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(params.iter().map(|p| p.value(&self.values)));
+    }
+}
+
+impl std::ops::Index<Channel> for AllOuts {
+    type Output = f64;
+    fn index(&self, c: Channel) -> &f64 {
+        &self.values[c.index()]
+    }
+}
+
+impl std::ops::IndexMut<Channel> for AllOuts {
+    fn index_mut(&mut self, c: Channel) -> &mut f64 {
+        &mut self.values[c.index()]
+    }
+}
+
+impl OutChannelSpec {
+    /// What the primary file tells: NumBl, NBlGages, NTwGages and CompAero. FAST turns on
+    /// CompHydro only through undocumented tower/platform-file features (a `TOWER (CONT)`
+    /// section, `PtfmLdMod = 9999`); a caller that models those sets CompHydro, NWaveKin and
+    /// NumLines itself.
+    pub fn from_primary(p: &crate::input::fst::PrimaryFile) -> Self {
+        OutChannelSpec {
+            NumBl: p.NumBl,
+            NBlGages: p.NBlGages,
+            NTwGages: p.NTwGages,
+            CompAero: p.CompAero,
+            ..OutChannelSpec::default()
+        }
+    }
+}
+
+/// The deck's OutList resolved against the deck's configuration (see [`resolve`]).
+pub fn resolve_primary(p: &crate::input::fst::PrimaryFile) -> Result<Vec<OutParam>, InputError> {
+    let names: Vec<(String, usize)> = p.OutList.iter().map(|c| (c.name.clone(), c.line)).collect();
+    resolve(&names, &OutChannelSpec::from_primary(p), &p.path)
+}
+
 /// Resolves an OutList (names with their 1-based deck lines) as FAST's ChckOutLst does:
 /// names cut to 10 characters, a leading `-`, `_`, `m` or `M` negates (tested before the name
 /// is looked up, on the first character only), the rest is matched ignoring case against the
@@ -828,6 +1035,14 @@ mod tests {
     }
 
     #[test]
+    fn alias_consts_agree_with_lookup() {
+        assert_eq!(Channel::RotSpeed, Channel::LSSTipVxa);
+        assert_eq!(Channel::lookup("BldPitch1"), Some(Channel::BldPitch1));
+        assert_eq!(Channel::RotTorq, Channel::LSShftMxa);
+        assert_eq!(Channel::YawPos, Channel::YawPzn);
+    }
+
+    #[test]
     fn aliases_and_case() {
         assert_eq!(Channel::lookup("rotthrust"), Some(Channel::LSShftFxa));
         assert_eq!(Channel::lookup("NACYAW"), Some(Channel::YawPzn));
@@ -867,6 +1082,20 @@ mod tests {
         let e = resolve(&names(&list), &OutChannelSpec::default(), Path::new("d.fst")).unwrap_err();
         assert_eq!(e.line, Some(300));
         assert!(resolve(&names(&list[..200]), &OutChannelSpec::default(), Path::new("d.fst")).is_ok());
+    }
+
+    #[test]
+    fn all_outs_select() {
+        let p = resolve(&names(&["RotSpeed", "-GenPwr", "TipDxc3"]), &OutChannelSpec { NumBl: 2, ..Default::default() }, Path::new("d.fst")).unwrap();
+        let mut all = AllOuts::new();
+        all[Channel::RotSpeed] = 12.0;
+        all[Channel::GenPwr] = 500.0;
+        all[Channel::TipDxc3] = 1.0; // invalid on a two-bladed rotor: written as zero
+        let mut out = Vec::new();
+        all.select(&p, &mut out);
+        assert_eq!(out, vec![12.0, -500.0, 0.0]);
+        all.clear();
+        assert!(all.as_slice().iter().all(|&v| v == 0.0));
     }
 
     #[test]
