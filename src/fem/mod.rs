@@ -1,2 +1,14 @@
 //! CurveFEM (Larwood 2009, chapter 2 and appendices A-B): finite-element modes of rotating,
 //! tapered, twisted, curved blades.
+//!
+//! | submodule | contents |
+//! |---|---|
+//! | [`elements`] | element matrices of appendix A, derived from eqs. 2.24-2.31 and 3.11-3.12 |
+//! | [`geometry`] | nodes, elements, [Λ1]/[Λ2] of section 2.2.1, pitch/precone rotation vector |
+//! | [`assembly`] | global matrices in the pitched j system, axial force, load vectors |
+//! | [`solve`] | static deflection (eq. 2.38), real eigenproblem (eq. 2.63), Meirovitch 2n form (eqs. 2.60-2.62) |
+//! | [`classify`] | strain-energy classification and CurveFAST normalisation of modes |
+
+pub mod elements;
+pub mod geometry;
+pub mod assembly;
