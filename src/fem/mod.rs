@@ -12,3 +12,10 @@
 pub mod elements;
 pub mod geometry;
 pub mod assembly;
+pub mod solve;
+pub mod classify;
+
+pub use classify::{modes, Mode, ModeKind};
+pub use elements::Section;
+pub use geometry::{rotation_vector, Element, Model, Node};
+pub use solve::Formulation;
