@@ -19,3 +19,15 @@ pub use classify::{modes, Mode, ModeKind};
 pub use elements::Section;
 pub use geometry::{rotation_vector, Element, Model, Node};
 pub use solve::Formulation;
+pub mod blade;
+pub mod fit;
+pub mod ext;
+pub mod io;
+
+/// AeroDyn's analysis-node radii (RNodes, from the rotor apex) for the FE nodes of table 2.1.
+pub fn aerodyn_nodes(path: &std::path::Path) -> crate::Result<Vec<f64>> {
+    Err(crate::Error::Unsupported(format!(
+        "NElem = 0 needs the AeroDyn reader (crate::input::aerodyn) to read RNodes from {}; use NElem > 0",
+        path.display()
+    )))
+}
