@@ -413,3 +413,32 @@ fn gravity_and_centrifugal_static_deflection() {
     let want = mu * 16.0 * l.powi(3) / (3.0 * 1e6);
     assert!(rel(q[6 * m.tip + 2], want) < 2e-3, "{} vs {want}", q[6 * m.tip + 2]);
 }
+
+/// Pitch and precone (future work in the dissertation): a 45° precone with the blade along j3
+/// is the inclined cantilever of section 2.3.4, and a 90° pitch turns j2 onto the rotor axis
+/// so that the edge and flap families trade their spin softening.
+#[test]
+fn pitch_and_precone() {
+    use curvefast::fem::rotation_vector;
+    let sec = uniform(1.0, 1.0, 1.0, 1.0e4, 1.0, 1.0e-3);
+    let c = 0.5f64.sqrt();
+    let rpm = 5.0 * 30.0 / PI; // Ω = 5 rad/s
+    let inclined = straight(10, [0.0; 3], [c, 0.0, c], 1.0, |_| sec);
+    let coned = straight(10, [0.0; 3], [0.0, 0.0, 1.0], 1.0, |_| sec);
+    for form in [Formulation::Real, Formulation::Gyroscopic] {
+        let a = modes(&inclined, &[5.0, 0.0, 0.0], form, 4).unwrap();
+        let b = modes(&coned, &rotation_vector(rpm, 0.0, FRAC_PI_2 / 2.0), form, 4).unwrap();
+        for (x, y) in a.iter().zip(&b) {
+            assert!(rel(x.frequency_hz, y.frequency_hz) < 1e-9, "{form:?}: {} vs {}", x.frequency_hz, y.frequency_hz);
+        }
+    }
+    let radial = straight(10, [0.0, 0.0, 0.5], [0.0, 0.0, 1.0], 1.0, |_| uniform(1.0, 1.0, 3.0, 1.0e4, 1.0, 1.0e-3));
+    let p0 = modes(&radial, &rotation_vector(rpm, 0.0, 0.0), Formulation::Real, 4).unwrap();
+    let p90 = modes(&radial, &rotation_vector(rpm, FRAC_PI_2, 0.0), Formulation::Real, 4).unwrap();
+    let (f0, e0) = (freqs_of(ModeKind::Flap, &p0)[0], freqs_of(ModeKind::Edge, &p0)[0]);
+    let (f90, e90) = (freqs_of(ModeKind::Flap, &p90)[0], freqs_of(ModeKind::Edge, &p90)[0]);
+    // ω² shifts by exactly Ω² between the softened and unsoftened direction.
+    let w2 = |f: f64| (2.0 * PI * f).powi(2);
+    assert!(rel(w2(f0) - w2(f90), 25.0) < 1e-6, "flap: {}", w2(f0) - w2(f90));
+    assert!(rel(w2(e90) - w2(e0), 25.0) < 1e-6, "edge: {}", w2(e90) - w2(e0));
+}

@@ -82,7 +82,7 @@ pub fn write_curve_ext(ext: &CurveExt) -> Vec<String> {
         let mut l = format!("{:>12.5}", row.RNodeFE);
         for m in &row.modes {
             for v in m {
-                l.push_str(&format!(" {:>14.6E}", v));
+                l.push_str(&format!(" {:>14}", super::io::es(*v, 6)));
             }
         }
         out.push(l);

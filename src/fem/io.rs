@@ -226,6 +226,21 @@ pub fn mode_shapes_block(p: &[[f64; 5]; 3]) -> String {
     s
 }
 
+/// A real in Fortran ES form with a signed two-digit exponent: `-1.23456E-04`.
+pub fn es(v: f64, digits: usize) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let t = format!("{:.*E}", digits, v);
+    match t.split_once('E') {
+        Some((m, e)) => {
+            let n: i32 = e.parse().unwrap_or(0);
+            format!("{m}E{}{:02}", if n < 0 { '-' } else { '+' }, n.abs())
+        }
+        None => t,
+    }
+}
+
 /// The `.fem.out` report.
 pub fn report(run: &FemRun) -> String {
     let i = &run.input;
@@ -283,15 +298,15 @@ pub fn report(run: &FemRun) -> String {
             for (n, v) in m.shape.iter().enumerate() {
                 let _ = writeln!(
                     s,
-                    "  {:>5} {:>10.4} {:>13.5E} {:>13.5E} {:>13.5E} {:>13.5E} {:>13.5E} {:>13.5E}",
+                    "  {:>5} {:>10.4} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}",
                     n + 1,
                     run.model.nodes[n].pos[2],
-                    v[0],
-                    v[1],
-                    v[2],
-                    v[3],
-                    v[4],
-                    v[5]
+                    es(v[0], 5),
+                    es(v[1], 5),
+                    es(v[2], 5),
+                    es(v[3], 5),
+                    es(v[4], 5),
+                    es(v[5], 5)
                 );
             }
         }
