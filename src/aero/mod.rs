@@ -1,2 +1,13 @@
 //! AeroDyn 12.x/13 aerodynamics: blade-element momentum with tip/hub loss, generalized dynamic
 //! wake, Beddoes-Leishman dynamic stall, tower shadow, and the `.opt`/`.elm` outputs.
+//!
+//! The glue calls [`AeroDyn::calculate_loads`] once per structural evaluation with the element
+//! markers in AeroDyn's coordinates (see [`types`]); loads are recomputed every DTAero and held
+//! in between, as AD_CalculateLoads does.
+
+pub mod types;
+pub mod params;
+pub mod airfoil;
+
+pub use params::AeroParams;
+pub use types::{AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
