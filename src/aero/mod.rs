@@ -11,3 +11,10 @@ pub mod airfoil;
 
 pub use params::AeroParams;
 pub use types::{AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
+pub mod bem;
+pub mod beddoes;
+pub mod dynin;
+pub mod tower;
+pub mod aerodyn;
+
+pub use aerodyn::{AeroDyn, AeroOutputs, AeroStates, ElementOutput, RotorState};

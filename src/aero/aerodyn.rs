@@ -1,0 +1,717 @@
+//! The AeroDyn module object: AD_Init (rotor geometry, tip/hub-loss constants, the DYNIN
+//! wind check) and AD_CalculateLoads (rotor parameters, DiskVel, BedUpdate, Inflow, then
+//! ELEMFRC for every element), with the state kept per element and preallocated.
+
+use super::airfoil::{beddoes_ftables, clcd, mpi2pi, FTables};
+use super::bem::{reynolds, skew_correction, vind, GTechState, InductionInputs, InductionModels, VindMemory, VindOutcome};
+use super::beddoes::{self, BeddoesElement, BeddoesGlobal};
+use super::dynin::{DynInflow, RotorFlow};
+use super::params::{AeroParams, InflowModel, MultiTab, StallModel, WakeModel};
+use super::tower::Tower;
+use super::types::{AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
+use crate::inflow::{Wind, WindError};
+use crate::{Error, Result, SimError};
+use nalgebra::{Matrix3, Vector3};
+use std::cell::Cell;
+use std::f64::consts::PI;
+
+/// The values ELEMFRC saves for a printed element (ElOutParams), blade 1 only.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ElementOutput {
+    /// Element number, 1-based.
+    pub element: usize,
+    pub alpha_deg: f64,
+    pub dyn_pres: f64,
+    pub cl: f64,
+    pub cd: f64,
+    pub cn: f64,
+    pub ct: f64,
+    pub cm: f64,
+    pub pitch_deg: f64,
+    pub axial_ind: f64,
+    pub tang_ind: f64,
+    pub force_n: f64,
+    pub force_t: f64,
+    pub pmoment: f64,
+    pub reynolds: f64,
+}
+
+/// Rotor-level values of the current aerodynamic step (MODULE Rotor and Wind).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RotorState {
+    pub revs: f64,
+    pub yaw_ang: f64,
+    pub yaw_vel: f64,
+    pub tilt: f64,
+    /// DiskVel: rotor-normal, in-plane right and in-plane up components of the disk velocity.
+    pub vrotor: [f64; 3],
+    pub skew: bool,
+    pub sdel: f64,
+    pub cdel: f64,
+    pub angflw: f64,
+    /// Average induced velocity of the previous step (AvgInfl) and the running sum (SumInfl).
+    pub avg_infl: f64,
+    pub sum_infl: f64,
+}
+
+/// AeroDyn states (OpenFAST "states"): induction, Beddoes and dynamic inflow, plus the step clock.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroStates {
+    /// Axial and tangential induction factors, [blade * nelm + element].
+    pub a: Vec<f64>,
+    pub ap: Vec<f64>,
+    pub vind_mem: Vec<VindMemory>,
+    pub gtech: GTechState,
+    pub beddoes: Vec<BeddoesElement>,
+    pub beddoes_global: BeddoesGlobal,
+    pub dynin: DynInflow,
+    /// DYNIN currently on (AeroDyn turns it off at init for low mean wind or zero density).
+    pub dyn_infl: bool,
+    /// DYNIN (re)initialisation pending.
+    pub dyn_init: bool,
+    /// AeroDyn's global MulTabLoc.
+    pub multab_loc: f64,
+    pub rotor: RotorState,
+    pub time: f64,
+    pub old_time: f64,
+    pub dt: f64,
+    pub no_loads_calculated: bool,
+    vinderr_count: usize,
+    nonconverged_warned: bool,
+}
+
+/// AeroDyn outputs besides the loads.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroOutputs {
+    pub loads: AeroLoads,
+    /// Angle of attack (rad) and relative speed squared, [blade * nelm + element].
+    pub alpha: Vec<f64>,
+    pub w2: Vec<f64>,
+    /// Printed elements of blade 1, in element order.
+    pub printed: Vec<ElementOutput>,
+    /// Wind at the last element of blade 1 (VXSAV, VYSAV, VZSAV).
+    pub v_last_element: [f64; 3],
+}
+
+/// The AeroDyn module: parameters, wind, states and outputs.
+#[derive(Debug, Clone)]
+pub struct AeroDyn {
+    pub params: AeroParams,
+    ftables: Vec<FTables>,
+    wind: Wind,
+    tower: Tower,
+    nb: usize,
+    nelm: usize,
+    /// Rotor radius R = TipRadius cos(precone), hub radius (along the span), and its projection.
+    r: f64,
+    hub_radius: f64,
+    rhub: f64,
+    tlcnst: Vec<f64>,
+    hlcnst: Vec<f64>,
+    /// Reference blade-root markers from AD_Init (unused by the loads, kept for the element pitch
+    /// when the caller does not pass blade roots).
+    init_config: AeroConfig,
+    pub states: AeroStates,
+    pub outputs: AeroOutputs,
+    /// ADIntrfaceOptions: per-element MulTabLoc settings and the linearization flag.
+    set_multab: Vec<Option<f64>>,
+    pub linearize: bool,
+    strike_warned: Cell<bool>,
+}
+
+fn sim_err(time: f64, what: String, reason: impl std::fmt::Display) -> Error {
+    Error::Sim(SimError { time, dof: what, reason: reason.to_string() })
+}
+
+impl AeroDyn {
+    /// AD_Init from validated parameters, the wind and the initial configuration. The wind's
+    /// reference height and width are set to HH and 2R as WindInf_Init receives them.
+    pub fn new(params: AeroParams, mut wind: Wind, config: &AeroConfig) -> Result<AeroDyn> {
+        params.validate()?;
+        let nb = config.blade.len();
+        if nb < 1 {
+            return Err(Error::Unsupported("AeroDyn cannot run without blades in the model".into()));
+        }
+        let nelm = params.elements.len();
+        let hub_row0 = config.hub.axis(0);
+        let hub_radius = (config.blade[0].position - config.hub.position).dot(&config.blade[0].axis(2));
+        for (k, b) in config.blade.iter().enumerate().skip(1) {
+            let hr = (b.position - config.hub.position).dot(&b.axis(2));
+            if (hr - hub_radius).abs() > 0.001 {
+                log::warn!("AeroDyn: hub radius of blade {} differs from blade 1; using blade 1's", k + 1);
+                break;
+            }
+        }
+        let tip_radius = config.blade_length + hub_radius;
+        let precone = config.blade[0].axis(2).dot(&hub_row0).clamp(-1.0, 1.0).asin();
+        let cos_pc = precone.cos();
+        let r = tip_radius * cos_pc;
+        let rhub = hub_radius * cos_pc;
+        check_r_comp(&params, hub_radius, tip_radius)?;
+
+        let mut tlcnst = vec![0.0; nelm];
+        let mut hlcnst = vec![0.0; nelm];
+        for (i, e) in params.elements.iter().enumerate() {
+            let er = e.relm * cos_pc;
+            if er == 0.0 {
+                return Err(Error::Unsupported(format!(
+                    "AeroDyn: cannot compute the tip-loss constant of element {} (RELM = 0)",
+                    i + 1
+                )));
+            }
+            tlcnst[i] = 0.5 * nb as f64 * (r - er) / er;
+            if rhub > 0.001 {
+                hlcnst[i] = 0.5 * nb as f64 * (er - rhub) / rhub;
+            }
+        }
+
+        if let Wind::HubHeight(h) = &mut wind {
+            h.ref_ht = params.ref_ht;
+            h.ref_width = 2.0 * r;
+        }
+
+        let mut dyn_infl = params.inflow == InflowModel::Dynin;
+        let dyn_init = dyn_infl;
+        if dyn_infl && params.rho == 0.0 {
+            log::warn!("air density is zero; dynamic inflow turned off");
+            dyn_infl = false;
+        }
+        if dyn_infl && wind.dynin_check_mean() < params.dynin_min_mean_wind {
+            log::warn!(
+                "estimated average wind speed in the wind file is less than {} m/s; dynamic inflow turned off",
+                params.dynin_min_mean_wind
+            );
+            dyn_infl = false;
+        }
+
+        let ftables = if params.stall == StallModel::Beddoes {
+            params.airfoils.iter().map(beddoes_ftables).collect()
+        } else {
+            vec![FTables::default(); params.airfoils.len()]
+        };
+        let tower = Tower::new(&params.tower);
+        let n = nb * nelm;
+        let printed = params
+            .elements
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.print)
+            .map(|(i, _)| ElementOutput { element: i + 1, ..Default::default() })
+            .collect();
+        let loads = AeroLoads { blade: vec![vec![Load::default(); nelm]; nb] };
+        Ok(AeroDyn {
+            ftables,
+            wind,
+            tower,
+            nb,
+            nelm,
+            r,
+            hub_radius,
+            rhub,
+            tlcnst,
+            hlcnst,
+            init_config: config.clone(),
+            states: AeroStates {
+                a: vec![0.0; n],
+                ap: vec![0.0; n],
+                vind_mem: vec![VindMemory::default(); n],
+                gtech: GTechState::default(),
+                beddoes: vec![BeddoesElement::default(); n],
+                beddoes_global: BeddoesGlobal::default(),
+                dynin: DynInflow::new(nb, nelm),
+                dyn_infl,
+                dyn_init,
+                multab_loc: 0.0,
+                rotor: RotorState::default(),
+                time: 0.0,
+                old_time: 0.0,
+                dt: 0.0,
+                no_loads_calculated: true,
+                vinderr_count: 0,
+                nonconverged_warned: false,
+            },
+            outputs: AeroOutputs {
+                loads,
+                alpha: vec![0.0; n],
+                w2: vec![0.0; n],
+                printed,
+                v_last_element: [0.0; 3],
+            },
+            set_multab: vec![None; n],
+            linearize: false,
+            strike_warned: Cell::new(false),
+            params,
+        })
+    }
+
+    pub fn num_blades(&self) -> usize {
+        self.nb
+    }
+    pub fn num_elements(&self) -> usize {
+        self.nelm
+    }
+    /// Rotor radius R = TipRadius cos(precone) (m), as the `.opt` reports it.
+    pub fn rotor_radius(&self) -> f64 {
+        self.r
+    }
+    /// Hub radius along the span (m), as the `.opt` reports it.
+    pub fn hub_radius(&self) -> f64 {
+        self.hub_radius
+    }
+    /// Hub radius projected on the rotor plane (RHub, m).
+    pub fn hub_radius_projected(&self) -> f64 {
+        self.rhub
+    }
+    pub fn tip_loss_constants(&self) -> &[f64] {
+        &self.tlcnst
+    }
+    pub fn hub_loss_constants(&self) -> &[f64] {
+        &self.hlcnst
+    }
+    /// AD_GetConstant('RefHt'), ('AirDensity'), ('KinVisc'), ('DTAero').
+    pub fn ref_ht(&self) -> f64 {
+        self.params.ref_ht
+    }
+    pub fn air_density(&self) -> f64 {
+        self.params.rho
+    }
+    pub fn kin_visc(&self) -> f64 {
+        self.params.kin_visc
+    }
+    pub fn dt_aero(&self) -> f64 {
+        self.params.dt_aero
+    }
+    /// Whether DYNIN is currently active (false after the init check turned it off).
+    pub fn dynamic_inflow_active(&self) -> bool {
+        self.states.dyn_infl
+    }
+    pub fn wind(&self) -> &Wind {
+        &self.wind
+    }
+    /// The time of the last load calculation (AeroDyn's Time).
+    pub fn time(&self) -> f64 {
+        self.states.time
+    }
+    pub fn loads(&self) -> &AeroLoads {
+        &self.outputs.loads
+    }
+    /// AD_GetCurrentValue('AvgInfl').
+    pub fn avg_infl(&self) -> f64 {
+        self.states.rotor.avg_infl
+    }
+    /// AD_GetCurrentValue('W2', blade, element) (0-based indices).
+    pub fn w2(&self, blade: usize, element: usize) -> f64 {
+        self.outputs.w2[blade * self.nelm + element]
+    }
+    /// AD_GetCurrentValue('Alpha', blade, element) in radians (0-based indices).
+    pub fn alpha(&self, blade: usize, element: usize) -> f64 {
+        self.outputs.alpha[blade * self.nelm + element]
+    }
+    /// Axial and tangential induction factors of an element.
+    pub fn induction(&self, blade: usize, element: usize) -> (f64, f64) {
+        let i = blade * self.nelm + element;
+        (self.states.a[i], self.states.ap[i])
+    }
+    pub fn printed_elements(&self) -> &[ElementOutput] {
+        &self.outputs.printed
+    }
+    pub fn rotor_state(&self) -> &RotorState {
+        &self.states.rotor
+    }
+
+    /// AD_GetUndisturbedWind.
+    pub fn undisturbed_wind(&self, time: f64, position: &[f64; 3]) -> std::result::Result<[f64; 3], WindError> {
+        self.wind.velocity(time, position)
+    }
+
+    /// AD_WindVelocityWithDisturbance at AeroDyn's current time: the wind with the tower effect
+    /// (used for the blade elements and by FAST's tail-fin aerodynamics).
+    pub fn wind_with_disturbance(&self, position: &[f64; 3]) -> std::result::Result<[f64; 3], WindError> {
+        self.wind_at(self.states.time, position)
+    }
+
+    fn wind_at(&self, time: f64, position: &[f64; 3]) -> std::result::Result<[f64; 3], WindError> {
+        let mut v = self.wind.velocity(time, position)?;
+        let mut warned = self.strike_warned.get();
+        self.tower.disturb(&mut v, position, self.params.ref_ht, self.params.kin_visc, &mut warned);
+        self.strike_warned.set(warned);
+        Ok(v)
+    }
+
+    /// ADIntrfaceOptions%SetMulTabLoc / MulTabLoc for one element (0-based indices).
+    pub fn set_multab_loc(&mut self, blade: usize, element: usize, value: Option<f64>) {
+        self.set_multab[blade * self.nelm + element] = value;
+    }
+
+    /// The element markers AD_Init returns: positions relative to the blade root along the
+    /// span (RELM - HubRadius) and orientations from the aerodynamic twist.
+    pub fn initial_element_markers(&self) -> Vec<Vec<Marker>> {
+        let per_blade: Vec<Marker> = self
+            .params
+            .elements
+            .iter()
+            .map(|e| {
+                let (s, c) = e.twist.sin_cos();
+                Marker {
+                    position: Vector3::new(0.0, 0.0, e.relm - self.hub_radius),
+                    orientation: Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+                    ..Default::default()
+                }
+            })
+            .collect();
+        vec![per_blade; self.nb]
+    }
+
+    /// AD_CalculateLoads: the loads per unit length on every element at `time`, recomputed when
+    /// DTAero has elapsed since the last calculation (or on the first call, or when linearizing)
+    /// and returned unchanged otherwise.
+    pub fn calculate_loads(&mut self, time: f64, markers: &AeroMarkers) -> Result<&AeroLoads> {
+        if markers.blade.len() != self.nb || markers.blade.iter().any(|b| b.len() != self.nelm) {
+            return Err(Error::Unsupported(format!(
+                "AeroDyn markers must be {} blades x {} elements",
+                self.nb, self.nelm
+            )));
+        }
+        let one_plus_eps = 1.0 + f32::EPSILON as f64;
+        let st = &mut self.states;
+        if st.no_loads_calculated || time * one_plus_eps - st.old_time >= self.params.dt_aero {
+            st.dt = time - st.old_time;
+            st.old_time = time;
+        } else if !self.linearize {
+            return Ok(&self.outputs.loads);
+        }
+        st.time = time;
+
+        let hub = &markers.hub;
+        let rf = &markers.rotor_furl;
+        let rs = &mut st.rotor;
+        rs.revs = (hub.rotation_vel - rf.rotation_vel).dot(&hub.axis(0)).abs();
+        let o = &rf.orientation;
+        rs.yaw_ang = (-o[(0, 1)]).atan2(o[(0, 0)]);
+        let (syaw, cyaw) = rs.yaw_ang.sin_cos();
+        rs.tilt = o[(0, 2)].atan2((o[(0, 0)] * o[(0, 0)] + o[(0, 1)] * o[(0, 1)]).sqrt());
+        let (stilt, ctilt) = rs.tilt.sin_cos();
+        let w_rf_nac = rf.rotation_vel[2] - markers.nacelle.rotation_vel[2];
+        let w_nac_twr = markers.nacelle.rotation_vel[2] - markers.tower.rotation_vel[2];
+        let w_twr = markers.tower.rotation_vel[2];
+        let r_rf = hub.position - rf.position;
+        let r_nac = hub.position - markers.nacelle.position;
+        let r_twr = hub.position - markers.tower.position;
+        rs.yaw_vel = (w_rf_nac * r_rf[1] + w_nac_twr * r_nac[1] + w_twr * r_twr[1]) * syaw
+            - (w_rf_nac * r_rf[0] + w_nac_twr * r_nac[0] + w_twr * r_twr[0]) * cyaw;
+
+        rs.avg_infl = rs.sum_infl * 2.0 / (self.r * self.r * self.nb as f64);
+        rs.sum_infl = 0.0;
+
+        // DiskVel
+        let av = self.wind.disk_velocity(time);
+        let vxy = av[0] * cyaw - av[1] * syaw;
+        rs.vrotor = [vxy * ctilt + av[2] * stilt, av[0] * syaw + av[1] * cyaw + rs.yaw_vel, -vxy * stilt + av[2] * ctilt];
+        if !st.dyn_infl {
+            let vinplane = (rs.vrotor[1] * rs.vrotor[1] + rs.vrotor[2] * rs.vrotor[2]).sqrt();
+            if vinplane >= 1.0e-3 {
+                rs.skew = true;
+                rs.sdel = rs.vrotor[1] / vinplane;
+                rs.cdel = -rs.vrotor[2] / vinplane;
+                rs.angflw = (rs.vrotor[0] - rs.avg_infl).abs().atan2(vinplane);
+            } else {
+                rs.skew = false;
+            }
+        }
+
+        if self.params.stall == StallModel::Beddoes {
+            for b in st.beddoes.iter_mut() {
+                b.update();
+            }
+        }
+
+        let wake = self.params.wake != WakeModel::None;
+        if wake && st.dyn_infl {
+            let flow = RotorFlow { r: self.r, revs: rs.revs, rho: self.params.rho, dt: st.dt, vrotor: rs.vrotor };
+            if st.dyn_init && time > 0.0 {
+                let mean_a = st.a.iter().sum::<f64>() / st.a.len() as f64;
+                st.dynin.infinit(&flow, mean_a).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), format!("{e:?}")))?;
+                st.dynin.reset_old();
+                st.dyn_init = false;
+                rs.skew = false;
+            }
+            st.dynin.infupdt();
+            st.dynin.get_phi_lq();
+            if time > 1.0 {
+                st.dynin.infdist(&flow).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), format!("{e:?}")))?;
+            }
+        }
+
+        let two_pi_nb = 2.0 * PI / self.nb as f64;
+        for ib in 0..self.nb {
+            let root_row0 = if markers.blade_root.len() == self.nb {
+                markers.blade_root[ib].axis(0)
+            } else {
+                self.init_config.blade[ib].axis(0)
+            };
+            let h2 = hub.axis(2);
+            let psi = (-h2.dot(&rf.axis(1))).atan2(h2.dot(&rf.axis(2))) + PI + ib as f64 * two_pi_nb;
+            for j in 0..self.nelm {
+                let m = &markers.blade[ib][j];
+                let (e0, e1) = (m.axis(0), m.axis(1));
+                let pitnow = -(-root_row0.dot(&e1)).atan2(root_row0.dot(&e0));
+                let (spitch, cpitch) = pitnow.sin_cos();
+                let d = m.position - hub.position;
+                let rlocal = (d.dot(&hub.axis(1)).powi(2) + d.dot(&hub.axis(2)).powi(2)).sqrt();
+                if let Some(v) = self.set_multab[ib * self.nelm + j] {
+                    self.states.multab_loc = v;
+                }
+                let pos = [m.position[0], m.position[1], m.position[2]];
+                let vel = self
+                    .wind_at(time, &pos)
+                    .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), e))?;
+                let v = Vector3::new(vel[0], vel[1], vel[2]);
+                let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);
+                let tvec = -spitch * e0 + cpitch * e1;
+                let vt = tvec.dot(&(v - m.translation_vel));
+                let nvec = cpitch * e0 + spitch * e1;
+                let vnw = nvec.dot(&v);
+                let vnb = -nvec.dot(&m.translation_vel);
+                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb)?;
+                if self.states.dyn_infl || self.states.dyn_init {
+                    let rs = self.states.rotor;
+                    self.states
+                        .dynin
+                        .get_rm(ib, j, rlocal, self.r, dfn, dft, psi, self.params.wake == WakeModel::Swirl, &rs.vrotor)
+                        .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), format!("{e:?}")))?;
+                }
+                let dr = self.params.elements[j].dr;
+                let l = &mut self.outputs.loads.blade[ib][j];
+                l.force = Vector3::new((dfn * cpitch + dft * spitch) / dr, (dfn * spitch - dft * cpitch) / dr, 0.0);
+                l.moment = Vector3::new(0.0, 0.0, pma / dr);
+                if ib == 0 && j + 1 == self.nelm {
+                    self.outputs.v_last_element = vel;
+                }
+            }
+        }
+        self.states.no_loads_calculated = false;
+        Ok(&self.outputs.loads)
+    }
+
+    /// ELEMFRC: the normal and tangential forces and the pitching moment of one element
+    /// (N, N, N·m over the element length), updating its induction and stall states.
+    #[allow(clippy::too_many_arguments)]
+    fn element_forces(
+        &mut self,
+        ib: usize,
+        j: usize,
+        psi: f64,
+        rlocal: f64,
+        pitnow: f64,
+        vnrotor2: f64,
+        mut vt: f64,
+        vnw: f64,
+        vnb: f64,
+    ) -> Result<(f64, f64, f64)> {
+        let idx = ib * self.nelm + j;
+        let reynolds_on = self.reynolds_active();
+        let e = self.params.elements[j];
+        let foil = &self.params.airfoils[e.foil];
+        let st = &mut self.states;
+        let time = st.time;
+        let initial = st.no_loads_calculated;
+        let wake = self.params.wake != WakeModel::None;
+        let swirl = self.params.wake == WakeModel::Swirl;
+        let what = || format!("AeroDyn blade {} element {}", ib + 1, j + 1);
+        if rlocal < 0.01 {
+            st.a[idx] = 0.0;
+            st.ap[idx] = 0.0;
+        } else if st.dyn_infl && self.r * st.rotor.revs < 2.0 {
+            st.a[idx] = 0.0;
+            st.ap[idx] = 0.0;
+            st.dyn_init = true;
+        } else if wake && !initial {
+            if st.dyn_infl {
+                let (a, vt_new) = st
+                    .dynin
+                    .vindinf(rlocal, self.r, vnw, vnb, vt, psi, swirl, &st.rotor.vrotor)
+                    .map_err(|er| sim_err(time, what(), format!("{er:?}")))?;
+                st.a[idx] = a;
+                vt = vt_new;
+            } else {
+                let (drag_axial, drag_tangential) = match self.params.inflow {
+                    InflowModel::Equil { drag_axial, drag_tangential } => (drag_axial, drag_tangential),
+                    InflowModel::Dynin => (false, false),
+                };
+                let inp = InductionInputs {
+                    vnw,
+                    vnb,
+                    vt,
+                    vnrotor2,
+                    pitnow,
+                    rlocal,
+                    r: self.r,
+                    chord: e.chord,
+                    num_blades: self.nb,
+                    j,
+                    nelm: self.nelm,
+                    tlcnst: self.tlcnst[j],
+                    hlcnst: self.hlcnst[j],
+                };
+                let models = InductionModels {
+                    tip: self.params.tip_loss_active(),
+                    hub: self.params.hub_loss_active(),
+                    swirl,
+                    equil_dt: drag_tangential,
+                    eq_aid_mult: if drag_axial { 1.0 } else { 0.0 },
+                    atoler: self.params.atoler,
+                };
+                let (mut a, mut ap) = (st.a[idx], st.ap[idx]);
+                let outcome = vind(
+                    &inp,
+                    &models,
+                    foil,
+                    e.foil,
+                    &mut st.vind_mem[idx],
+                    &mut a,
+                    &mut ap,
+                    &mut vt,
+                    &mut st.multab_loc,
+                    &mut st.gtech,
+                )
+                .map_err(|o| sim_err(time, what(), format!("angle of attack {} deg is outside the table of airfoil {}", o.alpha_deg, o.foil + 1)))?;
+                st.a[idx] = a;
+                st.ap[idx] = ap;
+                match outcome {
+                    VindOutcome::HighVelocity if st.vinderr_count < 5 => {
+                        st.vinderr_count += 1;
+                        log::warn!("high velocity during induction factor calculation at blade {} element {} (VNW = {vnw}, VNB = {vnb}, VT = {vt})", ib + 1, j + 1);
+                    }
+                    VindOutcome::NotConverged if !st.nonconverged_warned => {
+                        st.nonconverged_warned = true;
+                        log::warn!("induction factor did not converge at blade {} element {}; previous factors used", ib + 1, j + 1);
+                    }
+                    _ => {}
+                }
+                if st.rotor.skew {
+                    let rs = &st.rotor;
+                    st.a[idx] = skew_correction(st.a[idx], rlocal, self.r, psi, rs.angflw, rs.sdel, rs.cdel);
+                }
+            }
+        } else {
+            st.a[idx] = 0.0;
+            st.ap[idx] = 0.0;
+        }
+        let vinduced = vnw * st.a[idx];
+        let vn = vnw + vnb - vinduced;
+        st.rotor.sum_infl += vinduced * rlocal * e.dr;
+        let phi = vn.atan2(vt);
+        let alpha = mpi2pi(phi - pitnow);
+        self.outputs.alpha[idx] = alpha;
+        let w2 = vn * vn + vt * vt;
+        self.outputs.w2[idx] = w2;
+        let renum = reynolds(w2.sqrt(), e.chord, self.params.kin_visc);
+        if reynolds_on {
+            st.multab_loc = renum;
+        }
+        let table_err = |o: super::airfoil::OutsideTable| {
+            sim_err(time, what(), format!("angle of attack {} deg is outside the table of airfoil {}", o.alpha_deg, o.foil + 1))
+        };
+        let (cla, cda, mut cma) = if self.params.stall == StallModel::Beddoes {
+            if initial {
+                beddoes::init(&mut st.beddoes[idx], foil, &self.ftables[e.foil], alpha, &mut st.multab_loc);
+                clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
+            } else {
+                beddoes::coefficients(
+                    &mut st.beddoes[idx],
+                    &mut st.beddoes_global,
+                    foil,
+                    &self.ftables[e.foil],
+                    w2,
+                    alpha,
+                    e.chord,
+                    st.dt,
+                    &mut st.multab_loc,
+                )
+                .map_err(|er| sim_err(time, what(), format!("{er:?}")))?
+            }
+        } else {
+            clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
+        };
+        let qa = 0.5 * self.params.rho * w2 * e.dr * e.chord;
+        let (sphi, cphi) = phi.sin_cos();
+        let dfn = (cla * cphi + cda * sphi) * qa;
+        let dft = (cla * sphi - cda * cphi) * qa;
+        let pma = if self.params.use_cm {
+            cma * qa * e.chord
+        } else {
+            cma = 0.0;
+            0.0
+        };
+        if ib == 0 && e.print {
+            if let Some(o) = self.outputs.printed.iter_mut().find(|o| o.element == j + 1) {
+                let (sa, ca) = alpha.sin_cos();
+                *o = ElementOutput {
+                    element: j + 1,
+                    alpha_deg: alpha.to_degrees(),
+                    dyn_pres: 0.5 * self.params.rho * w2,
+                    cl: cla,
+                    cd: cda,
+                    cn: cla * ca + cda * sa,
+                    ct: -cda * ca + cla * sa,
+                    cm: cma,
+                    pitch_deg: pitnow.to_degrees(),
+                    axial_ind: st.a[idx],
+                    tang_ind: st.ap[idx],
+                    force_n: dfn,
+                    force_t: dft,
+                    pmoment: pma,
+                    reynolds: renum,
+                };
+            }
+        }
+        Ok((dfn, dft, pma))
+    }
+
+    /// AeroDyn's Reynolds switch: RENUM with at least one multi-table file.
+    fn reynolds_active(&self) -> bool {
+        self.params.multi_tab == MultiTab::ReNum && self.params.airfoils.iter().any(|f| f.num_tables() > 1)
+    }
+}
+
+/// CheckRComp: RELM and DR must describe contiguous elements from the hub to the tip.
+fn check_r_comp(p: &AeroParams, hub_radius: f64, tip_radius: f64) -> Result<()> {
+    let el = &p.elements;
+    let eps = f32::EPSILON as f64;
+    let mut drn = vec![0.0; el.len()];
+    drn[0] = 2.0 * (el[0].relm - hub_radius);
+    let mut sum = drn[0] + hub_radius;
+    let mut mismatch = false;
+    if drn[0] <= eps {
+        return Err(Error::Unsupported(format!(
+            "AeroDyn: RElm(1) = {} must be larger than the hub radius {} (HubRadius = RElm(1) - 0.5*DR(1))",
+            el[0].relm, hub_radius
+        )));
+    }
+    if (drn[0] - el[0].dr).abs() > 0.001 {
+        mismatch = true;
+    }
+    for i in 1..el.len() {
+        drn[i] = 2.0 * (el[i].relm - el[i - 1].relm) - drn[i - 1];
+        sum += drn[i];
+        if drn[i] <= eps {
+            return Err(Error::Unsupported(format!("AeroDyn: RElm({}) produces ill-conditioned DR(:)", i + 1)));
+        }
+        if (drn[i] - el[i].dr).abs() > 0.001 {
+            mismatch = true;
+        }
+    }
+    if mismatch {
+        let list: Vec<String> = el.iter().zip(&drn).map(|(e, n)| format!("{:.4} -> {:.4}", e.dr, n)).collect();
+        return Err(Error::Unsupported(format!(
+            "AeroDyn: input DR(:) are not compatible with RElm(:); DR (old) -> DR (new): {}",
+            list.join(", ")
+        )));
+    }
+    if (sum - tip_radius).abs() > 0.001 {
+        return Err(Error::Unsupported(format!(
+            "AeroDyn: TipRadius ({tip_radius}) must equal HubRadius + SUM(DR(:)) ({sum})"
+        )));
+    }
+    Ok(())
+}
