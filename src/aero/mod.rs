@@ -16,5 +16,9 @@ pub mod beddoes;
 pub mod dynin;
 pub mod tower;
 pub mod aerodyn;
+pub mod rigid;
 
 pub use aerodyn::{AeroDyn, AeroOutputs, AeroStates, ElementOutput, RotorState};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,310 @@
+//! Model-level tests of the AeroDyn port against hand-derivable cases.
+
+use super::airfoil::clcd;
+use super::params::*;
+use super::rigid::RigidRotor;
+use super::AeroDyn;
+use crate::inflow::{FullField, HubHeight, Wind};
+use nalgebra::Vector3;
+use std::f64::consts::PI;
+
+/// A thin-airfoil-like table covering -180..180 deg.
+pub(crate) fn plate(cna: f64) -> AirfoilSet {
+    let alpha: Vec<f64> = (-180..=180).map(|d| (d as f64).to_radians()).collect();
+    let cl = alpha.iter().map(|a| cna * a.sin() * a.cos()).collect();
+    let cd = alpha.iter().map(|a| 0.01 + 1.8 * a.sin().powi(2)).collect();
+    let cm = alpha.iter().map(|a| -0.05 * a.sin()).collect();
+    AirfoilSet {
+        name: "plate".into(),
+        table_id: vec![0.0],
+        alpha,
+        cl: vec![cl],
+        cd: vec![cd],
+        cm: vec![cm],
+        aol: vec![0.0],
+        cna: vec![cna],
+        cns: vec![2.0],
+        cnsl: vec![-2.0],
+        aod: vec![0.0],
+        cdo: vec![0.01],
+    }
+}
+
+/// `n` equal elements from `hub` to `tip` with linear chord and twist.
+pub(crate) fn elements(n: usize, hub: f64, tip: f64, chord: (f64, f64), twist_deg: (f64, f64)) -> Vec<ElementDef> {
+    let dr = (tip - hub) / n as f64;
+    (0..n)
+        .map(|i| {
+            let f = (i as f64 + 0.5) / n as f64;
+            ElementDef {
+                relm: hub + (i as f64 + 0.5) * dr,
+                twist: (twist_deg.0 + f * (twist_deg.1 - twist_deg.0)).to_radians(),
+                dr,
+                chord: chord.0 + f * (chord.1 - chord.0),
+                foil: 0,
+                print: i == n / 2,
+                print_wind: false,
+            }
+        })
+        .collect()
+}
+
+pub(crate) fn params(elements: Vec<ElementDef>, inflow: InflowModel, wake: WakeModel, stall: StallModel) -> AeroParams {
+    AeroParams {
+        title: "test rotor".into(),
+        stall,
+        use_cm: true,
+        inflow,
+        wake,
+        atoler: 0.005,
+        tip_loss: TipLossModel::Prandtl,
+        hub_loss: HubLossModel::Prandtl,
+        wind_file: "steady.wnd".into(),
+        ref_ht: 30.0,
+        tower: TowerModel::Shadow { twr_shad: 0.0, shad_hwid: 1.0, t_shad_refpt: 1.0 },
+        rho: 1.225,
+        kin_visc: 1.464e-5,
+        dt_aero: 0.01,
+        foil_names: vec!["plate.dat".into()],
+        airfoils: vec![plate(2.0 * PI)],
+        elements,
+        multi_tab: MultiTab::Single,
+        dynin_min_mean_wind: DYNIN_MIN_MEAN_WIND_FAST,
+    }
+}
+
+pub(crate) fn rotor(nb: usize, hub: f64, tip: f64, rpm: f64, pitch_deg: f64) -> RigidRotor {
+    RigidRotor {
+        num_blades: nb,
+        precone: 0.0,
+        hub_rad: hub,
+        tip_rad: tip,
+        hub_position: Vector3::new(-3.0, 0.0, 30.0),
+        rot_speed: rpm * PI / 30.0,
+        pitch: vec![pitch_deg.to_radians(); nb],
+    }
+}
+
+fn equil() -> InflowModel {
+    InflowModel::Equil { drag_axial: false, drag_tangential: false }
+}
+
+#[test]
+fn induction_off_gives_table_lift_and_drag() {
+    let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
+    let p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
+    let mut m = rr.new_markers(1);
+    // Blade horizontal (azimuth 90 deg): the element sits at hub height.
+    rr.fill_markers(PI / 2.0, &els, &mut m);
+    let loads = ad.calculate_loads(0.0, &m).unwrap().clone();
+    let omega_r = 2.0 * PI * 6.0;
+    let w2 = 64.0 + omega_r * omega_r;
+    let phi = 8.0f64.atan2(omega_r);
+    let (cl, cd, cm) = clcd(&ad.params.airfoils[0], 0, phi, &mut 0.0).unwrap();
+    assert!((ad.alpha(0, 0) - phi).abs() < 1e-12);
+    assert!((ad.w2(0, 0) - w2).abs() < 1e-9);
+    let q = 0.5 * 1.225 * w2 * 1.0;
+    // Force per unit length along the rotor normal and against the rotation direction.
+    let fn_ = q * (cl * phi.cos() + cd * phi.sin());
+    let ft = q * (cl * phi.sin() - cd * phi.cos());
+    let l = &loads.blade[0][0];
+    let mk = &m.blade[0][0];
+    let f = l.force[0] * mk.axis(0) + l.force[1] * mk.axis(1);
+    assert!((f[0] - fn_).abs() < 1e-9 * fn_.abs(), "{} vs {}", f[0], fn_);
+    // Tangential force drives the rotor: at azimuth 90 the blade points right (-y) and moves down.
+    assert!((-f[2] - ft).abs() < 1e-9 * ft.abs(), "{} vs {}", -f[2], ft);
+    assert!((l.moment[2] - q * cm * 1.0).abs() < 1e-12);
+    // Lift and drag recovered from the loads match the table.
+    let lift = fn_ * phi.cos() + ft * phi.sin();
+    let drag = fn_ * phi.sin() - ft * phi.cos();
+    assert!((lift / q - cl).abs() < 1e-12 && (drag / q - cd).abs() < 1e-12);
+}
+
+#[test]
+fn loads_held_between_aero_steps() {
+    let els = elements(4, 1.0, 11.0, (1.0, 0.5), (10.0, 0.0));
+    let p = params(els.clone(), equil(), WakeModel::Swirl, StallModel::Steady);
+    let rr = rotor(3, 1.0, 11.0, 60.0, 2.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
+    let mut m = rr.new_markers(4);
+    rr.fill_markers(0.0, &els, &mut m);
+    ad.calculate_loads(0.0, &m).unwrap();
+    rr.fill_markers(0.3, &els, &mut m);
+    let l1 = ad.calculate_loads(0.01, &m).unwrap().clone();
+    rr.fill_markers(0.35, &els, &mut m);
+    let l2 = ad.calculate_loads(0.015, &m).unwrap().clone();
+    assert_eq!(l1, l2, "held within DTAero");
+    assert_eq!(ad.time(), 0.01);
+    let l3 = ad.calculate_loads(0.02, &m).unwrap().clone();
+    assert_ne!(l1, l3);
+    assert_eq!(ad.time(), 0.02);
+}
+
+/// Runs a rotor in steady wind and returns (thrust, torque, mean axial induction).
+fn run_steady(inflow: InflowModel, tip: TipLossModel, secs: f64) -> (f64, f64, f64) {
+    let els = elements(10, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
+    let mut p = params(els.clone(), inflow, WakeModel::Wake, StallModel::Steady);
+    p.tip_loss = tip;
+    p.hub_loss = HubLossModel::None;
+    p.dt_aero = 0.01;
+    let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(10.0, 30.0, 40.0)), &rr.config()).unwrap();
+    let mut m = rr.new_markers(els.len());
+    let n = (secs / 0.01).round() as usize;
+    let (mut q, mut t) = (0.0, 0.0);
+    for i in 0..=n {
+        let time = i as f64 * 0.01;
+        rr.fill_markers(rr.rot_speed * time, &els, &mut m);
+        let loads = ad.calculate_loads(time, &m).unwrap().clone();
+        let (qq, tt) = rr.torque_thrust(&loads, &m, &els);
+        q = qq;
+        t = tt;
+    }
+    let mean_a = (0..3).flat_map(|b| (0..els.len()).map(move |j| (b, j))).map(|(b, j)| ad.induction(b, j).0).sum::<f64>()
+        / (3 * els.len()) as f64;
+    (t, q, mean_a)
+}
+
+#[test]
+fn gdw_steady_state_approaches_equil() {
+    let (t_eq, q_eq, a_eq) = run_steady(InflowModel::Equil { drag_axial: false, drag_tangential: false }, TipLossModel::Prandtl, 0.5);
+    let (t_dy, q_dy, a_dy) = run_steady(InflowModel::Dynin, TipLossModel::None, 8.0);
+    assert!(a_eq > 0.05 && a_eq < 0.5, "EQUIL induction {a_eq}");
+    assert!((a_dy - a_eq).abs() < 0.2 * a_eq, "mean induction GDW {a_dy} vs EQUIL {a_eq}");
+    assert!((t_dy - t_eq).abs() < 0.1 * t_eq, "thrust GDW {t_dy} vs EQUIL {t_eq}");
+    assert!((q_dy - q_eq).abs() < 0.2 * q_eq.abs(), "torque GDW {q_dy} vs EQUIL {q_eq}");
+}
+
+#[test]
+fn gdw_off_for_low_mean_wind() {
+    let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
+    let p = params(els, InflowModel::Dynin, WakeModel::Wake, StallModel::Steady);
+    let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
+    let ff = |mean: f64| {
+        Wind::FullField(FullField {
+            ny: 2,
+            nz: 2,
+            ncomp: 1,
+            nt: 2,
+            dt: 1.0,
+            dy: 50.0,
+            dz: 50.0,
+            y_half_width: 25.0,
+            z_half_height: 25.0,
+            grid_base: 5.0,
+            ref_ht: 30.0,
+            mean_ws: mean,
+            data: vec![mean; 8],
+            n_tower: 0,
+            tower: vec![],
+        })
+    };
+    let ad = AeroDyn::new(p.clone(), ff(7.9), &rr.config()).unwrap();
+    assert!(!ad.dynamic_inflow_active());
+    let ad = AeroDyn::new(p.clone(), ff(8.1), &rr.config()).unwrap();
+    assert!(ad.dynamic_inflow_active());
+    let mut p9 = p;
+    p9.dynin_min_mean_wind = DYNIN_MIN_MEAN_WIND_CURVEFAST;
+    let ad = AeroDyn::new(p9, ff(8.1), &rr.config()).unwrap();
+    assert!(!ad.dynamic_inflow_active());
+}
+
+#[test]
+fn beddoes_quasi_steady_returns_static_table() {
+    let els = elements(1, 2.0, 12.0, (1.0, 1.0), (0.0, 0.0));
+    let mut p = params(els.clone(), equil(), WakeModel::None, StallModel::Beddoes);
+    p.dt_aero = 0.01;
+    let mut rr = rotor(1, 2.0, 12.0, 30.0, 0.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(6.0, 30.0, 24.0)), &rr.config()).unwrap();
+    let mut m = rr.new_markers(1);
+    let mut worst: f64 = 0.0;
+    for i in 0..=3000 {
+        let time = i as f64 * 0.01;
+        // Pitch slowly (period 40 s) so that alpha sweeps about 2..12 deg.
+        rr.pitch[0] = (4.0 * (2.0 * PI * time / 40.0).sin()).to_radians() + (8.0f64).to_radians();
+        rr.fill_markers(PI / 2.0, &els, &mut m);
+        ad.calculate_loads(time, &m).unwrap();
+        if time > 5.0 {
+            let o = ad.printed_elements()[0];
+            let (cl, cd, _) = clcd(&ad.params.airfoils[0], 0, o.alpha_deg.to_radians(), &mut 0.0).unwrap();
+            // Lift relative to its level (0.5 floor); drag within 0.001 (ten times less weight).
+            let e = ((o.cl - cl).abs() / cl.abs().max(0.5)).max((o.cd - cd).abs() * 10.0);
+            if e > worst && std::env::var("BED_DEBUG").is_ok() {
+                eprintln!("t={time} a={} cl={} {} cd={} {}", o.alpha_deg, o.cl, cl, o.cd, cd);
+            }
+            worst = worst.max(e);
+        }
+    }
+    assert!(worst < 0.01, "Beddoes departs from the static table by {worst}");
+}
+
+#[test]
+fn element_outside_wind_grid_is_an_error() {
+    let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
+    let p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
+    let wind = Wind::FullField(FullField {
+        ny: 2,
+        nz: 2,
+        ncomp: 3,
+        nt: 10,
+        dt: 1.0,
+        dy: 10.0,
+        dz: 10.0,
+        y_half_width: 5.0,
+        z_half_height: 5.0,
+        grid_base: 25.0,
+        ref_ht: 30.0,
+        mean_ws: 10.0,
+        data: vec![10.0; 2 * 2 * 3 * 10],
+        n_tower: 0,
+        tower: vec![],
+    });
+    let mut ad = AeroDyn::new(p, wind, &rr.config()).unwrap();
+    let mut m = rr.new_markers(4);
+    rr.fill_markers(0.0, &els, &mut m);
+    let e = ad.calculate_loads(0.0, &m).unwrap_err().to_string();
+    assert!(e.contains("boundaries violated") && e.contains("blade 1 element"), "{e}");
+}
+
+#[test]
+fn bad_input_is_reported() {
+    let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
+    let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
+    let w = || Wind::HubHeight(HubHeight::steady(8.0, 30.0, 40.0));
+    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    p.elements[2].chord = -0.1;
+    let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
+    assert!(e.contains("element 3") && e.contains("chord"), "{e}");
+    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    p.elements[1].foil = 3;
+    let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
+    assert!(e.contains("between 1 and 1") && e.contains("found 4"), "{e}");
+    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let f = &mut p.airfoils[0];
+    f.alpha.truncate(300);
+    f.cl[0].truncate(300);
+    f.cd[0].truncate(300);
+    f.cm[0].truncate(300);
+    let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
+    assert!(e.contains("-180 to 180"), "{e}");
+    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    p.elements[0].dr *= 1.5;
+    let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
+    assert!(e.contains("DR"), "{e}");
+}
+
+#[test]
+fn tip_loss_constants_match_aerodyn() {
+    let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
+    let p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
+    let ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 40.0)), &rr.config()).unwrap();
+    for (j, e) in els.iter().enumerate() {
+        assert!((ad.tip_loss_constants()[j] - 1.5 * (20.0 - e.relm) / e.relm).abs() < 1e-12);
+        assert!((ad.hub_loss_constants()[j] - 1.5 * (e.relm - 1.5) / 1.5).abs() < 1e-12);
+    }
+    assert!((ad.rotor_radius() - 20.0).abs() < 1e-12 && (ad.hub_radius() - 1.5).abs() < 1e-12);
+}
