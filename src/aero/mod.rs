@@ -17,6 +17,7 @@ pub mod dynin;
 pub mod tower;
 pub mod aerodyn;
 pub mod rigid;
+pub mod output;
 
 pub use aerodyn::{AeroDyn, AeroOutputs, AeroStates, ElementOutput, RotorState};
 

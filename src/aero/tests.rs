@@ -196,7 +196,7 @@ fn gdw_off_for_low_mean_wind() {
             grid_base: 5.0,
             ref_ht: 30.0,
             mean_ws: mean,
-            data: vec![mean; 8],
+            data: vec![mean; 24],
             n_tower: 0,
             tower: vec![],
         })

@@ -30,10 +30,11 @@ pub struct FullField {
     pub ref_ht: f64,
     /// MeanFFWS (m/s).
     pub mean_ws: f64,
-    /// data[((it * ncomp + comp) * ny + iy) * nz + iz].
+    /// Velocities `[it][iz][iy][c]` with three components per point (components beyond
+    /// `ncomp` are zero), the layout of [`crate::input::ff_wind::FullFieldWind`].
     pub data: Vec<f64>,
     /// Tower points below the grid, spaced dz downward from the grid base:
-    /// tower[(it * ncomp + comp) * n_tower + iz] (empty when the field has none).
+    /// `[it][k][c]` (empty when the field has none).
     pub n_tower: usize,
     pub tower: Vec<f64>,
 }
@@ -47,14 +48,14 @@ impl FullField {
                 self.ny, self.nz, self.nt, self.ncomp
             ));
         }
-        if self.data.len() != self.ny * self.nz * self.ncomp * self.nt {
+        if self.data.len() != self.ny * self.nz * 3 * self.nt {
             return Err(format!(
                 "full-field data has {} values, the grid needs {}",
                 self.data.len(),
-                self.ny * self.nz * self.ncomp * self.nt
+                self.ny * self.nz * 3 * self.nt
             ));
         }
-        if self.tower.len() != self.n_tower * self.ncomp * self.nt {
+        if self.tower.len() != self.n_tower * 3 * self.nt {
             return Err("full-field tower data does not match its point count".into());
         }
         if !(self.dt > 0.0 && self.mean_ws > 0.0 && self.dy > 0.0 && self.dz > 0.0) {
@@ -65,12 +66,12 @@ impl FullField {
 
     #[inline]
     fn at(&self, it: usize, comp: usize, iy: usize, iz: usize) -> f64 {
-        self.data[((it * self.ncomp + comp) * self.ny + iy) * self.nz + iz]
+        self.data[((it * self.nz + iz) * self.ny + iy) * 3 + comp]
     }
 
     #[inline]
     fn tower_at(&self, it: usize, comp: usize, iz: usize) -> f64 {
-        self.tower[(it * self.ncomp + comp) * self.n_tower + iz]
+        self.tower[(it * self.n_tower + iz) * 3 + comp]
     }
 
     /// FF_Interp. Indices below are 1-based in the Fortran sense and converted on access.
@@ -78,11 +79,8 @@ impl FullField {
         let mut out = [0.0; 3];
         let shifted = time + (self.y_half_width - position[0]) / self.mean_ws;
         let tgrid = shifted / self.dt;
-        let mut itlo = tgrid.floor() as i64 + 1;
-        // Fortran INT truncates toward zero; for negative tgrid that differs from floor.
-        if tgrid < 0.0 {
-            itlo = tgrid.trunc() as i64 + 1;
-        }
+        // Fortran INT truncates toward zero.
+        let mut itlo = tgrid.trunc() as i64 + 1;
         let mut ithi = itlo + 1;
         let mut t = tgrid - (itlo - 1) as f64;
         let nt = self.nt as i64;
@@ -127,7 +125,7 @@ impl FullField {
                 }
             }
             let ygrid = (position[1] + self.y_half_width) / self.dy;
-            let mut iylo = if ygrid < 0.0 { ygrid.trunc() as i64 + 1 } else { ygrid.floor() as i64 + 1 };
+            let mut iylo = ygrid.trunc() as i64 + 1;
             let mut iyhi = iylo + 1;
             let mut y = ygrid - (iylo - 1) as f64;
             if iylo >= ny || iylo < 1 {
@@ -201,12 +199,12 @@ mod tests {
     /// A 3 x 3 grid, 2 components, 4 steps; U = 10 + y + 2 z_index + it, V = it.
     fn grid() -> FullField {
         let (ny, nz, nc, nt) = (3, 3, 2, 4);
-        let mut data = vec![0.0; ny * nz * nc * nt];
+        let mut data = vec![0.0; ny * nz * 3 * nt];
         for it in 0..nt {
             for iy in 0..ny {
                 for iz in 0..nz {
-                    data[((it * nc) * ny + iy) * nz + iz] = 10.0 + iy as f64 + 2.0 * iz as f64 + it as f64;
-                    data[((it * nc + 1) * ny + iy) * nz + iz] = it as f64;
+                    data[((it * nz + iz) * ny + iy) * 3] = 10.0 + iy as f64 + 2.0 * iz as f64 + it as f64;
+                    data[((it * nz + iz) * ny + iy) * 3 + 1] = it as f64;
                 }
             }
         }
