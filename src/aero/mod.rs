@@ -18,6 +18,7 @@ pub mod tower;
 pub mod aerodyn;
 pub mod rigid;
 pub mod output;
+pub mod bench;
 
 pub use aerodyn::{AeroDyn, AeroOutputs, AeroStates, ElementOutput, RotorState};
 
