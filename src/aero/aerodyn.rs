@@ -244,6 +244,18 @@ impl AeroDyn {
         })
     }
 
+    /// AD_Init from the AeroDyn input file as the readers loaded it, the wind read from the file
+    /// it names (see [`Wind::read`] with `input.Wind`) and the initial turbine configuration.
+    pub fn init(input: &crate::input::aerodyn::AeroDynInput, wind: Wind, config: &AeroConfig) -> Result<AeroDyn> {
+        AeroDyn::new(AeroParams::from_input(input)?, wind, config)
+    }
+
+    /// [`AeroDyn::init`] reading the wind file the input names.
+    pub fn init_reading_wind(input: &crate::input::aerodyn::AeroDynInput, config: &AeroConfig) -> Result<AeroDyn> {
+        let wind = Wind::read(&input.Wind)?;
+        AeroDyn::init(input, wind, config)
+    }
+
     pub fn num_blades(&self) -> usize {
         self.nb
     }

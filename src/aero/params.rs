@@ -284,3 +284,140 @@ impl AeroParams {
         matches!(self.inflow, InflowModel::Equil { .. }) && self.hub_loss == HubLossModel::Prandtl
     }
 }
+
+impl AeroParams {
+    /// The parameters AD_GetInput leaves in AeroDyn's modules, from the AeroDyn input file the
+    /// readers loaded (with its airfoil and tower files).
+    pub fn from_input(input: &crate::input::aerodyn::AeroDynInput) -> crate::Result<AeroParams> {
+        use crate::input::aerodyn as ad;
+        let stall = match input.StallMod {
+            ad::StallMod::Beddoes => StallModel::Beddoes,
+            ad::StallMod::Steady => StallModel::Steady,
+        };
+        let inflow = if input.InfModel.DynInfl() {
+            InflowModel::Dynin
+        } else {
+            InflowModel::Equil { drag_axial: input.InfModel.EquilDA(), drag_tangential: input.InfModel.EquilDT() }
+        };
+        let wake = match input.IndModel {
+            ad::IndModel::None => WakeModel::None,
+            ad::IndModel::Wake => WakeModel::Wake,
+            ad::IndModel::Swirl => WakeModel::Swirl,
+        };
+        let tip_loss = match input.TLModel {
+            ad::TipLoss::None => TipLossModel::None,
+            ad::TipLoss::Prandtl => TipLossModel::Prandtl,
+            ad::TipLoss::GTech => TipLossModel::GTech,
+        };
+        let hub_loss = match input.HLModel {
+            ad::HubLoss::None => HubLossModel::None,
+            ad::HubLoss::Prandtl => HubLossModel::Prandtl,
+        };
+        let tower = match &input.Tower {
+            ad::TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt } => {
+                TowerModel::Shadow { twr_shad: *TwrShad, shad_hwid: *ShadHWid, t_shad_refpt: *T_Shad_Refpt }
+            }
+            ad::TowerInfluence::NewTower { TwrPotent, TwrShadow, TwrFile, tower } => TowerModel::Influence {
+                potential: *TwrPotent,
+                shadow: *TwrShadow,
+                table: tower.as_ref().map(|t| TowerDragTable {
+                    file: if t.path.as_os_str().is_empty() { PathBuf::from(TwrFile) } else { t.path.clone() },
+                    height_fraction: t.TwrHtFr.clone(),
+                    width: t.TwrWid.clone(),
+                    cd_column: t.NTwrCDCol.clone(),
+                    reynolds: t.TwrRe.clone(),
+                    cd: t.TwrCD.clone(),
+                    wake_constant: t.Tower_Wake_Constant,
+                }),
+            },
+        };
+        let airfoils: Vec<AirfoilSet> = input
+            .airfoils
+            .iter()
+            .map(|f| {
+                let b = |g: fn(&crate::input::airfoil::BeddoesParams) -> f64| -> Vec<f64> {
+                    f.tables.iter().map(|t| t.beddoes.as_ref().map_or(0.0, g)).collect()
+                };
+                AirfoilSet {
+                    name: f.path.display().to_string(),
+                    table_id: f.tables.iter().map(|t| t.MulTabMet).collect(),
+                    alpha: f.AL.clone(),
+                    cl: f.tables.iter().map(|t| t.CL.clone()).collect(),
+                    cd: f.tables.iter().map(|t| t.CD.clone()).collect(),
+                    cm: f.tables.iter().map(|t| t.CM.clone()).collect(),
+                    aol: b(|p| p.AOL),
+                    cna: b(|p| p.CNA),
+                    cns: b(|p| p.CNS),
+                    cnsl: b(|p| p.CNSL),
+                    aod: b(|p| p.AOD),
+                    cdo: b(|p| p.CDO),
+                }
+            })
+            .collect();
+        let multi_tab = match input.MultiTab {
+            ad::MultiTab::Single => MultiTab::Single,
+            ad::MultiTab::User => MultiTab::User,
+            ad::MultiTab::ReNum => MultiTab::ReNum,
+        };
+        if multi_tab == MultiTab::User {
+            for (k, f) in airfoils.iter().enumerate() {
+                let nt = f.num_tables();
+                if nt > 1 && (0.0 < f.table_id[0] || 0.0 > f.table_id[nt - 1]) {
+                    return Err(crate::InputError::invalid(
+                        &input.path,
+                        input.line_of("MultiTab"),
+                        "MultiTab",
+                        format!(
+                            "USER interpolation starts at MulTabLoc = 0, outside the table range {} to {} of airfoil file #{}",
+                            f.table_id[0],
+                            f.table_id[nt - 1],
+                            k + 1
+                        ),
+                    )
+                    .into());
+                }
+            }
+        }
+        let elements = input
+            .elements
+            .iter()
+            .map(|e| ElementDef {
+                relm: e.RNodes,
+                twist: e.AeroTwst,
+                dr: e.DRNodes,
+                chord: e.Chord,
+                foil: e.NFoil.saturating_sub(1),
+                print: e.PrnElm,
+                print_wind: e.PrnWnd,
+            })
+            .collect();
+        let p = AeroParams {
+            title: input.Title.clone(),
+            stall,
+            use_cm: input.UseCm,
+            inflow,
+            wake,
+            atoler: input.AToler,
+            tip_loss,
+            hub_loss,
+            wind_file: input.WindFile.clone(),
+            ref_ht: input.HH,
+            tower,
+            rho: input.AirDens,
+            kin_visc: input.KinVisc,
+            dt_aero: input.DTAero,
+            foil_names: input.FoilNm.clone(),
+            airfoils,
+            elements,
+            multi_tab,
+            dynin_min_mean_wind: DYNIN_MIN_MEAN_WIND_FAST,
+        };
+        p.validate().map_err(|e| match e {
+            crate::Error::Unsupported(m) => {
+                crate::Error::Input(crate::InputError::invalid(&input.path, None, "AeroDyn input", m))
+            }
+            other => other,
+        })?;
+        Ok(p)
+    }
+}

@@ -64,6 +64,30 @@ impl FullField {
         Ok(())
     }
 
+    /// From the reader's FF_Init data (moves the velocity arrays).
+    pub fn from_reader(f: crate::input::ff_wind::FullFieldWind) -> crate::Result<Self> {
+        let ff = FullField {
+            ny: f.NYGrids,
+            nz: f.NZGrids,
+            ncomp: f.NFFComp,
+            nt: f.NFFSteps,
+            dt: f.FFDTime,
+            dy: f.FFDY,
+            dz: f.FFDZ,
+            y_half_width: f.FFYHWid,
+            z_half_height: f.FFZHWid,
+            grid_base: f.GridBase,
+            ref_ht: f.RefHt,
+            mean_ws: f.MeanFFWS,
+            data: f.data,
+            n_tower: f.NTGrids,
+            tower: f.tower,
+        };
+        ff.validate()
+            .map_err(|m| crate::Error::Unsupported(format!("{}: {m}", f.path.display())))?;
+        Ok(ff)
+    }
+
     #[inline]
     fn at(&self, it: usize, comp: usize, iy: usize, iz: usize) -> f64 {
         self.data[((it * self.nz + iz) * self.ny + iy) * 3 + comp]

@@ -99,6 +99,22 @@ impl HubHeight {
         })
     }
 
+    /// From the reader's HH_Init data (direction already in radians and unwrapped).
+    pub fn from_reader(h: crate::input::hh_wind::HubHeightWind) -> Self {
+        HubHeight {
+            time: h.Tdata,
+            speed: h.V,
+            direction: h.Delta,
+            vertical: h.VZ,
+            horiz_shear: h.HShr,
+            vert_shear: h.VShr,
+            vert_lin_shear: h.VLinShr,
+            gust: h.VGust,
+            ref_ht: 1.0,
+            ref_width: 1.0,
+        }
+    }
+
     /// A steady uniform wind of `speed` along +x (used by tests and benchmarks).
     pub fn steady(speed: f64, ref_ht: f64, ref_width: f64) -> Self {
         HubHeight::new(

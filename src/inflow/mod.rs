@@ -83,61 +83,21 @@ impl Wind {
     }
 }
 
-/// What InflowWind's GetWindType decides from a wind file name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WindFileKind {
-    HubHeight,
-    /// Bladed-style full field; the `.wnd` and `.sum` files share the root.
-    BladedFullField,
-    TurbSim,
-    /// Coherent-turbulence (`.ctp`), four-dimensional (`.fdp`) or user wind: not supported.
-    Other,
-}
-
-/// GetWindType: the kind of wind file and the file name to open. A name without a period is a
-/// Bladed full-field root (".wnd" appended); ".wnd" is full field when a ".sum" with the same root
-/// exists (`sum_exists` answers that), hub-height otherwise; ".bts" is TurbSim; ".ctp"/".fdp"
-/// are other kinds; anything else is read as hub-height.
-pub fn wind_file_kind(name: &str, sum_exists: impl Fn(&str) -> bool) -> (WindFileKind, String) {
-    let upper = name.to_ascii_uppercase();
-    if upper.len() >= 8 && &upper[..8] == "USERWIND" && upper.trim_end().len() == 8 {
-        return (WindFileKind::Other, name.to_string());
-    }
-    match name.rfind('.') {
-        None => (WindFileKind::BladedFullField, format!("{name}.wnd")),
-        Some(ind) => {
-            let ext: String = name[ind + 1..].chars().take(3).collect::<String>().to_ascii_uppercase();
-            let kind = match ext.as_str() {
-                "WND" => {
-                    if sum_exists(&format!("{}sum", &name[..ind + 1])) {
-                        WindFileKind::BladedFullField
-                    } else {
-                        WindFileKind::HubHeight
-                    }
-                }
-                "BTS" => WindFileKind::TurbSim,
-                "CTP" | "FDP" => WindFileKind::Other,
-                _ => WindFileKind::HubHeight,
-            };
-            (kind, name.to_string())
+impl Wind {
+    /// The wind as InflowWind holds it after WindInf_Init, from the file the readers loaded.
+    /// The hub-height reference height and width are placeholders until AD_Init sets them
+    /// (HH and 2R).
+    pub fn from_data(data: crate::input::ff_wind::WindData) -> crate::Result<Wind> {
+        use crate::input::ff_wind::WindData;
+        match data {
+            WindData::HubHeight(h) => Ok(Wind::HubHeight(HubHeight::from_reader(h))),
+            WindData::FullField(f) => FullField::from_reader(f).map(Wind::FullField),
         }
     }
-}
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn file_kinds() {
-        let no = |_: &str| false;
-        let yes = |_: &str| true;
-        assert_eq!(wind_file_kind("Wind/AWT27/42m_12mps", no).0, WindFileKind::BladedFullField);
-        assert_eq!(wind_file_kind("Wind/AWT27/42m_12mps", no).1, "Wind/AWT27/42m_12mps.wnd");
-        assert_eq!(wind_file_kind("a/NoShr_12.wnd", no).0, WindFileKind::HubHeight);
-        assert_eq!(wind_file_kind("a/b.wnd", yes).0, WindFileKind::BladedFullField);
-        assert_eq!(wind_file_kind("a/b.bts", no).0, WindFileKind::TurbSim);
-        assert_eq!(wind_file_kind("a/b.WND", no).0, WindFileKind::HubHeight);
-        assert_eq!(wind_file_kind("a/b.ctp", no).0, WindFileKind::Other);
+    /// Reads the wind file of `kind` (see [`crate::input::ff_wind::wind_kind`]).
+    pub fn read(kind: &crate::input::ff_wind::WindFileKind) -> crate::Result<Wind> {
+        Wind::from_data(crate::input::ff_wind::read_wind(kind)?)
     }
 }
+
