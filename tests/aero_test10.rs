@@ -148,3 +148,33 @@ fn test10_elm_matches_fast() {
         }
     }
 }
+
+#[test]
+fn every_certtest_opt_matches_fast() {
+    let dir = root().join("legacy_inputs/fast-v7.00.01a-certtest");
+    let mut checked = 0;
+    for n in 1..=17 {
+        let name = format!("Test{n:02}");
+        let Ok(theirs) = std::fs::read(root().join(format!("regression/fast-v7.00.01a/{name}.opt"))) else { continue };
+        let theirs = String::from_utf8_lossy(&theirs).into_owned();
+        let fst_path = dir.join(format!("{name}.fst"));
+        let fst = PrimaryFile::read(&fst_path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let ad_path = paths::resolve(&fst_path, 0, "ADFile", &fst.ADFile).expect("ADFile");
+        let input = AeroDynInput::read(&ad_path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let config = curvefast::aero::AeroConfig::fast_initial(&fst.PreCone[..fst.NumBl], fst.HubRad, fst.TipRad);
+        // The .opt does not depend on the wind data; a steady field avoids reading the large files.
+        let wind = curvefast::inflow::Wind::HubHeight(curvefast::inflow::HubHeight::steady(12.0, 1.0, 1.0));
+        let ad = AeroDyn::init(&input, wind, &config).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mut out = Vec::new();
+        ad.write_opt(&mut out, AERODYN_VERSION, "d", "t", "\r\n").unwrap();
+        let ours = String::from_utf8(out).unwrap();
+        let ol: Vec<&str> = ours.split("\r\n").collect();
+        let tl: Vec<&str> = theirs.split("\r\n").collect();
+        assert_eq!(ol.len(), tl.len(), "{name}.opt line count\n{ours}");
+        for (i, (a, b)) in ol.iter().zip(&tl).enumerate().skip(2) {
+            assert!(same_line(a, b), "{name}.opt line {}:\n ours: {a:?}\n FAST: {b:?}", i + 1);
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 17);
+}

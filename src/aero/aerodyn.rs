@@ -91,6 +91,10 @@ pub struct AeroOutputs {
     pub printed: Vec<ElementOutput>,
     /// Wind at the last element of blade 1 (VXSAV, VYSAV, VZSAV).
     pub v_last_element: [f64; 3],
+    /// Elements flagged WIND (0-based, in element order) and the wind at each of them on every
+    /// blade (SaveVX, SaveVY, SaveVZ): `wind_at_elements[blade][k]`.
+    pub wind_elements: Vec<usize>,
+    pub wind_at_elements: Vec<Vec<[f64; 3]>>,
 }
 
 /// The AeroDyn module: parameters, wind, states and outputs.
@@ -199,6 +203,9 @@ impl AeroDyn {
             .map(|(i, _)| ElementOutput { element: i + 1, ..Default::default() })
             .collect();
         let loads = AeroLoads { blade: vec![vec![Load::default(); nelm]; nb] };
+        let wind_elements: Vec<usize> =
+            params.elements.iter().enumerate().filter(|(_, e)| e.print_wind).map(|(i, _)| i).collect();
+        let wind_at_elements = vec![vec![[0.0; 3]; wind_elements.len()]; nb];
         Ok(AeroDyn {
             ftables,
             wind,
@@ -236,6 +243,8 @@ impl AeroDyn {
                 w2: vec![0.0; n],
                 printed,
                 v_last_element: [0.0; 3],
+                wind_elements,
+                wind_at_elements,
             },
             set_multab: vec![None; n],
             linearize: false,
@@ -266,11 +275,11 @@ impl AeroDyn {
     pub fn rotor_radius(&self) -> f64 {
         self.r
     }
-    /// Hub radius along the span (m), as the `.opt` reports it.
+    /// Hub radius along the span (m).
     pub fn hub_radius(&self) -> f64 {
         self.hub_radius
     }
-    /// Hub radius projected on the rotor plane (RHub, m).
+    /// Hub radius projected on the rotor plane (RHub, m), as the `.opt` reports it.
     pub fn hub_radius_projected(&self) -> f64 {
         self.rhub
     }
@@ -299,6 +308,10 @@ impl AeroDyn {
     }
     pub fn wind(&self) -> &Wind {
         &self.wind
+    }
+    /// Mutable access to the wind (linearization perturbations, FAST_Lin).
+    pub fn wind_mut(&mut self) -> &mut Wind {
+        &mut self.wind
     }
     /// The time of the last load calculation (AeroDyn's Time).
     pub fn time(&self) -> f64 {
@@ -498,6 +511,11 @@ impl AeroDyn {
                 l.moment = Vector3::new(0.0, 0.0, pma / dr);
                 if ib == 0 && j + 1 == self.nelm {
                     self.outputs.v_last_element = vel;
+                }
+                if self.params.elements[j].print_wind {
+                    if let Ok(k) = self.outputs.wind_elements.binary_search(&j) {
+                        self.outputs.wind_at_elements[ib][k] = vel;
+                    }
                 }
             }
         }

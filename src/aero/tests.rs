@@ -308,3 +308,49 @@ fn tip_loss_constants_match_aerodyn() {
     }
     assert!((ad.rotor_radius() - 20.0).abs() < 1e-12 && (ad.hub_radius() - 1.5).abs() < 1e-12);
 }
+
+#[test]
+fn wind_element_file_layout() {
+    let mut els = elements(3, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
+    els[1].print_wind = true;
+    els[1].print = false;
+    let p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let rr = rotor(2, 1.0, 11.0, 60.0, 0.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
+    assert!(ad.writes_elm() && ad.writes_elm_wind());
+    let mut m = rr.new_markers(3);
+    rr.fill_markers(0.0, &els, &mut m);
+    ad.calculate_loads(0.0, &m).unwrap();
+    let mut out = Vec::new();
+    ad.write_elm_wind_header(&mut out, "X", "d", "t", "\n").unwrap();
+    ad.write_elm_wind_row(&mut out, "\n").unwrap();
+    let s = String::from_utf8(out).unwrap();
+    let l: Vec<&str> = s.lines().collect();
+    assert_eq!(l[1], "Time\tVX02-B1\tVY02-B1\tVZ02-B1\tVX02-B2\tVY02-B2\tVZ02-B2");
+    assert_eq!(l[2].matches("(m/sec)").count(), 6);
+    assert_eq!(l[3], "     0.000\t 8.00000E+00\t 0.00000E+00\t 0.00000E+00\t 8.00000E+00\t 0.00000E+00\t 0.00000E+00");
+}
+
+#[test]
+fn newtower_potential_flow_upwind_deficit() {
+    use super::tower::Tower;
+    let table = TowerDragTable {
+        file: "twr.dat".into(),
+        height_fraction: vec![0.0, 1.0],
+        width: vec![2.0, 2.0],
+        cd_column: vec![1, 1],
+        reynolds: vec![0.1],
+        cd: vec![vec![0.0]],
+        wake_constant: 0.0,
+    };
+    let t = Tower::new(&TowerModel::Influence { potential: true, shadow: false, table: Some(table) });
+    let mut warned = false;
+    // Two tower radii upwind, below the hub: potential flow about a cylinder gives 1 - 1/4.
+    let mut v = [10.0, 0.0, 0.0];
+    t.disturb(&mut v, &[-2.0, 0.0, 20.0], 30.0, 1.5e-5, &mut warned);
+    assert!((v[0] - 7.5).abs() < 1e-12 && v[1].abs() < 1e-12, "{v:?}");
+    // Beside the tower the flow speeds up: 1 + 1/4.
+    let mut v = [10.0, 0.0, 0.0];
+    t.disturb(&mut v, &[0.0, 2.0, 20.0], 30.0, 1.5e-5, &mut warned);
+    assert!((v[0] - 12.5).abs() < 1e-12, "{v:?}");
+}

@@ -25,6 +25,9 @@ pub struct HubHeight {
     pub ref_ht: f64,
     /// RefWid: the rotor diameter 2R AeroDyn passes as the reference width (m).
     pub ref_width: f64,
+    /// HH_SetLinearizeDels: when set, the first row plus these perturbations of (V, Delta, VZ,
+    /// HShr, VShr, VLinShr, VGust) is used at every time (FAST's linearization).
+    pub linearize: Option<[f64; 7]>,
 }
 
 /// The interpolated parameters at one time.
@@ -96,6 +99,7 @@ impl HubHeight {
             gust,
             ref_ht,
             ref_width,
+            linearize: None,
         })
     }
 
@@ -112,6 +116,7 @@ impl HubHeight {
             gust: h.VGust,
             ref_ht: 1.0,
             ref_width: 1.0,
+            linearize: None,
         }
     }
 
@@ -132,8 +137,13 @@ impl HubHeight {
         .expect("one valid row")
     }
 
-    /// The parameters interpolated at `time` (held before the first and after the last row).
+    /// The parameters interpolated at `time` (held before the first and after the last row),
+    /// or the perturbed first row when linearizing.
     pub fn state(&self, time: f64) -> HhState {
+        self.interp(time, true)
+    }
+
+    fn interp(&self, time: f64, use_linearize: bool) -> HhState {
         let n = self.time.len();
         let at = |i: usize| HhState {
             speed: self.speed[i],
@@ -144,6 +154,18 @@ impl HubHeight {
             vert_lin_shear: self.vert_lin_shear[i],
             gust: self.gust[i],
         };
+        if let (true, Some(d)) = (use_linearize, self.linearize) {
+            let s = at(0);
+            return HhState {
+                speed: s.speed + d[0],
+                direction: s.direction + d[1],
+                vertical: s.vertical + d[2],
+                horiz_shear: s.horiz_shear + d[3],
+                vert_shear: s.vert_shear + d[4],
+                vert_lin_shear: s.vert_lin_shear + d[5],
+                gust: s.gust + d[6],
+            };
+        }
         if time <= self.time[0] {
             return at(0);
         }
@@ -176,9 +198,10 @@ impl HubHeight {
         [v1 * cd, -v1 * sd, s.vertical]
     }
 
-    /// HH_Get_ADHack_WindSpeed: speed, direction and vertical speed only.
+    /// HH_Get_ADHack_WindSpeed: speed, direction and vertical speed only (it ignores the
+    /// linearization perturbations, as AeroDyn's does).
     pub fn disk_velocity(&self, time: f64) -> [f64; 3] {
-        let s = self.state(time);
+        let s = self.interp(time, false);
         let (sd, cd) = s.direction.sin_cos();
         [s.speed * cd, -s.speed * sd, s.vertical]
     }
@@ -229,6 +252,15 @@ mod tests {
         w.vert_lin_shear[0] = 0.3;
         let v = w.velocity(0.0, &[0.0, 5.0, 40.0]);
         assert!((v[0] - 10.0 * (1.0 + (0.1 * 5.0 + 0.3 * 10.0) / 20.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn linearization_perturbs_first_row() {
+        let mut w = ramp();
+        w.linearize = Some([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let v = w.velocity(7.0, &[0.0, 0.0, 30.0]);
+        assert!((v[0] - 6.0).abs() < 1e-12, "{v:?}");
+        assert_eq!(w.disk_velocity(0.0), [5.0, 0.0, 0.0]);
     }
 
     #[test]

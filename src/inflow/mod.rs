@@ -84,6 +84,20 @@ impl Wind {
 }
 
 impl Wind {
+    /// WindInf_LinearizePerturbation: perturb the hub-height parameters (V, Delta, VZ, HShr,
+    /// VShr, VLinShr, VGust) for linearization; full-field wind cannot be linearized.
+    pub fn set_linearize_perturbation(&mut self, dels: [f64; 7]) -> crate::Result<()> {
+        match self {
+            Wind::HubHeight(h) => {
+                h.linearize = Some(dels);
+                Ok(())
+            }
+            Wind::FullField(_) => Err(crate::Error::Unsupported(
+                "linearization needs hub-height wind; full-field wind cannot be perturbed".into(),
+            )),
+        }
+    }
+
     /// The wind as InflowWind holds it after WindInf_Init, from the file the readers loaded.
     /// The hub-height reference height and width are placeholders until AD_Init sets them
     /// (HH and 2R).
