@@ -178,3 +178,56 @@ fn every_certtest_opt_matches_fast() {
     }
     assert_eq!(checked, 17);
 }
+
+/// (names, rows) of a FAST `.out` file.
+fn read_out(name: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = reference(name);
+    let lines: Vec<&str> = text.lines().collect();
+    let hdr = lines.iter().position(|l| l.trim_start().starts_with("Time")).unwrap();
+    let names = lines[hdr].split('\t').map(|s| s.trim().to_string()).collect();
+    let rows = lines[hdr + 2..]
+        .iter()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| l.split('\t').map(|x| x.trim().parse().unwrap()).collect())
+        .collect();
+    (names, rows)
+}
+
+/// Rotor thrust, torque and power of the rigid Test10 rotor against FAST's RotThrust, RotTorq
+/// and RotPwr: with every DOF off and balanced blades these are the aerodynamic loads alone.
+/// Criterion of issue 3: 1% RMS and 5% max of each channel's range.
+#[test]
+fn test10_rotor_loads_match_fast() {
+    let (fst, input) = deck();
+    let rr = rotor(&fst);
+    let mut ad = AeroDyn::init_reading_wind(&input, &rr.config()).expect("AD_Init");
+    let els = ad.params.elements.clone();
+    let mut m = rr.new_markers(els.len());
+    let (names, rows) = read_out("Test10.out");
+    let col = |n: &str| names.iter().position(|x| x == n).unwrap();
+    let (ct, cq, cp) = (col("RotThrust"), col("RotTorq"), col("RotPwr"));
+    let dt = fst.DT;
+    let first = (fst.TStart / dt).round() as usize;
+    let last = (rows.last().unwrap()[0] / dt).round() as usize;
+    let mut ours = Vec::new();
+    let mut held = (0.0, 0.0);
+    for i in 0..=last {
+        let t = i as f64 * dt;
+        if i >= first && (i - first) % fst.DecFact == 0 {
+            ours.push(held);
+        }
+        rr.fill_markers(fst.RotSpeed * t, &els, &mut m);
+        let loads = ad.calculate_loads(t, &m).expect("loads");
+        held = rr.torque_thrust(loads, &m, &els);
+    }
+    assert_eq!(ours.len(), rows.len());
+    for (c, f) in [(ct, &(|q: (f64, f64)| q.1 / 1e3) as &dyn Fn((f64, f64)) -> f64), (cq, &|q: (f64, f64)| q.0 / 1e3), (cp, &|q: (f64, f64)| q.0 * fst.RotSpeed / 1e3)] {
+        let theirs: Vec<f64> = rows.iter().map(|r| r[c]).collect();
+        let mine: Vec<f64> = ours.iter().map(|&q| f(q)).collect();
+        let range = theirs.iter().cloned().fold(f64::MIN, f64::max) - theirs.iter().cloned().fold(f64::MAX, f64::min);
+        let rms = (mine.iter().zip(&theirs).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / mine.len() as f64).sqrt();
+        let max = mine.iter().zip(&theirs).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        eprintln!("{}: RMS/range {:.2e}, max/range {:.2e}", names[c], rms / range, max / range);
+        assert!(rms <= 0.01 * range && max <= 0.05 * range, "{}: RMS {rms}, max {max}, range {range}", names[c]);
+    }
+}
