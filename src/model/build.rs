@@ -120,6 +120,11 @@ impl Turbine {
                 blades.len()
             )));
         }
+        if self.features.TorsDOF {
+            return Err(crate::Error::Unsupported(
+                "TorsDOF = True needs torsion mode shapes (CurveFAST blade files); FAST blade files have none".into(),
+            ));
+        }
         self.derive_input();
 
         // --- tower at its analysis nodes
@@ -178,7 +183,7 @@ impl Turbine {
         (b.cgOffBFlp, b.cgOffBEdg, b.EAOffBFlp, b.EAOffBEdg) = (z(), z(), z(), z());
         for (k, st) in blades.iter().enumerate() {
             let ib = InterpBld(&b.RNodesNorm, st);
-            b.ThetaS[k] = ib.ThetaS.iter().map(|d| d.to_radians()).collect();
+            b.ThetaS[k] = ib.ThetaS;
             b.CThetaS[k] = b.ThetaS[k].iter().map(|a| a.cos()).collect();
             b.SThetaS[k] = b.ThetaS[k].iter().map(|a| a.sin()).collect();
             b.AeroCent[k] = ib.AeroCent;

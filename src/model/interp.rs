@@ -33,7 +33,8 @@ pub fn InterpStp(xval: f64, x: &[f64], y: &[f64], ind: &mut usize) -> f64 {
 }
 
 /// The distributed properties of one blade file, as InterpBld reads them (FAST names; mass
-/// and stiffness already multiplied by AdjBlMs / AdjFlSt / AdjEdSt; StrcTwst in degrees).
+/// and stiffness already multiplied by AdjBlMs / AdjFlSt / AdjEdSt; StrcTwst in radians:
+/// FAST interpolates degrees and converts after, which is the same linear map).
 /// Columns a file does not have (FAST decks without the ADAMS columns) are empty.
 #[derive(Debug, Clone, Default)]
 pub struct BladeStations {
@@ -60,7 +61,7 @@ pub struct BladeStations {
 #[derive(Debug, Clone, Default)]
 pub struct InterpolatedBlade {
     pub AeroCent: Vec<f64>,
-    /// Structural twist in degrees (Input() converts to radians afterwards).
+    /// Structural twist (rad).
     pub ThetaS: Vec<f64>,
     pub MassB: Vec<f64>,
     pub StiffBF: Vec<f64>,
