@@ -7,32 +7,16 @@
 use std::path::Path;
 
 use crate::model::{BladeMode, Turbine};
+use crate::output::fortran_fmt::{Edit, FortranFormat};
 
-/// Fortran `Fw.d`: fixed point, right-justified in `w` columns, `*` fill when it does not fit.
+/// Fortran `Fw.d`, through [`crate::output::fortran_fmt`].
 fn f_fmt(v: f64, w: usize, d: usize) -> String {
-    let s = format!("{v:.d$}");
-    if s.len() > w {
-        "*".repeat(w)
-    } else {
-        format!("{s:>w$}")
-    }
+    FortranFormat { edit: Edit::F, w, d, e: None, k: 0 }.format(v)
 }
 
-/// Fortran `ESw.d`: scientific with one non-zero digit before the point, exponent `E+ee`.
+/// Fortran `ESw.d`.
 fn es_fmt(v: f64, w: usize, d: usize) -> String {
-    let s = format!("{v:.d$e}");
-    let (mant, exp) = s.split_once('e').unwrap_or((&s, "0"));
-    let e: i32 = exp.parse().unwrap_or(0);
-    let body = if e.abs() < 100 {
-        format!("{mant}E{}{:02}", if e < 0 { '-' } else { '+' }, e.abs())
-    } else {
-        format!("{mant}{}{:03}", if e < 0 { '-' } else { '+' }, e.abs())
-    };
-    if body.len() > w {
-        "*".repeat(w)
-    } else {
-        format!("{body:>w$}")
-    }
+    FortranFormat { edit: Edit::ES, w, d, e: None, k: 0 }.format(v)
 }
 
 /// Fortran `(A,T35,n(:,F13.p))`: the label in columns 1-34, then the values.
@@ -251,6 +235,7 @@ mod tests {
         assert_eq!(f_fmt(84.2876, 13, 3), "       84.288");
         assert_eq!(f_fmt(0.005, 13, 8), "   0.00500000");
         assert_eq!(f_fmt(-0.0021, 9, 3), "   -0.002");
+        assert_eq!(f_fmt(-0.0001, 9, 3), "    0.000");
         assert_eq!(f_fmt(123456.0, 5, 1), "*****");
         assert_eq!(es_fmt(2.2079e11, 11, 3), "  2.208E+11");
         assert_eq!(es_fmt(0.0, 11, 3), "  0.000E+00");

@@ -1,0 +1,313 @@
+//! [`Turbine::from_deck`]: copying the readers' structs into the model (the readers already
+//! convert units as FAST's Input() does: degrees to radians, rpm to rad/s, % to fractions;
+//! the Adj* factors are applied to the tables).
+
+#![allow(non_snake_case, non_upper_case_globals)]
+
+use super::build::AeroNodes;
+use super::interp::{BladeStations, TowerStations};
+use super::Turbine;
+use crate::error::Error;
+use crate::input::aerodyn::AeroDynInput;
+use crate::input::blade::BladeFile;
+use crate::input::fst::PrimaryFile;
+use crate::input::tower::TowerFile;
+
+/// The station table of a blade file in InterpBld's form.
+fn blade_stations(b: &BladeFile) -> BladeStations {
+    let st = &b.stations;
+    let col = |f: &dyn Fn(&crate::input::blade::BladeStation) -> f64| st.iter().map(f).collect();
+    let adams = st.iter().all(|s| s.adams.is_some());
+    let acol = |f: &dyn Fn(&crate::input::blade::BladeAdamsCols) -> f64| -> Vec<f64> {
+        if adams {
+            st.iter().map(|s| f(s.adams.as_ref().expect("checked"))).collect()
+        } else {
+            Vec::new()
+        }
+    };
+    BladeStations {
+        BlFract: col(&|s| s.BlFract),
+        AerCen: col(&|s| s.AerCen),
+        StrcTwst: col(&|s| s.StrcTwst),
+        BMassDen: col(&|s| s.BMassDen),
+        FlpStff: col(&|s| s.FlpStff),
+        EdgStff: col(&|s| s.EdgStff),
+        GJStff: acol(&|a| a.GJStff),
+        EAStff: acol(&|a| a.EAStff),
+        Alpha: acol(&|a| a.Alpha),
+        FlpIner: acol(&|a| a.FlpIner),
+        EdgIner: acol(&|a| a.EdgIner),
+        PrecrvRef: acol(&|a| a.PrecrvRef),
+        PreswpRef: acol(&|a| a.PreswpRef),
+        FlpcgOf: acol(&|a| a.FlpcgOf),
+        EdgcgOf: acol(&|a| a.EdgcgOf),
+        FlpEAOf: acol(&|a| a.FlpEAOf),
+        EdgEAOf: acol(&|a| a.EdgEAOf),
+    }
+}
+
+/// The station table of the tower file in InterpTwr's form.
+fn tower_stations(t: &TowerFile) -> TowerStations {
+    let st = &t.stations;
+    let col = |f: &dyn Fn(&crate::input::tower::TowerStation) -> f64| st.iter().map(f).collect();
+    let adams = st.iter().all(|s| s.adams.is_some());
+    let acol = |f: &dyn Fn(&crate::input::tower::TowerAdamsCols) -> f64| -> Vec<f64> {
+        if adams {
+            st.iter().map(|s| f(s.adams.as_ref().expect("checked"))).collect()
+        } else {
+            Vec::new()
+        }
+    };
+    TowerStations {
+        HtFract: col(&|s| s.HtFract),
+        TMassDen: col(&|s| s.TMassDen),
+        TwFAStif: col(&|s| s.TwFAStif),
+        TwSSStif: col(&|s| s.TwSSStif),
+        TwGJStif: acol(&|a| a.TwGJStif),
+        TwEAStif: acol(&|a| a.TwEAStif),
+        TwFAIner: acol(&|a| a.TwFAIner),
+        TwSSIner: acol(&|a| a.TwSSIner),
+        TwFAcgOf: acol(&|a| a.TwFAcgOf),
+        TwSScgOf: acol(&|a| a.TwSScgOf),
+    }
+}
+
+/// A gauge node list (1-based in the deck) as 0-based indices, checked against `n`.
+fn gauges(p: &PrimaryFile, name: &str, nodes: &[i64], n: usize) -> crate::Result<Vec<usize>> {
+    nodes
+        .iter()
+        .map(|&g| {
+            if g < 1 || g as usize > n {
+                Err(Error::Input(crate::error::InputError::invalid(
+                    &p.path,
+                    p.lines.get(name),
+                    name,
+                    format!("must be between 1 and {n} (inclusive), found {g}"),
+                )))
+            } else {
+                Ok(g as usize - 1)
+            }
+        })
+        .collect()
+}
+
+impl AeroNodes {
+    /// The blade discretisation of an AeroDyn input file.
+    pub fn from_aerodyn(ad: &AeroDynInput) -> AeroNodes {
+        AeroNodes {
+            RElm: ad.elements.iter().map(|e| e.RNodes).collect(),
+            Twist: ad.elements.iter().map(|e| e.AeroTwst).collect(),
+            Chord: ad.elements.iter().map(|e| e.Chord).collect(),
+            AirDens: ad.AirDens,
+            DTAero: ad.DTAero,
+        }
+    }
+}
+
+impl Turbine {
+    /// Builds the turbine from the primary, tower and blade files and the AeroDyn blade
+    /// discretisation (FAST Input() after the reads, then Coeff).
+    pub fn from_files(
+        p: &PrimaryFile,
+        tower: &TowerFile,
+        blades: &[&BladeFile],
+        aero: &AeroNodes,
+    ) -> crate::Result<Turbine> {
+        match p.PtfmModel {
+            0 => {}
+            1 => return Err(Error::Unsupported(format!("{}: PtfmModel = 1 (onshore platform file) is not supported yet", p.path.display()))),
+            m => {
+                return Err(Error::Unsupported(format!(
+                    "{}: PtfmModel = {m} (offshore platform models) is not supported",
+                    p.path.display()
+                )))
+            }
+        }
+        if p.Furling {
+            return Err(Error::Unsupported(format!("{}: Furling = True is not supported yet", p.path.display())));
+        }
+        let nb = p.NumBl;
+        let mut t = Turbine::blank(nb);
+
+        let g = &mut t.general;
+        g.ADAMSPrep = p.ADAMSPrep;
+        g.AnalMode = p.AnalMode;
+        g.PtfmModel = p.PtfmModel;
+        g.Furling = p.Furling;
+        g.SumPrint = p.SumPrint;
+        g.FTitle = p.FTitle.clone();
+
+        t.sim.TMax = p.TMax;
+        t.sim.DT = p.DT;
+
+        let c = &mut t.cont;
+        c.YCMode = p.YCMode;
+        c.TYCOn = p.TYCOn;
+        c.PCMode = p.PCMode;
+        c.TPCOn = p.TPCOn;
+        c.VSContrl = p.VSContrl;
+        c.VS_RtGnSp = p.VS_RtGnSp;
+        c.VS_RtTq = p.VS_RtTq;
+        c.VS_Rgn2K = p.VS_Rgn2K;
+        c.VS_SlPc = p.VS_SlPc;
+        c.GenModel = p.GenModel;
+        c.GenTiStr = p.GenTiStr;
+        c.GenTiStp = p.GenTiStp;
+        c.SpdGenOn = p.SpdGenOn;
+        c.TimGenOn = p.TimGenOn;
+        c.TimGenOf = p.TimGenOf;
+        c.HSSBrMode = p.HSSBrMode;
+        c.THSSBrDp = p.THSSBrDp;
+        c.TiDynBrk = p.TiDynBrk.unwrap_or(0.0);
+        c.TTpBrDp = p.TTpBrDp.clone();
+        c.TBDepISp = p.TBDepISp.clone();
+        c.TYawManS = p.TYawManS;
+        c.TYawManE = p.TYawManE;
+        c.NacYawF = p.NacYawF;
+        c.TPitManS = p.TPitManS.clone();
+        c.TPitManE = p.TPitManE.clone();
+        c.BlPitch = p.BlPitch.clone();
+        c.BlPitchF = p.BlPitchF.clone();
+
+        t.env.Gravity = p.Gravity;
+
+        let f = &mut t.features;
+        f.FlapDOF1 = p.FlapDOF1;
+        f.FlapDOF2 = p.FlapDOF2;
+        f.EdgeDOF = p.EdgeDOF;
+        f.TorsDOF = p.TorsDOF;
+        f.TeetDOF = p.TeetDOF;
+        f.DrTrDOF = p.DrTrDOF;
+        f.GenDOF = p.GenDOF;
+        f.YawDOF = p.YawDOF;
+        f.TwFADOF1 = p.TwFADOF1;
+        f.TwFADOF2 = p.TwFADOF2;
+        f.TwSSDOF1 = p.TwSSDOF1;
+        f.TwSSDOF2 = p.TwSSDOF2;
+        f.CompAero = p.CompAero;
+        f.CompNoise = p.CompNoise;
+
+        let i = &mut t.init;
+        i.OoPDefl = p.OoPDefl;
+        i.IPDefl = p.IPDefl;
+        i.TeetDefl = p.TeetDefl;
+        i.Azimuth = p.Azimuth;
+        i.RotSpeed = p.RotSpeed;
+        i.NacYaw = p.NacYaw;
+        i.TTDspFA = p.TTDspFA;
+        i.TTDspSS = p.TTDspSS;
+
+        let k = &mut t.conf;
+        k.TipRad = p.TipRad;
+        k.HubRad = p.HubRad;
+        k.PSpnElN = 0;
+        k.UndSling = p.UndSling;
+        k.HubCM = p.HubCM;
+        k.OverHang = p.OverHang;
+        k.NacCMxn = p.NacCMxn;
+        k.NacCMyn = p.NacCMyn;
+        k.NacCMzn = p.NacCMzn;
+        k.TowerHt = p.TowerHt;
+        k.Twr2Shft = p.Twr2Shft;
+        k.TwrRBHt = p.TwrRBHt;
+        k.ShftTilt = p.ShftTilt;
+        k.Delta3 = p.Delta3;
+        k.PreCone = p.PreCone.clone();
+        k.AzimB1Up = p.AzimB1Up;
+
+        let m = &mut t.mass;
+        m.YawBrMass = p.YawBrMass;
+        m.NacMass = p.NacMass;
+        m.HubMass = p.HubMass;
+        m.TipMass = p.TipMass.clone();
+        m.NacYIner = p.NacYIner;
+        m.GenIner = p.GenIner;
+        m.HubIner = p.HubIner;
+
+        let d = &mut t.drivetrain;
+        d.GBoxEff = p.GBoxEff;
+        d.GenEff = p.GenEff;
+        d.GBRatio = p.GBRatio;
+        d.GBRevers = p.GBRevers;
+        d.HSSBrTqF = p.HSSBrTqF;
+        d.HSSBrDT = p.HSSBrDT;
+        d.DTTorSpr = p.DTTorSpr;
+        d.DTTorDmp = p.DTTorDmp;
+        d.SIG_SlPc = p.SIG_SlPc;
+        d.SIG_SySp = p.SIG_SySp;
+        d.SIG_RtTq = p.SIG_RtTq;
+        d.SIG_PORt = p.SIG_PORt;
+        d.TEC_Freq = p.TEC_Freq;
+        d.TEC_NPol = p.TEC_NPol;
+        d.TEC_SRes = p.TEC_SRes;
+        d.TEC_RRes = p.TEC_RRes;
+        d.TEC_VLL = p.TEC_VLL;
+        d.TEC_SLR = p.TEC_SLR;
+        d.TEC_RLR = p.TEC_RLR;
+        d.TEC_MR = p.TEC_MR;
+
+        t.tower.TwrNodes = p.TwrNodes;
+        t.yaw.YawSpr = p.YawSpr;
+        t.yaw.YawDamp = p.YawDamp;
+        t.yaw.YawNeut = p.YawNeut;
+
+        let te = &mut t.teeter;
+        te.TeetMod = p.TeetMod;
+        te.TeetDmpP = p.TeetDmpP;
+        te.TeetDmp = p.TeetDmp;
+        te.TeetCDmp = p.TeetCDmp;
+        te.TeetSStP = p.TeetSStP;
+        te.TeetHStP = p.TeetHStP;
+        te.TeetSSSp = p.TeetSSSp;
+        te.TeetHSSp = p.TeetHSSp;
+
+        t.tipbrakes.TBDrConN = p.TBDrConN;
+        t.tipbrakes.TBDrConD = p.TBDrConD;
+        t.tipbrakes.TpBrDT = p.TpBrDT;
+
+        let o = &mut t.output;
+        o.TabDelim = p.TabDelim;
+        o.OutFmt = p.OutFmt.clone();
+        o.TStart = p.TStart;
+        o.DecFact = p.DecFact;
+        o.SttsTime = p.SttsTime;
+        o.NcIMUxn = p.NcIMUxn;
+        o.NcIMUyn = p.NcIMUyn;
+        o.NcIMUzn = p.NcIMUzn;
+        o.ShftGagL = p.ShftGagL;
+        o.NTwGages = p.NTwGages;
+        o.NBlGages = p.NBlGages;
+        o.OutList = p.OutList.iter().map(|c| c.name.clone()).collect();
+        o.TwrGagNd = gauges(p, "TwrGagNd", &p.TwrGagNd, p.TwrNodes)?;
+        o.BldGagNd = gauges(p, "BldGagNd", &p.BldGagNd, aero.RElm.len())?;
+
+        // tower file
+        let tw = &mut t.tower;
+        tw.TwrFADmp = tower.TwrFADmp;
+        tw.TwrSSDmp = tower.TwrSSDmp;
+        tw.FAStTunr = tower.FAStTunr;
+        tw.SSStTunr = tower.SSStTunr;
+        t.modes.TwFAM1Sh = tower.TwFAM1Sh;
+        t.modes.TwFAM2Sh = tower.TwFAM2Sh;
+        t.modes.TwSSM1Sh = tower.TwSSM1Sh;
+        t.modes.TwSSM2Sh = tower.TwSSM2Sh;
+        t.modes.CalcTMode = tower.CalcTMode.unwrap_or(false);
+
+        // blade files
+        if blades.len() != nb {
+            return Err(Error::Unsupported(format!("{} blade files for NumBl = {nb}", blades.len())));
+        }
+        let b = &mut t.blades;
+        b.BldFDamp = blades.iter().map(|f| f.BldFlDmp).collect();
+        b.BldEDamp = blades.iter().map(|f| f.BldEdDmp).collect();
+        b.FStTunr = blades.iter().map(|f| f.FlStTunr).collect();
+        t.modes.BldFl1Sh = blades.iter().map(|f| f.BldFl1Sh).collect();
+        t.modes.BldFl2Sh = blades.iter().map(|f| f.BldFl2Sh).collect();
+        t.modes.BldEdgSh = blades.iter().map(|f| f.BldEdgSh).collect();
+        t.modes.CalcBModes = blades.iter().map(|f| f.CalcBMode.unwrap_or(false)).collect();
+
+        let tables: Vec<BladeStations> = blades.iter().map(|f| blade_stations(f)).collect();
+        t.complete(&tables, &tower_stations(tower), aero)?;
+        Ok(t)
+    }
+}
