@@ -56,23 +56,91 @@ pub fn load_deck(deck: &Path) -> crate::Result<LoadedDeck> {
     Ok(LoadedDeck { fst, tower, blades })
 }
 
-/// Runs a deck as FAST v7 does. Until the turbine model (SetParameters, Coeff) and
-/// AeroDyn are connected to the time loop, this loads and checks the deck and then returns
-/// [`crate::Error::Unsupported`] saying that simulation is not available yet.
-pub fn run_deck(deck: &Path, opts: &RunOptions) -> crate::Result<RunOutcome> {
-    let loaded = load_deck(deck)?;
-    check_supported(&loaded.fst)?;
-    let root = output_root(deck, opts);
-    log::info!(
-        "{}: deck read and checked ({} blades, {} tower nodes); outputs would go to {}.out",
-        deck.display(),
-        loaded.fst.NumBl,
-        loaded.fst.TwrNodes,
-        root.display()
-    );
-    Err(crate::Error::Unsupported(format!(
-        "{}: time-domain simulation is not available yet (the deck was read and checked; the turbine \
-         model and the aerodynamics are not yet connected to the time loop)",
-        deck.display()
-    )))
+/// Runs a deck as FAST v7 does: reads and checks every file (Deck::load), builds the
+/// turbine (SetParameters, Coeff, InitBlDefl), AeroDyn and the controllers, writes the
+/// summary (`ROOT.fsm`) when SumPrint, and marches in time writing `ROOT.out`. A run that stops
+/// (SimError) keeps the rows written before it.
+pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome> {
+    use crate::aero::{AeroConfig, AeroDyn};
+    use crate::control::ServoDyn;
+    use crate::input::deck::Deck;
+    use crate::model::{AeroNodes, Turbine};
+    use crate::output::calcouts::OutputParams;
+    use crate::output::fortran_fmt::FortranFormat;
+    use crate::output::out_file::{OutColumn, OutHeader, OutWriter};
+    use crate::structure::params::{Dofs, StructParams, MAXDOF};
+    use crate::structure::rths::StructInputs;
+
+    let deck = Deck::load(deck_path)?;
+    let fst = &deck.primary;
+    check_supported(fst)?;
+    if fst.Furling {
+        return Err(crate::Error::Unsupported(format!(
+            "{}: furling turbines (Furling = True) are not connected to the time loop yet",
+            deck_path.display()
+        )));
+    }
+    let ad_in = deck.aerodyn.as_ref().ok_or_else(|| crate::Error::Unsupported("the deck has no AeroDyn input".into()))?;
+    let nodes = AeroNodes::from_aerodyn(ad_in);
+    let blades: Vec<&BladeFile> = deck.blades.iter().collect();
+    let t = Turbine::from_files(fst, &deck.tower, &blades, &nodes)?;
+    let root = output_root(deck_path, opts);
+    if let Some(dir) = root.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))?;
+        }
+    }
+    if fst.SumPrint {
+        let fsm = root.with_extension("fsm");
+        crate::output::summary::write_summary(&fsm, &t)?;
+    }
+
+    let p = StructParams::from_turbine(&t);
+    let op = OutputParams {
+        TwrFlexL: t.tower.TwrFlexL,
+        AzimB1Up: t.conf.AzimB1Up,
+        AvgNrmTpRd: t.conf.AvgNrmTpRd,
+        ProjArea: t.conf.ProjArea,
+        TipRad: t.conf.TipRad,
+        ShftGagL: t.output.ShftGagL,
+        BldGagNd: t.output.BldGagNd.clone(),
+        TwrGagNd: t.output.TwrGagNd.clone(),
+    };
+    let ic = t.initial_conditions();
+    let mut q0 = [0.0; MAXDOF];
+    let mut qd0 = [0.0; MAXDOF];
+    let mut dofs = Dofs::default();
+    for i in 0..ic.Q.len().min(MAXDOF) {
+        q0[i] = ic.Q[i];
+        qd0[i] = ic.QD[i];
+        dofs.DOF_Flag[i] = ic.DOF_FlagInit[i];
+    }
+    let mut inputs = StructInputs { YawNeut: t.yaw.YawNeut, YawRateNeut: t.yaw.YawRateNeut, ..Default::default() };
+    for (k, b) in t.cont.BlPitch.iter().enumerate().take(p.NumBl) {
+        inputs.BlPitch[k] = *b;
+    }
+
+    let servo = ServoDyn::from_primary(fst, None)?;
+    let aero = if fst.CompAero {
+        let cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
+        Some(AeroDyn::init_reading_wind(ad_in, &cfg)?)
+    } else {
+        None
+    };
+    let mut forcing = super::deck_forcing::DeckForcing::new(aero, servo, &p, t.conf.FASTHH);
+
+    let params = deck.resolve_outputs()?;
+    let out_file = root.with_extension("out");
+    let fmt = FortranFormat::parse(&fst.OutFmt)
+        .map_err(|e| crate::Error::Input(fst.error("OutFmt", format!("is not a Fortran format: {e}"))))?;
+    let header = OutHeader::new(&fst.FTitle, fst.TabDelim, fmt);
+    let columns: Vec<OutColumn> = params.iter().map(OutColumn::from).collect();
+    let writer = OutWriter::create(&out_file, &header, &columns)?;
+    let mut sink = super::OutFileSink::new(params, writer);
+
+    let cfg = super::RunConfig { DT: fst.DT, TMax: fst.TMax, TStart: fst.TStart, DecFact: fst.DecFact.max(1) as u64, SttsTime: fst.SttsTime };
+    let mut sim = super::Simulation::new(p, op, dofs, &q0, &qd0, inputs, cfg)?;
+    let result = sim.run(&mut forcing, &mut sink);
+    let report = result?;
+    Ok(RunOutcome { out_file, report })
 }

@@ -15,6 +15,7 @@
 
 #![allow(non_snake_case)]
 
+pub mod deck_forcing;
 pub mod driver;
 
 use std::time::{Duration, Instant};
@@ -441,8 +442,8 @@ mod tests {
 
     struct Quiet;
     impl Forcing for Quiet {
-        fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], i: &mut StructInputs, d: &mut Dofs) -> crate::Result<()> {
-            NoForcing.control(t, q, qd, i, d)
+        fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &RtHS, i: &mut StructInputs, d: &mut Dofs) -> crate::Result<()> {
+            NoForcing.control(t, q, qd, r, i, d)
         }
         fn loads(&mut self, t: f64, k: &RtHS, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], l: &mut Loads) -> crate::Result<()> {
             NoForcing.loads(t, k, q, qd, l)

@@ -7,6 +7,7 @@
 //! predictor-corrector.
 
 pub mod coords;
+pub mod from_model;
 pub mod params;
 pub mod rths;
 pub mod solver;

@@ -81,8 +81,9 @@ impl Loads {
 /// What the structure needs from aerodynamics and control at each RtHS evaluation.
 pub trait Forcing {
     /// FAST's Control, called first in RtHS when time > 0: may change pitch, yaw neutral
-    /// angle and rate, and switch DOFs.
-    fn control(&mut self, time: f64, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], inputs: &mut StructInputs, dofs: &mut Dofs) -> crate::Result<()>;
+    /// angle and rate, and switch DOFs. `prev` holds the previous evaluation (FAST's module
+    /// variables at that moment: e.g. the tower-top acceleration PitchCntrl reads).
+    fn control(&mut self, time: f64, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], prev: &RtHS, inputs: &mut StructInputs, dofs: &mut Dofs) -> crate::Result<()>;
     /// Aerodynamic and control loads from the kinematics just computed (`kin`): blade loads
     /// (AD_CalculateLoads), tip-brake drag, tail-fin aerodynamics, teeter, furl and drivetrain
     /// torques.
@@ -106,7 +107,7 @@ pub trait Forcing {
 pub struct NoForcing;
 
 impl Forcing for NoForcing {
-    fn control(&mut self, _: f64, _: &[f64; MAXDOF], _: &[f64; MAXDOF], _: &mut StructInputs, _: &mut Dofs) -> crate::Result<()> {
+    fn control(&mut self, _: f64, _: &[f64; MAXDOF], _: &[f64; MAXDOF], _: &RtHS, _: &mut StructInputs, _: &mut Dofs) -> crate::Result<()> {
         Ok(())
     }
     fn loads(&mut self, _: f64, _: &RtHS, _: &[f64; MAXDOF], _: &[f64; MAXDOF], l: &mut Loads) -> crate::Result<()> {
@@ -457,6 +458,9 @@ pub struct RtHS {
     pub SgnPrvLSTQ: f64,
     /// The current gearbox-efficiency factor in use.
     pub GBoxEffFac: f64,
+    /// Tower-top acceleration along b1 at the end of the last evaluation (PitchCntrl's
+    /// TwrAccel: FAST sums the enabled tower and platform DOFs' terms).
+    pub TwrAccel: f64,
     /// Set once a small-angle violation has been reported.
     pub warned_large_rotation: bool,
     /// The gearbox ratio (FixHSSBrTq needs it with the AugMat it modifies).
@@ -646,6 +650,7 @@ impl RtHS {
             GBoxEffFac: 1.0,
             warned_large_rotation: false,
             GBRatio: p.GBRatio,
+            TwrAccel: 0.0,
             timing: RtHSTiming::default(),
         }
     }
@@ -665,7 +670,7 @@ impl RtHS {
         let t0 = Instant::now();
         if time > 0.0 {
             let mut inputs = self.inputs;
-            forcing.control(time, QT, QDT, &mut inputs, dofs)?;
+            forcing.control(time, QT, QDT, self, &mut inputs, dofs)?;
             self.inputs = inputs;
         }
         let t1 = Instant::now();
@@ -1588,6 +1593,11 @@ impl RtHS {
         }
         self.MomLPRot = m;
         self.SgnPrvLSTQ = if m.dot(&self.cs.e1) >= 0.0 { 1.0 } else { -1.0 };
+        let mut a = self.LinAccEOt;
+        for &i in self.sets.PTE.as_slice() {
+            a += self.PLinVelEO[i][0] * self.QD2T[i];
+        }
+        self.TwrAccel = a.dot(&self.cs.b1);
         Ok(())
     }
 }
