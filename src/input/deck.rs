@@ -363,6 +363,18 @@ impl Deck {
         s
     }
 
+    /// Writes the echo file `<RootName>.ech` when the primary file's Echo is true (as FAST does
+    /// while reading); returns the path written, or `None` when Echo is false.
+    pub fn write_echo(&self) -> crate::Result<Option<PathBuf>> {
+        if !self.primary.Echo {
+            return Ok(None);
+        }
+        let path = self.echo_path();
+        let bytes: Vec<u8> = self.echo_text().chars().map(|c| if (c as u32) < 256 { c as u8 } else { b'?' }).collect();
+        std::fs::write(&path, bytes).map_err(|e| crate::Error::io(&path, e))?;
+        Ok(Some(path))
+    }
+
     /// `<RootName>.ech`, where FAST writes the echo file (RootName is the primary file's path
     /// without its extension).
     pub fn echo_path(&self) -> PathBuf {
