@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use crate::error::InputError;
 use crate::input::airfoil::{AirfoilFile, AirfoilOptions};
 use crate::input::ff_wind::{wind_kind_named, WindFileKind};
-use crate::input::grammar::{items, parse_int, parse_real, parse_reals, Cursor, SourceFile};
+use crate::input::grammar::{items, parse_int, parse_real, parse_reals, Cursor, LineMap, SourceFile};
 use crate::input::paths;
 
 const D2R: f64 = PI / 180.0;
@@ -145,7 +145,8 @@ pub enum TowerInfluence {
 
 impl TowerInfluence {
     /// AeroDyn's `TShadC1 = ShadHWid / sqrt(|T_Shad_Refpt|)` and `TShadC2 = TwrShad sqrt(|T_Shad_Refpt|)`
-    /// for the AeroDyn 12 model (`None` for NEWTOWER).
+    /// for the AeroDyn 12 model (`None` for NEWTOWER). AeroDyn applies the shadow only when
+    /// `TShadC2 > 0`; with `T_Shad_Refpt = 0`, `TShadC1` is infinite and `TShadC2` zero.
     pub fn shadow_constants(&self) -> Option<(f64, f64)> {
         match *self {
             TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt } => {
@@ -201,7 +202,7 @@ pub struct BladeElement {
 }
 
 /// An AeroDyn 12.x/13 primary input file with the files it names.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct AeroDynInput {
     /// The AeroDyn file read.
     pub path: PathBuf,
@@ -237,7 +238,7 @@ pub struct AeroDynInput {
     pub DTAero: f64,
     /// Number of airfoil files.
     pub NumFoil: usize,
-    /// Airfoil file names as written.
+    /// Airfoil file names as written (trailing blanks dropped, as Fortran does).
     pub FoilNm: Vec<String>,
     /// The airfoil files, indexed like `FoilNm` (element `NFoil` n uses `airfoils[n - 1]`).
     pub airfoils: Vec<AirfoilFile>,
@@ -248,8 +249,8 @@ pub struct AeroDynInput {
     /// Multiple-table option (the optional line after the element table).
     pub MultiTab: MultiTab,
     /// 1-based line of each variable (for later consistency checks by other modules), by name:
-    /// `Title`, `SysUnits`, ..., `BldNodes`, and `RNodes(i)` for element rows.
-    pub lines: Vec<(String, usize)>,
+    /// `Title`, `SysUnits`, ..., `FoilNm(i)`, `BldNodes`, and `RNodes(i)` for element rows.
+    pub lines: LineMap,
 }
 
 impl AeroDynInput {
@@ -266,7 +267,7 @@ impl AeroDynInput {
 
     /// The 1-based line a variable was read from, if recorded.
     pub fn line_of(&self, variable: &str) -> Option<usize> {
-        self.lines.iter().find(|(n, _)| n == variable).map(|&(_, l)| l)
+        self.lines.find(variable)
     }
 
     /// Parses an AeroDyn file already in memory; named files are resolved relative to `src.path`.
@@ -276,8 +277,8 @@ impl AeroDynInput {
             return Err(InputError::invalid(path, None, "Title", "expected, found an empty file"));
         }
         let mut c = src.cursor();
-        let mut lines: Vec<(String, usize)> = Vec::new();
-        let mut at = |name: &str, c: &Cursor| lines.push((name.to_string(), c.last_line_no()));
+        let mut lines = LineMap::default();
+        let mut at = |name: &str, c: &Cursor| lines.insert(name, c.last_line_no());
 
         let Title = c.line("Title")?.1.trim_end().to_string();
         at("Title", &c);
@@ -366,7 +367,7 @@ impl AeroDynInput {
             };
         }
 
-        let WindFile = c.string("WindFile")?;
+        let WindFile = c.string("WindFile")?.trim_end().to_string();
         at("WindFile", &c);
         let wind_line = c.last_line_no();
 
@@ -384,7 +385,7 @@ impl AeroDynInput {
             at("TwrPotent", &c);
             let TwrShadow = c.logical("TwrShadow")?;
             at("TwrShadow", &c);
-            let TwrFile = c.string("TwrFile")?;
+            let TwrFile = c.string("TwrFile")?.trim_end().to_string();
             at("TwrFile", &c);
             let tln = c.last_line_no();
             // Read after the airfoils in AeroDyn; the order does not matter for the result.
@@ -426,9 +427,14 @@ impl AeroDynInput {
             }
             let T_Shad_Refpt = c.real("T_Shad_Refpt")?;
             at("T_Shad_Refpt", &c);
-            // TShadC1 divides by sqrt(|T_Shad_Refpt|): zero would give an infinite wake width.
+            // TShadC2 = TwrShad sqrt(|T_Shad_Refpt|) vanishes with T_Shad_Refpt, and AeroDyn then
+            // skips the shadow altogether (TShadC1 becomes infinite but is never used).
             if T_Shad_Refpt == 0.0 && TwrShad > 0.0 {
-                return Err(c.error("T_Shad_Refpt", "must not be 0 when TwrShad > 0 (the wake width divides by its square root)"));
+                log::warn!(
+                    "{}:{}: T_Shad_Refpt = 0 turns the tower shadow off (AeroDyn's wake strength is TwrShad*sqrt(|T_Shad_Refpt|))",
+                    path.display(),
+                    c.last_line_no()
+                );
             }
             TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt }
         };
@@ -469,7 +475,8 @@ impl AeroDynInput {
         let mut foil_lines = Vec::with_capacity(NumFoil);
         for i in 0..NumFoil {
             let var = format!("FoilNm({})", i + 1);
-            FoilNm.push(c.string(&var)?);
+            // Fortran character variables cannot keep trailing blanks.
+            FoilNm.push(c.string(&var)?.trim_end().to_string());
             foil_lines.push(c.last_line_no());
             at(&var, &c);
         }

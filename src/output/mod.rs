@@ -4,3 +4,4 @@
 pub mod channels;
 pub mod fortran_fmt;
 pub mod out_file;
+pub mod summary;
