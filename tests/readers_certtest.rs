@@ -90,3 +90,39 @@ fn check_subcommand_rejects_a_bad_deck() {
     assert!(err.contains("Bad.fst:9: NumBl must be either 2 or 3, found 4"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn curvefast_blade_file_keeps_its_extension_section() {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/curvefem/WP_Baseline_CurveFAST_Blade.dat");
+    let b = BladeFile::read(&p).unwrap();
+    let ext = b.curve_ext.expect("extension section");
+    assert!(ext.header.contains("BLADE TORSION AND FINITE-ELEMENT MODE SHAPES"));
+    assert_eq!(ext.header_line, 56);
+    assert_eq!(ext.lines[0].0, 57);
+    assert!(ext.lines[0].1.contains("BldTrDmp"));
+}
+
+#[test]
+fn echo_file_written_when_echo_is_true() {
+    use curvefast::input::deck::Deck;
+    let tmp = std::env::temp_dir().join(format!("cf_readers_echo_{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let dir = deck(1).parent().unwrap().to_path_buf();
+    let text = std::fs::read_to_string(deck(1)).unwrap().replacen("False       Echo", "True        Echo", 1);
+    // File names made absolute so that the copy finds the deck's files.
+    let text = text
+        .replace("\"AWT_Tower.dat\"", &format!("\"{}\"", dir.join("AWT_Tower.dat").display()))
+        .replace("\"AWT_Blades.dat\"", &format!("\"{}\"", dir.join("AWT_Blades.dat").display()))
+        .replace("\"Test01_AD.ipt\"", &format!("\"{}\"", dir.join("Test01_AD.ipt").display()));
+    let fst = tmp.join("Echo01.fst");
+    std::fs::write(&fst, text).unwrap();
+    let d = Deck::load(&fst).unwrap();
+    let written = d.write_echo().unwrap().unwrap();
+    assert_eq!(written, tmp.join("Echo01.ech"));
+    let e = std::fs::read_to_string(&written).unwrap();
+    assert!(e.contains("Turbine input data from file"), "{e}");
+    assert!(e.lines().any(|l| l.starts_with("   4.0000E-03  DT")), "{e}");
+    assert!(e.lines().any(|l| l.starts_with("            T  Echo")), "{e}");
+    assert!(e.contains("Blade 1 input data from file"));
+    std::fs::remove_dir_all(&tmp).ok();
+}
