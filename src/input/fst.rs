@@ -419,8 +419,11 @@ impl PrimaryFile {
         t.lines.insert("FTitle", t.cur.last_line_no());
         t.cur.skip(1, "FTitle")?;
 
-        // Simulation control.
-        t.com("simulation control parameters")?;
+        // Simulation control (FAST echoes this comment indented, in the echo header).
+        let c = t.com("simulation control parameters")?;
+        if let Some(last) = t.echo.last_mut() {
+            *last = format!("  {}", c.trim_end());
+        }
         let Echo = t.logical("Echo")?;
         let ADAMSPrep = t.int32("ADAMSPrep")?;
         let c = Chk { t: &t };
@@ -893,13 +896,18 @@ impl PrimaryFile {
         let NBlGages = nbg as usize;
         let BldGagNd = t.int_row("BldGagNd", NBlGages)?;
         t.com("output-parameters list")?;
+        let list_start = t.cur.line_no();
         let list = t.cur.out_list("OutList")?;
+        // FAST echoes each OutList line it reads (ReadCVar), the END line included.
+        for l in &src.lines[list_start - 1..t.cur.line_no() - 1] {
+            if let Some(first) = crate::input::grammar::items(l).first() {
+                t.echo.push(format!("{:15}OutList        - Output list", ""));
+                t.echo.push(format!("  \"{}\"", first.text));
+            }
+        }
         let OutList: Vec<OutChannel> = list.into_iter().map(|(name, line)| OutChannel { name, line }).collect();
         if let Some(first) = OutList.first() {
             t.lines.insert("OutList", first.line);
-        }
-        for ch in &OutList {
-            t.echo.push(format!("  {}", ch.name));
         }
         if OutList.len() > MAX_OUT_PTS {
             let ch = &OutList[MAX_OUT_PTS];
