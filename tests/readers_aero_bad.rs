@@ -80,7 +80,7 @@ fn aerodyn_bad_values() {
     has(&err(&with_line(&t, 18, "2.5 NumFoil")), "Test01_AD.ipt:18: NumFoil (integer) expected, found \"2.5\"");
     has(
         &err(&with_line(&t, 20, "\"AeroData/AWT27/none.dat\"")),
-        "Test01_AD.ipt:20: FoilNm names file \"AeroData/AWT27/none.dat\", which does not exist",
+        "Test01_AD.ipt:20: FoilNm(2) names file \"AeroData/AWT27/none.dat\", which does not exist",
     );
     has(&err(&with_line(&t, 29, "0 BldNodes")), "Test01_AD.ipt:29: BldNodes must be at least 1, found 0");
     // More BldNodes than rows: the blank line after the table is not a row.
@@ -149,7 +149,20 @@ fn aerodyn_newtower_with_tower_file() {
     // Tower file errors name the tower file.
     std::fs::write(d.join("tower.dat"), "tower\ncomment\n2 NTwrHt\n2 NTwrRe\n1 NTwrCD\n0.1\nh\nh\n0.5 3.0 1\n0.4 2.0 1\n").unwrap();
     let e = AeroDynInput::read(&p).unwrap_err().to_string();
-    has(&e, "tower.dat:10: TwrHtFr must increase from row to row");
+    has(&e, "tower.dat:10: TwrHtFr must increase from row to row (file named by TwrFile at ");
+    has(&e, "new_AD.ipt:15)");
+    // Airfoil errors say which FoilNm line named the file.
+    std::fs::write(d.join("foil.dat"), "t\nt\n1\n0\n0\n0\n0\n0\n0\n0\n0\n0\n0\n0\n-180 0 0.1\n0 0.5\n").unwrap();
+    let ad2 = ad.replace(&format!("\"{}\"", foil.display()), "\"foil.dat\"");
+    std::fs::write(d.join("foil_AD.ipt"), &ad2).unwrap();
+    std::fs::write(d.join("tower.dat"), "t\nt\n1\n1\n1\n0\nh\nh\n0.5 3.0 1\nh\nh\n1e5 1.0\n").unwrap();
+    let e = AeroDynInput::read(&d.join("foil_AD.ipt")).unwrap_err().to_string();
+    has(&e, "foil.dat:16: AL, CL, CD (3 values) expected, found 2");
+    has(&e, "(file named by FoilNm(1) at ");
+    has(&e, "foil_AD.ipt:20)");
+    std::fs::write(d.join("tower.dat"), "t\nt\n1 NTwrHt\n1\n1\n1e400 wake\n").unwrap();
+    let e = AeroDynInput::read(&p).unwrap_err().to_string();
+    has(&e, "tower.dat:6: Tower_Wake_Constant must be a finite number, found inf");
     std::fs::remove_file(d.join("tower.dat")).unwrap();
     let e = AeroDynInput::read(&p).unwrap_err().to_string();
     has(&e, "new_AD.ipt:15: TwrFile names file \"tower.dat\", which does not exist");

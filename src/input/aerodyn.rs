@@ -331,7 +331,7 @@ impl AeroDynInput {
             log::warn!("{}:{}: IndModel NONE turns off all wake calculations", path.display(), c.last_line_no());
         }
 
-        let AToler = c.real("AToler")?;
+        let AToler = real(&mut c, "AToler")?;
         at("AToler", &c);
         if !(AToler > 0.0) {
             return Err(c.error("AToler", format!("must be positive, found {AToler}")));
@@ -371,7 +371,7 @@ impl AeroDynInput {
         at("WindFile", &c);
         let wind_line = c.last_line_no();
 
-        let HH = c.real("HH")?;
+        let HH = real(&mut c, "HH")?;
         at("HH", &c);
         if !(HH > 0.0) {
             return Err(c.error("HH", format!("must be positive, found {HH}")));
@@ -391,7 +391,7 @@ impl AeroDynInput {
             // Read after the airfoils in AeroDyn; the order does not matter for the result.
             let tower = if TwrPotent || TwrShadow {
                 let p = paths::resolve(path, tln, "TwrFile", &TwrFile)?;
-                Some(AeroTowerFile::read(&p)?)
+                Some(AeroTowerFile::read(&p).map_err(|e| named_at(e, path, tln, "TwrFile"))?)
             } else {
                 None
             };
@@ -415,7 +415,7 @@ impl AeroDynInput {
                 );
                 TwrShad = 0.3;
             }
-            let mut ShadHWid = c.real("ShadHWid")?;
+            let mut ShadHWid = real(&mut c, "ShadHWid")?;
             at("ShadHWid", &c);
             if ShadHWid <= 0.0 {
                 log::warn!(
@@ -425,7 +425,7 @@ impl AeroDynInput {
                 );
                 ShadHWid = 1.0;
             }
-            let T_Shad_Refpt = c.real("T_Shad_Refpt")?;
+            let T_Shad_Refpt = real(&mut c, "T_Shad_Refpt")?;
             at("T_Shad_Refpt", &c);
             // TShadC2 = TwrShad sqrt(|T_Shad_Refpt|) vanishes with T_Shad_Refpt, and AeroDyn then
             // skips the shadow altogether (TShadC1 becomes infinite but is never used).
@@ -439,7 +439,7 @@ impl AeroDynInput {
             TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt }
         };
 
-        let AirDens = c.real("AirDens")?;
+        let AirDens = real(&mut c, "AirDens")?;
         at("AirDens", &c);
         if AirDens < 0.0 {
             return Err(c.error("AirDens", format!("must not be negative, found {AirDens}")));
@@ -452,12 +452,12 @@ impl AeroDynInput {
             );
             InfModel = InfModel::Equil;
         }
-        let KinVisc = c.real("KinVisc")?;
+        let KinVisc = real(&mut c, "KinVisc")?;
         at("KinVisc", &c);
         if !(KinVisc > 0.0) {
             return Err(c.error("KinVisc", format!("must be positive, found {KinVisc}")));
         }
-        let DTAero = c.real("DTAero")?;
+        let DTAero = real(&mut c, "DTAero")?;
         at("DTAero", &c);
         if !(DTAero > 0.0) {
             return Err(c.error("DTAero", format!("must be positive, found {DTAero}")));
@@ -521,9 +521,10 @@ impl AeroDynInput {
         // Airfoils (READFL), relative to the AeroDyn file.
         let opts = AirfoilOptions { use_cm: UseCm, dstall: StallMod == StallMod::Beddoes };
         let mut airfoils = Vec::with_capacity(NumFoil);
-        for (name, &ln) in FoilNm.iter().zip(&foil_lines) {
-            let p = paths::resolve(path, ln, "FoilNm", name)?;
-            airfoils.push(AirfoilFile::read_with(&p, opts)?);
+        for (i, (name, &ln)) in FoilNm.iter().zip(&foil_lines).enumerate() {
+            let var = format!("FoilNm({})", i + 1);
+            let p = paths::resolve(path, ln, &var, name)?;
+            airfoils.push(AirfoilFile::read_with(&p, opts).map_err(|e| named_at(e, path, ln, &var))?);
         }
 
         let multi = airfoils.iter().any(|a| a.NTables > 1);
@@ -598,6 +599,24 @@ impl AeroDynInput {
     }
 }
 
+/// A real that must be finite (an overflowing literal such as `1e400` reads as infinity).
+fn real(c: &mut Cursor, name: &str) -> Result<f64, InputError> {
+    let v = c.real(name)?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(c.error(name, format!("must be a finite number, found {v}")))
+    }
+}
+
+/// Adds to an error from a named file the line of the AeroDyn file that named it.
+fn named_at(mut e: InputError, referrer: &Path, line: usize, variable: &str) -> InputError {
+    if e.file != referrer {
+        e.message = format!("{} (file named by {variable} at {}:{line})", e.message, referrer.display());
+    }
+    e
+}
+
 /// One element row: `RNodes AeroTwst DRNodes Chord NFoil [PRINT|NOPRINT] [WIND|NOWIND]`.
 fn parse_element(path: &Path, ln: usize, row: &str, num_foil: usize) -> Result<BladeElement, InputError> {
     let var = "RNodes, AeroTwst, DRNodes, Chord, NFoil";
@@ -615,10 +634,12 @@ fn parse_element(path: &Path, ln: usize, row: &str, num_foil: usize) -> Result<B
         ));
     }
     let r = parse_reals(path, ln, row, var, 4)?;
-    let names = ["RNodes", "AeroTwst", "DRNodes", "Chord"];
+    if let Some(k) = r.iter().position(|v| !v.is_finite()) {
+        let names = ["RNodes", "AeroTwst", "DRNodes", "Chord"];
+        return Err(InputError::invalid(path, Some(ln), names[k], format!("must be a finite number, found {}", r[k])));
+    }
     let nf_text = toks[4].text;
     let nf = parse_int(nf_text).ok_or_else(|| InputError::expected(path, Some(ln), "NFoil", "integer", nf_text))?;
-    let _ = names;
     if !(r[3] > 0.0) {
         return Err(InputError::invalid(path, Some(ln), "Chord", format!("must be larger than 0, found {}", r[3])));
     }
@@ -685,7 +706,7 @@ impl AeroTowerFile {
         let NTwrHt = count(&mut c, "NTwrHt")?;
         let NTwrRe = count(&mut c, "NTwrRe")?;
         let NTwrCD = count(&mut c, "NTwrCD")?;
-        let Tower_Wake_Constant = c.real("Tower_Wake_Constant")?;
+        let Tower_Wake_Constant = real(&mut c, "Tower_Wake_Constant")?;
         c.skip(2, "distributed tower properties header")?;
         let mut TwrHtFr = Vec::with_capacity(NTwrHt);
         let mut TwrWid = Vec::with_capacity(NTwrHt);
@@ -694,6 +715,9 @@ impl AeroTowerFile {
         for i in 0..NTwrHt {
             let (ln, row) = c.line(var)?;
             let v = parse_reals(path, ln, row, var, 2)?;
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(InputError::invalid(path, Some(ln), var, "values must be finite numbers"));
+            }
             let toks = items(row);
             let col_text = toks.get(2).map(|t| t.text).unwrap_or("");
             let col = parse_int(col_text).ok_or_else(|| InputError::expected(path, Some(ln), "NTwrCDCol", "integer", col_text))?;
@@ -723,6 +747,9 @@ impl AeroTowerFile {
         let mut TwrCD = Vec::with_capacity(NTwrRe);
         for _ in 0..NTwrRe {
             let v = c.reals("TwrRe, TwrCD", NTwrCD + 1)?;
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(c.error("TwrRe, TwrCD", "values must be finite numbers"));
+            }
             TwrRe.push(v[0]);
             TwrCD.push(v[1..].to_vec());
         }

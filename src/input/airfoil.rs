@@ -156,6 +156,9 @@ impl AirfoilFile {
         let n = ntab as usize;
 
         let met = parse_reals(path, 4, line(3, "MulTabMet")?, "MulTabMet", n)?;
+        if let Some(v) = met.iter().find(|v| !v.is_finite()) {
+            return Err(InputError::invalid(path, Some(4), "MulTabMet", format!("must be finite numbers, found {v}")));
+        }
         let stall = parse_reals(path, 5, line(4, "StallAngle")?, "StallAngle", n).ok();
         for (i, name) in [(5, "line 6"), (6, "line 7"), (7, "line 8")] {
             line(i, name)?;
@@ -166,6 +169,10 @@ impl AirfoilFile {
             let ln = 8 + k;
             let text = line(ln, name)?;
             let vals = parse_reals(path, ln + 1, text, name, n);
+            let vals = vals.and_then(|v| match v.iter().find(|x| !x.is_finite()) {
+                Some(x) => Err(InputError::invalid(path, Some(ln + 1), name, format!("must be finite numbers, found {x}"))),
+                None => Ok(v),
+            });
             match vals {
                 Ok(v) => bl.push(Some(v)),
                 Err(e) if opts.dstall => return Err(e),

@@ -372,7 +372,9 @@ impl BladedSummary {
                 None => l.to_string(),
             }
         };
-        let first_real = |s: &str| items(s).into_iter().next().filter(|it| !it.quoted).and_then(|it| parse_real(it.text));
+        let first_real = |s: &str| {
+            items(s).into_iter().next().filter(|it| !it.quoted).and_then(|it| parse_real(it.text)).filter(|v| v.is_finite())
+        };
         while i < src.lines.len() {
             let ln = i + 1;
             let up = src.lines[i].to_ascii_uppercase();
@@ -495,7 +497,7 @@ fn parse_bladed_impl(wnd: &Path, bytes: &[u8], sum: &BladedSummary, sum_path: &P
                 for (k, name) in ["TI(u)", "TI(v)", "TI(w)"].iter().enumerate() {
                     let v = bin.f32(name)?;
                     // The binary TIs replace the summary file's when positive.
-                    if v > 0.0 {
+                    if v > 0.0 && v.is_finite() {
                         ti[k] = v;
                     }
                 }
@@ -665,15 +667,15 @@ fn read_bladed_tower(ff: &mut FullFieldWind, path: &Path, bytes: &[u8]) -> Resul
     let mut bin = Bin { path, b: bytes, pos: 0 };
     const TOL: f64 = 1e-4;
     let dz = bin.f32("dz")?;
-    if (dz / ff.FFDZ - 1.0).abs() > TOL {
+    if !((dz / ff.FFDZ - 1.0).abs() <= TOL) {
         return Err(bin.err("dz", format!("{dz} m does not match the grid's {} m", ff.FFDZ)));
     }
     let dx = bin.f32("dx")?;
-    if (dx / ff.MeanFFWS / ff.FFDTime - 1.0).abs() > TOL {
+    if !((dx / ff.MeanFFWS / ff.FFDTime - 1.0).abs() <= TOL) {
         return Err(bin.err("dx", "the time resolution does not match the full-field file"));
     }
     let zmax = bin.f32("Zmax")?;
-    if (zmax / ff.GridBase - 1.0).abs() > TOL {
+    if !((zmax / ff.GridBase - 1.0).abs() <= TOL) {
         return Err(bin.err("Zmax", format!("{zmax} m does not match the grid base {} m", ff.GridBase)));
     }
     let nsteps = bin.i32("NumOutSteps")?;
@@ -682,12 +684,15 @@ fn read_bladed_tower(ff: &mut FullFieldWind, path: &Path, bytes: &[u8]) -> Resul
     }
     let nt = bin.i32("NumZ")? as i64;
     let uhub = bin.f32("UHub")?;
-    if (uhub / ff.MeanFFWS - 1.0).abs() > TOL {
+    if !((uhub / ff.MeanFFWS - 1.0).abs() <= TOL) {
         return Err(bin.err("UHub", format!("{uhub} m/s does not match the mean wind speed {} m/s", ff.MeanFFWS)));
     }
     let mut ti = [0.0; 3];
     for (k, name) in ["TI(u)", "TI(v)", "TI(w)"].iter().enumerate() {
         ti[k] = bin.f32(name)?;
+        if !ti[k].is_finite() {
+            return Err(bin.err(name, format!("must be a finite number, found {}", ti[k])));
+        }
     }
     if nt < 0 {
         return Err(bin.err("NumZ", format!("must not be negative, found {nt}")));

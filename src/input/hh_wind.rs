@@ -129,6 +129,10 @@ impl HubHeightWind {
                 continue;
             }
             let v = parse_reals(path, ln, text, COLUMNS, NUM_COLS)?;
+            if let Some(k) = v.iter().position(|x| !x.is_finite()) {
+                let names = ["Time", "V", "Delta", "VZ", "HShr", "VShr", "VLinShr", "VGust"];
+                return Err(InputError::invalid(path, Some(ln), names[k], format!("must be a finite number, found {}", v[k])));
+            }
             if let Some(&t0) = w.Tdata.last() {
                 if v[0] < t0 {
                     return Err(InputError::invalid(
