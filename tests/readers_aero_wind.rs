@@ -333,3 +333,47 @@ fn bladed_new_style_types_1_and_7() {
     assert!(e.contains("t.wnd: grid data 4 time steps") && e.contains("truncated"), "{e}");
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// FAST's own Test13 output holds the hub-height wind (WindVxi, WindVyi, WindVzi at y = 0,
+/// z = HH) taken from the 7 x 7 Bladed grid. Interpolating the reader's grid as InflowWind
+/// does (time shifted by FFYHWid / MeanFFWS, bilinear in z, linear in time; y = 0 is the centre
+/// column) reproduces every printed row to its 4 significant digits (AeroDyn's single
+/// precision aside).
+#[test]
+fn test13_hub_wind_matches_fast_output() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let a = curvefast::input::aerodyn::AeroDynInput::read(&root.join("legacy_inputs/fast-v7.00.01a-certtest/Test13_AD.ipt")).unwrap();
+    let curvefast::input::ff_wind::WindData::FullField(ff) = curvefast::input::ff_wind::read_wind(&a.Wind).unwrap() else {
+        panic!("Test13 wind is full-field")
+    };
+    assert_eq!(ff.NYGrids % 2, 1);
+    let iy = ff.NYGrids / 2;
+    assert!((-ff.FFYHWid + iy as f64 * ff.FFDY).abs() < 1e-9);
+    let out = std::fs::read(root.join("regression/fast-v7.00.01a/Test13.out")).unwrap();
+    let out: String = out.iter().map(|&c| c as char).collect();
+    let mut rows = 0;
+    for line in out.lines().skip(8) {
+        let f: Vec<f64> = line.split('\t').filter_map(|s| s.trim().parse().ok()).collect();
+        if f.len() < 4 {
+            continue;
+        }
+        let t = f[0];
+        let tg = (t + ff.FFYHWid / ff.MeanFFWS) * ff.FFRate;
+        let (it, ft) = (tg.floor() as usize, tg - tg.floor());
+        let zg = (a.HH - ff.GridBase) / ff.FFDZ;
+        let (iz, fz) = (zg.floor() as usize, zg - zg.floor());
+        for c in 0..3 {
+            let at = |it: usize| {
+                let lo = ff.velocity(it, iz, iy)[c];
+                lo + (ff.velocity(it, iz + 1, iy)[c] - lo) * fz
+            };
+            let v = at(it) + (at(it + 1) - at(it)) * ft;
+            let printed = f[1 + c];
+            // Half a unit of the printed 4th digit, plus AeroDyn's single precision (about 1e-6
+            // of the 12 m/s speed) for components near zero.
+            assert!((v - printed).abs() <= 5.01e-4 * printed.abs() + 2e-5, "t = {t}, component {c}: {v} vs {printed}");
+        }
+        rows += 1;
+    }
+    assert!(rows > 500, "{rows}");
+}
