@@ -377,3 +377,50 @@ fn test13_hub_wind_matches_fast_output() {
     }
     assert!(rows > 500, "{rows}");
 }
+
+/// Hub-height wind at the hub, as HH_GetWindSpeed gives it at y = 0, z = RefHt: speed V + VGust
+/// along the direction Delta, VZ up, every column interpolated linearly in time.
+fn hh_at_hub(w: &HubHeightWind, t: f64) -> [f64; 3] {
+    let n = w.NumDataLines();
+    let col = |c: &Vec<f64>| -> f64 {
+        if t <= w.Tdata[0] {
+            return c[0];
+        }
+        if t >= w.Tdata[n - 1] {
+            return c[n - 1];
+        }
+        let i = w.Tdata.iter().rposition(|&x| x <= t).unwrap();
+        let p = (t - w.Tdata[i]) / (w.Tdata[i + 1] - w.Tdata[i]);
+        c[i] + (c[i + 1] - c[i]) * p
+    };
+    let (v, d, vz, g) = (col(&w.V), col(&w.Delta), col(&w.VZ), col(&w.VGust));
+    let v1 = v + g;
+    [v1 * d.cos(), -v1 * d.sin(), vz]
+}
+
+/// FAST's Test15 (EOG, uWind/vWind/wWind) and Test16 (EDC with a direction change, TotWindV)
+/// outputs against the hub-height files as read.
+#[test]
+fn test15_16_hub_wind_matches_fast_output() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (n, file) in [(15, "SWRT/EOG_01_R.WND"), (16, "SWRT/EDC_01NR.WND")] {
+        let w = HubHeightWind::read(&wind(file)).unwrap();
+        let out = std::fs::read(root.join(format!("regression/fast-v7.00.01a/Test{n}.out"))).unwrap();
+        let out: String = out.iter().map(|&c| c as char).collect();
+        let mut rows = 0;
+        for line in out.lines().skip(8) {
+            let f: Vec<f64> = line.split('\t').filter_map(|s| s.trim().parse().ok()).collect();
+            if f.len() < 4 {
+                continue;
+            }
+            let u = hh_at_hub(&w, f[0]);
+            let got: Vec<f64> = if n == 15 { u.to_vec() } else { vec![(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt()] };
+            for (c, g) in got.iter().enumerate() {
+                let printed = f[1 + c];
+                assert!((g - printed).abs() <= 5.01e-4 * printed.abs() + 2e-5, "Test{n} t = {}, column {c}: {g} vs {printed}", f[0]);
+            }
+            rows += 1;
+        }
+        assert!(rows > 500, "{rows}");
+    }
+}
