@@ -2,7 +2,7 @@
 //! with `READFL` for the airfoil files and `READTwr` for the NEWTOWER tower file).
 //!
 //! Every file the AeroDyn file names (airfoils, wind, tower file) is resolved relative to the
-//! AeroDyn file with [`paths::resolve`](crate::input::paths::resolve) (back slashes, case-insensitive
+//! AeroDyn file with [`paths::resolve`] (back slashes, case-insensitive
 //! match), and the airfoil and tower files are read into the struct. The wind file is located
 //! and classified ([`WindFileKind`]) but not read: [`crate::input::ff_wind::read_wind`] does that.
 //!

@@ -37,8 +37,8 @@ pub struct HubHeightWind {
     /// Horizontal wind speed (m/s).
     pub V: Vec<f64>,
     /// Wind direction (rad; degrees in the file, converted as HH_Init does, then unwrapped so
-    /// that consecutive values never differ by pi or more). Positive from the north-west
-    /// quadrant: the wind vector is `(V cos Delta, -V sin Delta)`.
+    /// that consecutive values never differ by pi or more). HH_GetWindSpeed turns the
+    /// horizontal wind by it clockwise seen from above: `(V cos Delta, -V sin Delta)`.
     pub Delta: Vec<f64>,
     /// Vertical wind speed (m/s).
     pub VZ: Vec<f64>,
