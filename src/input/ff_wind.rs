@@ -127,11 +127,12 @@ fn classify(path: &Path) -> Result<WindFileKind, String> {
 
 /// FF_Init: the first 2-byte integer chooses TurbSim (7) or Bladed style (-1, -2, -3, -99).
 fn full_field(file: PathBuf) -> Result<WindFileKind, String> {
-    let bytes = std::fs::read(&file).map_err(|e| format!("{} cannot be read: {e}", file.display()))?;
-    if bytes.len() < 2 {
-        return Err(format!("{} is too short for a binary full-field file", file.display()));
-    }
-    let id = i16::from_le_bytes([bytes[0], bytes[1]]);
+    use std::io::Read;
+    let mut head = [0u8; 2];
+    let mut f = std::fs::File::open(&file).map_err(|e| format!("{} cannot be read: {e}", file.display()))?;
+    f.read_exact(&mut head)
+        .map_err(|_| format!("{} is too short for a binary full-field file", file.display()))?;
+    let id = i16::from_le_bytes(head);
     match id {
         7 => Ok(WindFileKind::TurbSim { bts: file }),
         -1 | -2 | -3 | -99 => {
