@@ -1,0 +1,695 @@
+//! Parameters of the controls, drivetrain and spring/damper models, with FAST's variable
+//! names, in the units FAST uses internally after its input conversions (FAST_IO.f90, end of
+//! the primary-file input: degrees to radians, rpm to rad/s, percentages to fractions). The
+//! derived constants FAST computes there (VS_SySp, SIG_POSl, TEC_A0, THSSBrFl, ...) are
+//! computed by the constructors here, with the same formulas.
+#![allow(non_snake_case)]
+
+use std::f64::consts::PI;
+
+/// rpm to rad/s.
+pub const RPM2RPS: f64 = PI / 30.0;
+/// rad/s to rpm.
+pub const RPS2RPM: f64 = 30.0 / PI;
+/// Degrees to radians.
+pub const D2R: f64 = PI / 180.0;
+/// Radians to degrees.
+pub const R2D: f64 = 180.0 / PI;
+
+/// Yaw control and the override yaw maneuver (primary file, TURBINE CONTROL and NACELLE-YAW).
+#[derive(Debug, Clone, PartialEq)]
+pub struct YawParams {
+    /// 0 none, 1 UserYawCont, 2 Simulink.
+    pub YCMode: i32,
+    /// Time to enable active yaw control (s).
+    pub TYCOn: f64,
+    /// Initial or fixed nacelle-yaw angle (rad).
+    pub NacYaw: f64,
+    /// Yaw spring constant (N·m/rad) of FAST's built-in yaw actuator.
+    pub YawSpr: f64,
+    /// Yaw damping constant (N·m/(rad/s)).
+    pub YawDamp: f64,
+    /// Neutral yaw (rad): the initial value of the actuator's commanded yaw.
+    pub YawNeut: f64,
+    /// Override yaw maneuver start and end times (s) and final yaw (rad).
+    pub TYawManS: f64,
+    pub TYawManE: f64,
+    pub NacYawF: f64,
+}
+
+/// Pitch control and override pitch maneuvers (per blade, NumBl entries).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PitchParams {
+    /// 0 none, 1 PitchCntrl, 2 Simulink.
+    pub PCMode: i32,
+    /// Time to enable active pitch control (s).
+    pub TPCOn: f64,
+    /// Initial blade pitch angles (rad), FAST's BlPitchInit.
+    pub BlPitchInit: Vec<f64>,
+    /// Override pitch maneuver start and end times (s) and final pitch angles (rad).
+    pub TPitManS: Vec<f64>,
+    pub TPitManE: Vec<f64>,
+    pub BlPitchF: Vec<f64>,
+}
+
+/// Simple variable-speed control (VSContrl = 1), converted and with FAST's derived constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimpleVs {
+    /// Rated generator speed (rad/s).
+    pub VS_RtGnSp: f64,
+    /// Region 3 torque (N·m).
+    pub VS_RtTq: f64,
+    /// Region 2 torque constant (N·m/(rad/s)^2).
+    pub VS_Rgn2K: f64,
+    /// Rated slip of region 2½ (%).
+    pub VS_SlPc: f64,
+    /// Synchronous speed of the region-2½ induction line (rad/s).
+    pub VS_SySp: f64,
+    /// Slope of the region-2½ line (N·m/(rad/s)).
+    pub VS_Slope: f64,
+    /// Transition speed between regions 2 and 2½ (rad/s).
+    pub VS_TrGnSp: f64,
+}
+
+impl SimpleVs {
+    /// From the deck values (VS_RtGnSp in rpm, VS_Rgn2K in N·m/rpm², VS_SlPc in %), as FAST_IO.f90
+    /// derives VS_SySp, VS_Slope and VS_TrGnSp (including the v7 guard for a vanishing slip,
+    /// which makes region 2½ a vertical step with slope 9999.9 at the rated speed).
+    pub fn from_deck(VS_RtGnSp_rpm: f64, VS_RtTq: f64, VS_Rgn2K_rpm: f64, VS_SlPc: f64) -> Self {
+        Self::new(VS_RtGnSp_rpm * RPM2RPS, VS_RtTq, VS_Rgn2K_rpm / (RPM2RPS * RPM2RPS), VS_SlPc)
+    }
+
+    /// From SI values (VS_RtGnSp in rad/s, VS_Rgn2K in N·m/(rad/s)², VS_SlPc in %).
+    pub fn new(VS_RtGnSp: f64, VS_RtTq: f64, VS_Rgn2K: f64, VS_SlPc: f64) -> Self {
+        let VS_SySp = VS_RtGnSp / (1.0 + 0.01 * VS_SlPc);
+        // FAST compares with single-precision epsilon (its build was single precision).
+        let eps = f32::EPSILON as f64;
+        let (VS_Slope, VS_TrGnSp) = if VS_SlPc < eps.sqrt() {
+            (9999.9, VS_RtGnSp)
+        } else {
+            let slope = VS_RtTq / (VS_RtGnSp - VS_SySp);
+            let tr = if VS_Rgn2K.abs() < eps {
+                VS_SySp
+            } else {
+                (slope - (slope * (slope - 4.0 * VS_Rgn2K * VS_SySp)).sqrt()) / (2.0 * VS_Rgn2K)
+            };
+            (slope, tr)
+        };
+        SimpleVs { VS_RtGnSp, VS_RtTq, VS_Rgn2K, VS_SlPc, VS_SySp, VS_Slope, VS_TrGnSp }
+    }
+}
+
+/// Simple induction generator (GenModel = 1), converted, with FAST's derived constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimpleInductionGen {
+    pub SIG_SlPc: f64,
+    /// Synchronous speed (rad/s).
+    pub SIG_SySp: f64,
+    pub SIG_RtTq: f64,
+    pub SIG_PORt: f64,
+    /// Rated speed (rad/s).
+    pub SIG_RtSp: f64,
+    /// Pull-out slip (rad/s).
+    pub SIG_POSl: f64,
+    /// Pull-out torque (N·m).
+    pub SIG_POTq: f64,
+    /// Torque/slip slope (N·m/(rad/s)).
+    pub SIG_Slop: f64,
+}
+
+impl SimpleInductionGen {
+    /// From the deck values (SIG_SySp in rpm), as FAST_IO.f90.
+    pub fn from_deck(SIG_SlPc: f64, SIG_SySp_rpm: f64, SIG_RtTq: f64, SIG_PORt: f64) -> Self {
+        Self::new(SIG_SlPc, SIG_SySp_rpm * RPM2RPS, SIG_RtTq, SIG_PORt)
+    }
+
+    /// From SI values (SIG_SySp in rad/s, SIG_SlPc in %).
+    pub fn new(SIG_SlPc: f64, SIG_SySp: f64, SIG_RtTq: f64, SIG_PORt: f64) -> Self {
+        let SIG_RtSp = SIG_SySp * (1.0 + 0.01 * SIG_SlPc);
+        SimpleInductionGen {
+            SIG_SlPc,
+            SIG_SySp,
+            SIG_RtTq,
+            SIG_PORt,
+            SIG_RtSp,
+            SIG_POSl: SIG_PORt * (SIG_RtSp - SIG_SySp),
+            SIG_POTq: SIG_RtTq * SIG_PORt,
+            SIG_Slop: SIG_RtTq / (SIG_RtSp - SIG_SySp),
+        }
+    }
+}
+
+/// Thevenin-equivalent induction generator (GenModel = 2), with FAST's derived constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TheveninGen {
+    pub TEC_Freq: f64,
+    pub TEC_NPol: i32,
+    pub TEC_SRes: f64,
+    pub TEC_RRes: f64,
+    pub TEC_VLL: f64,
+    pub TEC_SLR: f64,
+    pub TEC_RLR: f64,
+    pub TEC_MR: f64,
+    /// Thevenin stator resistance and leakage reactance (ohm), source voltage (V).
+    pub TEC_Re1: f64,
+    pub TEC_Xe1: f64,
+    pub TEC_V1a: f64,
+    /// Synchronous speed (rad/s).
+    pub TEC_SySp: f64,
+    pub TEC_K1: f64,
+    pub TEC_K2: f64,
+    pub TEC_A0: f64,
+    pub TEC_C0: f64,
+    pub TEC_C1: f64,
+    pub TEC_C2: f64,
+}
+
+impl TheveninGen {
+    /// From the deck values, as FAST_IO.f90.
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_deck(
+        TEC_Freq: f64,
+        TEC_NPol: i32,
+        TEC_SRes: f64,
+        TEC_RRes: f64,
+        TEC_VLL: f64,
+        TEC_SLR: f64,
+        TEC_RLR: f64,
+        TEC_MR: f64,
+    ) -> Self {
+        let com = TEC_SRes * TEC_SRes + (TEC_SLR + TEC_MR).powi(2);
+        let TEC_Re1 = TEC_SRes * TEC_MR * TEC_MR / com;
+        let TEC_Xe1 = TEC_MR * (TEC_SRes * TEC_SRes + TEC_SLR * (TEC_SLR + TEC_MR)) / com;
+        let TEC_V1a = TEC_MR * TEC_VLL / (3.0 * com).sqrt();
+        let TEC_SySp = 4.0 * PI * TEC_Freq / TEC_NPol as f64;
+        let TEC_K1 = (TEC_Xe1 + TEC_RLR).powi(2);
+        let TEC_K2 = TEC_MR * TEC_MR / com;
+        TheveninGen {
+            TEC_Freq,
+            TEC_NPol,
+            TEC_SRes,
+            TEC_RRes,
+            TEC_VLL,
+            TEC_SLR,
+            TEC_RLR,
+            TEC_MR,
+            TEC_Re1,
+            TEC_Xe1,
+            TEC_V1a,
+            TEC_SySp,
+            TEC_K1,
+            TEC_K2,
+            TEC_A0: TEC_RRes * TEC_K2 / TEC_SySp,
+            TEC_C0: TEC_RRes * TEC_RRes,
+            TEC_C1: -2.0 * TEC_Re1 * TEC_RRes,
+            TEC_C2: TEC_Re1 * TEC_Re1 + TEC_K1,
+        }
+    }
+}
+
+/// Generator, gearbox and the start-up / shut-down logic.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeneratorParams {
+    /// 0 generator model, 1 simple VS, 2 UserVSCont, 3 Simulink.
+    pub VSContrl: i32,
+    /// 1 simple induction, 2 Thevenin, 3 UserGen (used when VSContrl = 0).
+    pub GenModel: i32,
+    /// Start by time (TimGenOn) rather than speed (SpdGenOn).
+    pub GenTiStr: bool,
+    /// Stop by time (TimGenOf) rather than at non-positive power.
+    pub GenTiStp: bool,
+    /// Generator (HSS) speed to turn the generator on (rad/s).
+    pub SpdGenOn: f64,
+    pub TimGenOn: f64,
+    pub TimGenOf: f64,
+    /// Generator efficiency (fraction).
+    pub GenEff: f64,
+    /// Gearbox efficiency (fraction).
+    pub GBoxEff: f64,
+    pub GBRatio: f64,
+    pub GBRevers: bool,
+    /// Present when VSContrl = 1.
+    pub vs: Option<SimpleVs>,
+    /// Present when VSContrl = 0 and GenModel = 1.
+    pub sig: Option<SimpleInductionGen>,
+    /// Present when VSContrl = 0 and GenModel = 2.
+    pub tec: Option<TheveninGen>,
+}
+
+/// HSS brake and tip brakes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BrakeParams {
+    /// 1 simple ramp, 2 UserHSSBr.
+    pub HSSBrMode: i32,
+    /// Time to start deploying the HSS brake (s).
+    pub THSSBrDp: f64,
+    /// Time for the HSS brake to reach full deployment (s).
+    pub HSSBrDT: f64,
+    /// Fully deployed HSS-brake torque (N·m).
+    pub HSSBrTqF: f64,
+    /// Dynamic-brake time: read but ignored by FAST v7 (and here).
+    pub TiDynBrk: Option<f64>,
+    /// Per blade: time to deploy the tip brake (s) and deployment-initiation rotor speed (rad/s).
+    pub TTpBrDp: Vec<f64>,
+    pub TBDepISp: Vec<f64>,
+    /// Tip-brake drag constants, normal and fully deployed (m^2), and deployment time (s).
+    pub TBDrConN: f64,
+    pub TBDrConD: f64,
+    pub TpBrDT: f64,
+}
+
+impl BrakeParams {
+    /// Time at which the HSS brake is fully deployed (FAST's THSSBrFl).
+    pub fn THSSBrFl(&self) -> f64 {
+        self.THSSBrDp + self.HSSBrDT
+    }
+}
+
+/// Rotor-teeter spring/damper/stops (angles in rad).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TeeterParams {
+    /// 0 none, 1 standard, 2 UserTeet (3-bladers: 0).
+    pub TeetMod: i32,
+    /// Read but never used by FAST v7: the damper acts at every teeter angle.
+    pub TeetDmpP: f64,
+    pub TeetDmp: f64,
+    pub TeetCDmp: f64,
+    pub TeetSStP: f64,
+    pub TeetHStP: f64,
+    pub TeetSSSp: f64,
+    pub TeetHSSp: f64,
+}
+
+/// A furl spring/damper with up- and down-stops (angles in rad): the common shape of the
+/// rotor-furl (RFrl*) and tail-furl (TFrl*) inputs of the furl file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FurlSpring {
+    /// 0 none, 1 standard, 2 user routine.
+    pub Mod: i32,
+    pub Spr: f64,
+    pub Dmp: f64,
+    pub CDmp: f64,
+    pub USSP: f64,
+    pub DSSP: f64,
+    pub USSpr: f64,
+    pub DSSpr: f64,
+    pub USDP: f64,
+    pub DSDP: f64,
+    pub USDmp: f64,
+    pub DSDmp: f64,
+}
+
+impl FurlSpring {
+    /// A furl hinge without any model (non-furling turbines).
+    pub fn none() -> Self {
+        FurlSpring {
+            Mod: 0,
+            Spr: 0.0,
+            Dmp: 0.0,
+            CDmp: 0.0,
+            USSP: 0.0,
+            DSSP: 0.0,
+            USSpr: 0.0,
+            DSSpr: 0.0,
+            USDP: 0.0,
+            DSDP: 0.0,
+            USDmp: 0.0,
+            DSDmp: 0.0,
+        }
+    }
+}
+
+/// Tail-fin aerodynamics (furl file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TailFinParams {
+    /// 0 none, 1 standard, 2 UserTFin.
+    pub TFinMod: i32,
+    /// Airfoil number (1-based, into AeroDyn's airfoil list).
+    pub TFinNFoil: i32,
+    /// Planform area (m^2).
+    pub TFinArea: f64,
+    /// Subtract the average rotor axial induction from the fin's inflow.
+    pub SubAxInd: bool,
+}
+
+impl TailFinParams {
+    pub fn none() -> Self {
+        TailFinParams { TFinMod: 0, TFinNFoil: 1, TFinArea: 0.0, SubAxInd: false }
+    }
+}
+
+/// Everything the control module needs from the deck.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ServoParams {
+    pub NumBl: usize,
+    /// Integration time step (s).
+    pub DT: f64,
+    pub yaw: YawParams,
+    pub pitch: PitchParams,
+    pub gen: GeneratorParams,
+    pub brake: BrakeParams,
+    pub teeter: TeeterParams,
+    /// Rotor-furl (RFrlMod, RFrlSpr, ...).
+    pub rfrl: FurlSpring,
+    /// Tail-furl (TFrlMod, TFrlSpr, ...).
+    pub tfrl: FurlSpring,
+    pub tfin: TailFinParams,
+}
+
+/// The control-related inputs of the primary file and the furl file, with FAST's names and
+/// in the units FAST holds them after its input routine (radians, rad/s, fractions; the same
+/// as [`crate::input::fst::PrimaryFile`]). [`ServoParams::from_deck`] derives the model
+/// constants and applies the checks this module's formulas rely on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckServoInputs {
+    pub NumBl: usize,
+    pub DT: f64,
+    pub YCMode: i32,
+    pub TYCOn: f64,
+    pub PCMode: i32,
+    pub TPCOn: f64,
+    pub VSContrl: i32,
+    pub VS_RtGnSp: f64,
+    pub VS_RtTq: f64,
+    pub VS_Rgn2K: f64,
+    pub VS_SlPc: f64,
+    pub GenModel: i32,
+    pub GenTiStr: bool,
+    pub GenTiStp: bool,
+    pub SpdGenOn: f64,
+    pub TimGenOn: f64,
+    pub TimGenOf: f64,
+    pub HSSBrMode: i32,
+    pub THSSBrDp: f64,
+    pub TiDynBrk: Option<f64>,
+    pub TTpBrDp: Vec<f64>,
+    pub TBDepISp: Vec<f64>,
+    pub TYawManS: f64,
+    pub TYawManE: f64,
+    pub NacYawF: f64,
+    pub TPitManS: Vec<f64>,
+    pub TPitManE: Vec<f64>,
+    pub BlPitch: Vec<f64>,
+    pub BlPitchF: Vec<f64>,
+    pub NacYaw: f64,
+    pub GBoxEff: f64,
+    pub GenEff: f64,
+    pub GBRatio: f64,
+    pub GBRevers: bool,
+    pub HSSBrTqF: f64,
+    pub HSSBrDT: f64,
+    pub SIG_SlPc: f64,
+    pub SIG_SySp: f64,
+    pub SIG_RtTq: f64,
+    pub SIG_PORt: f64,
+    pub TEC_Freq: f64,
+    pub TEC_NPol: i32,
+    pub TEC_SRes: f64,
+    pub TEC_RRes: f64,
+    pub TEC_VLL: f64,
+    pub TEC_SLR: f64,
+    pub TEC_RLR: f64,
+    pub TEC_MR: f64,
+    pub YawSpr: f64,
+    pub YawDamp: f64,
+    pub YawNeut: f64,
+    /// Teeter inputs (2-bladers only; `None` for 3 blades).
+    pub teeter: Option<DeckTeeter>,
+    pub TBDrConN: f64,
+    pub TBDrConD: f64,
+    pub TpBrDT: f64,
+    /// Furl-file inputs when Furling is on.
+    pub furl: Option<DeckFurl>,
+}
+
+/// Teeter inputs (angles in rad).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckTeeter {
+    pub TeetMod: i32,
+    pub TeetDmpP: f64,
+    pub TeetDmp: f64,
+    pub TeetCDmp: f64,
+    pub TeetSStP: f64,
+    pub TeetHStP: f64,
+    pub TeetSSSp: f64,
+    pub TeetHSSp: f64,
+}
+
+/// Furl-file spring/damper and tail-fin inputs (angles in rad). The
+/// rotor-furl values are in `rfrl`, the tail-furl values in `tfrl`, with the RFrl/TFrl prefix
+/// dropped (`rfrl.USSP` is RFrlUSSP).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckFurl {
+    pub rfrl: FurlSpring,
+    pub tfrl: FurlSpring,
+    pub TFinMod: i32,
+    pub TFinNFoil: i32,
+    pub TFinArea: f64,
+    pub SubAxInd: bool,
+}
+
+impl ServoParams {
+    /// FAST_IO.f90's derived constants for the control inputs, with the checks that guard
+    /// this module's divisions. `deck` names the file in messages.
+    /// `line_of` gives the line a variable was read from, for messages.
+    pub fn from_deck(
+        d: &DeckServoInputs,
+        deck: &std::path::Path,
+        line_of: &dyn Fn(&str) -> Option<usize>,
+    ) -> Result<Self, crate::error::InputError> {
+        use crate::error::InputError;
+        let bad = |var: &str, msg: String| Err(InputError::invalid(deck, line_of(var), var, msg));
+        let nb = d.NumBl;
+        for (name, v) in [
+            ("TTpBrDp", &d.TTpBrDp),
+            ("TBDepISp", &d.TBDepISp),
+            ("TPitManS", &d.TPitManS),
+            ("TPitManE", &d.TPitManE),
+            ("BlPitch", &d.BlPitch),
+            ("BlPitchF", &d.BlPitchF),
+        ] {
+            if v.len() < nb {
+                return bad(name, format!("has {} values for NumBl = {nb}", v.len()));
+            }
+        }
+        if d.TYawManE < d.TYawManS {
+            return bad("TYawManE", format!("({}) must not be less than TYawManS ({})", d.TYawManE, d.TYawManS));
+        }
+        for k in 0..nb {
+            if d.TPitManE[k] < d.TPitManS[k] {
+                return bad(&format!("TPitManE({})", k + 1), format!("must not be less than TPitManS({})", k + 1));
+            }
+        }
+        let vs = if d.VSContrl == 1 {
+            if d.VS_RtGnSp <= 0.0 {
+                return bad("VS_RtGnSp", format!("must be greater than zero, found {}", d.VS_RtGnSp));
+            }
+            if d.VS_SlPc <= 0.0 {
+                return bad("VS_SlPc", format!("must be greater than zero, found {}", d.VS_SlPc));
+            }
+            if d.VS_Rgn2K * d.VS_RtGnSp * d.VS_RtGnSp > d.VS_RtTq {
+                return bad("VS_Rgn2K", "VS_Rgn2K*VS_RtGnSp^2 must not be greater than VS_RtTq".into());
+            }
+            Some(SimpleVs::new(d.VS_RtGnSp, d.VS_RtTq, d.VS_Rgn2K, d.VS_SlPc))
+        } else {
+            None
+        };
+        let sig = if d.VSContrl != 1 && d.GenModel == 1 {
+            if d.SIG_SlPc <= 0.0 {
+                return bad("SIG_SlPc", format!("must be greater than zero, found {}", d.SIG_SlPc));
+            }
+            if d.SIG_SySp <= 0.0 {
+                return bad("SIG_SySp", format!("must be greater than zero, found {}", d.SIG_SySp));
+            }
+            Some(SimpleInductionGen::new(d.SIG_SlPc, d.SIG_SySp, d.SIG_RtTq, d.SIG_PORt))
+        } else {
+            None
+        };
+        let tec = if d.VSContrl != 1 && d.GenModel == 2 {
+            if d.TEC_NPol <= 0 || d.TEC_NPol % 2 != 0 {
+                return bad("TEC_NPol", format!("must be an even number greater than zero, found {}", d.TEC_NPol));
+            }
+            if d.TEC_Freq <= 0.0 || d.TEC_RRes <= 0.0 || d.TEC_MR <= 0.0 {
+                return bad("TEC_Freq", "TEC_Freq, TEC_RRes and TEC_MR must be greater than zero".into());
+            }
+            Some(TheveninGen::from_deck(
+                d.TEC_Freq, d.TEC_NPol, d.TEC_SRes, d.TEC_RRes, d.TEC_VLL, d.TEC_SLR, d.TEC_RLR, d.TEC_MR,
+            ))
+        } else {
+            None
+        };
+        if (d.VSContrl == 0 || d.VSContrl == 2) && d.GenEff <= 0.0 && !(d.VSContrl == 0 && d.GenModel == 2) {
+            return bad("GenEff", format!("must be greater than zero, found {}", d.GenEff));
+        }
+        let teeter = match (&d.teeter, nb) {
+            (Some(t), 2) => TeeterParams {
+                TeetMod: t.TeetMod,
+                TeetDmpP: t.TeetDmpP,
+                TeetDmp: t.TeetDmp,
+                TeetCDmp: t.TeetCDmp,
+                TeetSStP: t.TeetSStP,
+                TeetHStP: t.TeetHStP,
+                TeetSSSp: t.TeetSSSp,
+                TeetHSSp: t.TeetHSSp,
+            },
+            _ => TeeterParams {
+                TeetMod: 0,
+                TeetDmpP: 0.0,
+                TeetDmp: 0.0,
+                TeetCDmp: 0.0,
+                TeetSStP: 0.0,
+                TeetHStP: 0.0,
+                TeetSSSp: 0.0,
+                TeetHSSp: 0.0,
+            },
+        };
+        let (rfrl, tfrl, tfin) = match &d.furl {
+            Some(f) => (
+                f.rfrl.clone(),
+                f.tfrl.clone(),
+                TailFinParams { TFinMod: f.TFinMod, TFinNFoil: f.TFinNFoil, TFinArea: f.TFinArea, SubAxInd: f.SubAxInd },
+            ),
+            None => (FurlSpring::none(), FurlSpring::none(), TailFinParams::none()),
+        };
+        
+        Ok(ServoParams {
+            NumBl: nb,
+            DT: d.DT,
+            yaw: YawParams {
+                YCMode: d.YCMode,
+                TYCOn: d.TYCOn,
+                NacYaw: d.NacYaw,
+                YawSpr: d.YawSpr,
+                YawDamp: d.YawDamp,
+                YawNeut: d.YawNeut,
+                TYawManS: d.TYawManS,
+                TYawManE: d.TYawManE,
+                NacYawF: d.NacYawF,
+            },
+            pitch: PitchParams {
+                PCMode: d.PCMode,
+                TPCOn: d.TPCOn,
+                BlPitchInit: d.BlPitch[..nb].to_vec(),
+                TPitManS: d.TPitManS[..nb].to_vec(),
+                TPitManE: d.TPitManE[..nb].to_vec(),
+                BlPitchF: d.BlPitchF[..nb].to_vec(),
+            },
+            gen: GeneratorParams {
+                VSContrl: d.VSContrl,
+                GenModel: d.GenModel,
+                GenTiStr: d.GenTiStr,
+                GenTiStp: d.GenTiStp,
+                SpdGenOn: d.SpdGenOn,
+                TimGenOn: d.TimGenOn,
+                TimGenOf: d.TimGenOf,
+                GenEff: d.GenEff,
+                GBoxEff: d.GBoxEff,
+                GBRatio: d.GBRatio,
+                GBRevers: d.GBRevers,
+                vs,
+                sig,
+                tec,
+            },
+            brake: BrakeParams {
+                HSSBrMode: d.HSSBrMode,
+                THSSBrDp: d.THSSBrDp,
+                HSSBrDT: d.HSSBrDT,
+                HSSBrTqF: d.HSSBrTqF,
+                TiDynBrk: d.TiDynBrk,
+                TTpBrDp: d.TTpBrDp[..nb].to_vec(),
+                TBDepISp: d.TBDepISp[..nb].to_vec(),
+                TBDrConN: d.TBDrConN,
+                TBDrConD: d.TBDrConD,
+                TpBrDT: d.TpBrDT,
+            },
+            teeter,
+            rfrl,
+            tfrl,
+            tfin,
+        })
+    }
+}
+
+impl DeckServoInputs {
+    /// Gathers the control inputs of a primary file; `furl` carries the furl-file inputs when
+    /// the deck furls.
+    pub fn from_primary(pf: &crate::input::fst::PrimaryFile, furl: Option<DeckFurl>) -> Self {
+        DeckServoInputs {
+            NumBl: pf.NumBl,
+            DT: pf.DT,
+            YCMode: pf.YCMode,
+            TYCOn: pf.TYCOn,
+            PCMode: pf.PCMode,
+            TPCOn: pf.TPCOn,
+            VSContrl: pf.VSContrl,
+            VS_RtGnSp: pf.VS_RtGnSp,
+            VS_RtTq: pf.VS_RtTq,
+            VS_Rgn2K: pf.VS_Rgn2K,
+            VS_SlPc: pf.VS_SlPc,
+            GenModel: pf.GenModel,
+            GenTiStr: pf.GenTiStr,
+            GenTiStp: pf.GenTiStp,
+            SpdGenOn: pf.SpdGenOn,
+            TimGenOn: pf.TimGenOn,
+            TimGenOf: pf.TimGenOf,
+            HSSBrMode: pf.HSSBrMode,
+            THSSBrDp: pf.THSSBrDp,
+            TiDynBrk: pf.TiDynBrk,
+            TTpBrDp: pf.TTpBrDp.clone(),
+            TBDepISp: pf.TBDepISp.clone(),
+            TYawManS: pf.TYawManS,
+            TYawManE: pf.TYawManE,
+            NacYawF: pf.NacYawF,
+            TPitManS: pf.TPitManS.clone(),
+            TPitManE: pf.TPitManE.clone(),
+            BlPitch: pf.BlPitch.clone(),
+            BlPitchF: pf.BlPitchF.clone(),
+            NacYaw: pf.NacYaw,
+            GBoxEff: pf.GBoxEff,
+            GenEff: pf.GenEff,
+            GBRatio: pf.GBRatio,
+            GBRevers: pf.GBRevers,
+            HSSBrTqF: pf.HSSBrTqF,
+            HSSBrDT: pf.HSSBrDT,
+            SIG_SlPc: pf.SIG_SlPc,
+            SIG_SySp: pf.SIG_SySp,
+            SIG_RtTq: pf.SIG_RtTq,
+            SIG_PORt: pf.SIG_PORt,
+            TEC_Freq: pf.TEC_Freq,
+            TEC_NPol: pf.TEC_NPol,
+            TEC_SRes: pf.TEC_SRes,
+            TEC_RRes: pf.TEC_RRes,
+            TEC_VLL: pf.TEC_VLL,
+            TEC_SLR: pf.TEC_SLR,
+            TEC_RLR: pf.TEC_RLR,
+            TEC_MR: pf.TEC_MR,
+            YawSpr: pf.YawSpr,
+            YawDamp: pf.YawDamp,
+            YawNeut: pf.YawNeut,
+            teeter: (pf.NumBl == 2).then(|| DeckTeeter {
+                TeetMod: pf.TeetMod,
+                TeetDmpP: pf.TeetDmpP,
+                TeetDmp: pf.TeetDmp,
+                TeetCDmp: pf.TeetCDmp,
+                TeetSStP: pf.TeetSStP,
+                TeetHStP: pf.TeetHStP,
+                TeetSSSp: pf.TeetSSSp,
+                TeetHSSp: pf.TeetHSSp,
+            }),
+            TBDrConN: pf.TBDrConN,
+            TBDrConD: pf.TBDrConD,
+            TpBrDT: pf.TpBrDT,
+            furl,
+        }
+    }
+}
+
+impl ServoParams {
+    /// [`ServoParams::from_deck`] for a primary file (messages carry its lines).
+    pub fn from_primary(
+        pf: &crate::input::fst::PrimaryFile,
+        furl: Option<DeckFurl>,
+    ) -> Result<Self, crate::error::InputError> {
+        Self::from_deck(&DeckServoInputs::from_primary(pf, furl), &pf.path, &|v| pf.line_of(v))
+    }
+}
