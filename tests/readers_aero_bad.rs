@@ -162,7 +162,9 @@ fn aerodyn_newtower_with_tower_file() {
     has(&e, "foil_AD.ipt:20)");
     std::fs::write(d.join("tower.dat"), "t\nt\n1 NTwrHt\n1\n1\n1e400 wake\n").unwrap();
     let e = AeroDynInput::read(&p).unwrap_err().to_string();
-    has(&e, "tower.dat:6: Tower_Wake_Constant must be a finite number, found inf");
+    // An overflowing literal is refused (by the grammar or by the finite check).
+    has(&e, "tower.dat:6: Tower_Wake_Constant");
+    assert!(e.contains("1e400") || e.contains("found inf"), "{e}");
     std::fs::remove_file(d.join("tower.dat")).unwrap();
     let e = AeroDynInput::read(&p).unwrap_err().to_string();
     has(&e, "new_AD.ipt:15: TwrFile names file \"tower.dat\", which does not exist");
