@@ -366,3 +366,25 @@ fn ach_with_tpcon_zero_starts_from_the_initial_pitch() {
     let n = first_change.expect("the controller acts");
     assert!(n == 5 || n == 6, "{n}");
 }
+
+#[test]
+fn certtest_controller_files_read() {
+    use curvefast::input::pitch_ipt::PitchIpt;
+    use curvefast::input::spd_trq::SpdTrq;
+    let p = PitchIpt::read(&certtest().join("Pitch.ipt")).unwrap();
+    assert_eq!(p.DESCRIP.trim(), "Speed controller for ADAMS WindPACT 15A1001 model April, 2002.");
+    assert_eq!((p.CntrlRgn, p.NCNST), (3, 11));
+    assert_eq!(p.CNST, vec![-1.0, 20.463, 0.3, 2.6, 90.0, 0.025, 0.0454, 0.5, 0.213, -0.5, 0.0]);
+    assert_eq!(p.TF.iter().map(|t| t.NORDER).collect::<Vec<_>>(), vec![1, 1, 0, 0]);
+    assert_eq!(p.TF[0].Num, vec![2.22, 0.0]);
+    assert_eq!(p.TF[2].Num, vec![9.64]);
+    assert_eq!(p.TF[3].Den, vec![85.696]);
+    let t = SpdTrq::read(&certtest().join("Spd_Trq.dat")).unwrap();
+    assert_eq!(t.RPMSCH.len(), 53);
+    assert_eq!((t.RPMSCH[51], t.TRQSCH[51]), (504.75, 0.0));
+    assert_eq!((t.RPMSCH[33], t.TRQSCH[33]), (330.0, 326.2));
+    // The controllers open the files in lower case; the case-insensitive fallback finds them.
+    let deck = certtest().join("Test13.fst");
+    assert!(curvefast::input::paths::resolve(&deck, 15, "PCMode", "pitch.ipt").unwrap().ends_with("Pitch.ipt"));
+    assert!(curvefast::input::paths::resolve(&deck, 17, "VSContrl", "spd_trq.dat").unwrap().ends_with("Spd_Trq.dat"));
+}

@@ -48,6 +48,11 @@
 //! [`ServoDyn::rths_loads`] makes the four hinge and drivetrain calls of `RtHS` in FAST's
 //! order in one go.
 //!
+//! The one-step lag this implies is visible in FAST v7's own outputs and checked against them
+//! (tests/control_regression.rs): the row printed at time `t` comes from calls with
+//! `ZTime = t - DT`, so a generator switched on at TimGenOn first shows torque in the row after
+//! TimGenOn (Tests 05, 06), and Test11's pitch ramp matches only with that call time.
+//!
 //! # Values for CalcOuts
 //!
 //! After a step, the state holds what FAST's output channels read: `GenTq = 0.001 GenTrq`,

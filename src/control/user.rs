@@ -5,7 +5,7 @@
 //! outputs returned). The distributed FAST v7 executable linked `PitchCntrl` from
 //! PitchCntrl_ACH.f90 and `UserGen` / `UserVSCont` from UserVSCont_KP.f90; those are provided
 //! ([`super::pitch_ach::AchPitchCntrl`], [`super::vs_kp::KpVsCont`]) and installed by
-//! [`UserRoutines::fast_v7_defaults`]. The other slots of UserSubs.f90 were dummy placeholders
+//! [`super::ServoDyn::for_deck`]. The other slots of UserSubs.f90 were dummy placeholders
 //! returning zero; a deck that selects one of them gets [`crate::Error::Unsupported`] naming
 //! the input, rather than a silent zero.
 #![allow(non_snake_case)]
@@ -62,13 +62,13 @@ pub struct GenInput {
 
 /// `UserGen ( HSS_Spd, GBRatio, NumBl, ZTime, DT, GenEff, DelGenTrq, DirRoot, GenTrq, ElecPwr )`.
 pub trait UserGen {
-    /// Returns (GenTrq [N·m, HSS side], ElecPwr [W]).
+    /// Returns (GenTrq in N·m on the HSS side, ElecPwr in W).
     fn user_gen(&mut self, ctx: &UserCtx<'_>, u: &GenInput) -> Result<(f64, f64)>;
 }
 
 /// `UserVSCont`: same arguments as [`UserGen`].
 pub trait UserVSCont {
-    /// Returns (GenTrq [N·m, HSS side], ElecPwr [W]).
+    /// Returns (GenTrq in N·m on the HSS side, ElecPwr in W).
     fn user_vs_cont(&mut self, ctx: &UserCtx<'_>, u: &GenInput) -> Result<(f64, f64)>;
 }
 
@@ -86,7 +86,7 @@ pub trait UserSpringDamper {
 
 /// `UserYawCont ( YawPos, YawRate, WindDir, YawError, NumBl, ZTime, DT, DirRoot, YawPosCom, YawRateCom )`.
 pub trait UserYawCont {
-    /// Returns (YawPosCom [rad], YawRateCom [rad/s]).
+    /// Returns (YawPosCom in rad, YawRateCom in rad/s).
     fn user_yaw_cont(&mut self, ctx: &UserCtx<'_>, YawPos: f64, YawRate: f64, WindDir: f64, YawError: f64) -> Result<(f64, f64)>;
 }
 
