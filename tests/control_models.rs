@@ -593,3 +593,76 @@ fn a_linked_user_routine_is_called() {
     let e = s.drvtr_trq(2.0, 1.0).unwrap_err();
     assert!(e.to_string().contains("HSSBrFrac = 1.5"), "{e}");
 }
+
+#[test]
+fn fast_placeholders_are_opt_in() {
+    let mut p = base();
+    p.brake.HSSBrMode = 2;
+    p.brake.THSSBrDp = 0.0;
+    p.yaw.YCMode = 1;
+    p.yaw.TYCOn = 0.0;
+    p.tfrl.Mod = 2;
+    assert!(ServoDyn::new(p.clone(), UserRoutines::default(), PathBuf::from("x")).is_err());
+    let mut u = UserRoutines::default();
+    u.fill_fast_placeholders();
+    let mut s = ServoDyn::new(p, u, PathBuf::from("x")).unwrap();
+    assert_eq!(s.drvtr_trq(1.0, 10.0).unwrap().HSSBrTrq, 0.0);
+    assert_eq!(s.tfurling(1.0, 0.3, 0.1).unwrap(), 0.0);
+    let pitch = vec![0.0; 3];
+    let o = s
+        .control(&ControlInput {
+            ZTime: 1.0,
+            YawDOF: true,
+            QT_Yaw: 0.2,
+            QDT_Yaw: 0.0,
+            QT_PtfmYaw: 0.0,
+            HHWndVec: Some([10.0, 1.0, 0.0]),
+            BlPitch: &pitch,
+            QDT_GeAz: 0.0,
+            TwrAccel: 0.0,
+        })
+        .unwrap();
+    assert_eq!((o.YawPosCom, o.YawRateCom), (0.0, 0.0));
+}
+
+#[test]
+fn user_yaw_controller_gets_wind_direction_and_yaw_error() {
+    use std::sync::{Arc, Mutex};
+    struct Rec(Arc<Mutex<Vec<f64>>>);
+    impl user::UserYawCont for Rec {
+        fn user_yaw_cont(&mut self, c: &UserCtx<'_>, pos: f64, rate: f64, dir: f64, err: f64) -> curvefast::Result<(f64, f64)> {
+            self.0.lock().unwrap().extend([c.ZTime, pos, rate, dir, err]);
+            Ok((pos + err, 0.01))
+        }
+    }
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let mut p = base();
+    p.yaw.YCMode = 1;
+    p.yaw.TYCOn = 2.0;
+    let mut u = UserRoutines::default();
+    u.user_yaw_cont = Some(Box::new(Rec(seen.clone())));
+    let mut s = ServoDyn::new(p, u, PathBuf::from("x")).unwrap();
+    let pitch = vec![0.0; 3];
+    let mut inp = ControlInput {
+        ZTime: 1.0,
+        YawDOF: true,
+        QT_Yaw: 0.1,
+        QDT_Yaw: 0.02,
+        QT_PtfmYaw: 0.05,
+        HHWndVec: Some([10.0, 10.0, 0.0]),
+        BlPitch: &pitch,
+        QDT_GeAz: 0.0,
+        TwrAccel: 0.0,
+    };
+    // Before TYCOn the neutral yaw holds.
+    let o = s.control(&inp).unwrap();
+    assert_eq!(o.YawPosCom, 0.0);
+    assert!(seen.lock().unwrap().is_empty());
+    inp.ZTime = 2.0;
+    let o = s.control(&inp).unwrap();
+    let v = seen.lock().unwrap().clone();
+    assert_eq!(&v[..3], &[2.0, 0.1, 0.02]);
+    assert!(close(v[3], PI / 4.0, 1e-15) && close(v[4], PI / 4.0 - 0.15, 1e-15));
+    assert!(close(o.YawPosCom, PI / 4.0 - 0.05, 1e-15) && o.YawRateCom == 0.01);
+    assert_eq!((s.x.YawNeut, s.x.YawRateNeut), (o.YawPosCom, 0.01));
+}

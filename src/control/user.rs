@@ -176,3 +176,49 @@ impl ControllerFiles {
         }
     }
 }
+
+/// The dummy routines of FAST v7's UserSubs.f90, which return zero (UserYawCont: commanded
+/// yaw and rate zero; UserHSSBr: no braking; UserTeet, UserRFrl, UserTFrl: no moment;
+/// UserTFin: no loads). Not installed by default: a deck that selects one of these slots is
+/// refused unless the caller opts in with [`UserRoutines::fill_fast_placeholders`], which
+/// reproduces what the distributed FAST v7 executable would have run.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FastPlaceholder;
+
+impl UserHSSBr for FastPlaceholder {
+    fn user_hss_br(&mut self, _: &UserCtx<'_>, _: f64, _: f64, _: f64, _: f64) -> Result<f64> {
+        Ok(0.0)
+    }
+}
+
+impl UserSpringDamper for FastPlaceholder {
+    fn moment(&mut self, _: f64, _: &Path, _: f64, _: f64) -> Result<f64> {
+        Ok(0.0)
+    }
+}
+
+impl UserYawCont for FastPlaceholder {
+    fn user_yaw_cont(&mut self, _: &UserCtx<'_>, _: f64, _: f64, _: f64, _: f64) -> Result<(f64, f64)> {
+        Ok((0.0, 0.0))
+    }
+}
+
+impl UserTFin for FastPlaceholder {
+    fn user_tfin(&mut self, _: f64, _: &Path, _: &TFinUserInput) -> Result<TFinUserOutput> {
+        Ok(TFinUserOutput::default())
+    }
+}
+
+impl UserRoutines {
+    /// Fills the empty slots that FAST v7 shipped as zero-returning placeholders (yaw
+    /// controller, HSS brake, teeter, rotor-furl, tail-furl, tail-fin). PitchCntrl, UserGen
+    /// and UserVSCont stay as they are: FAST v7 linked real routines there.
+    pub fn fill_fast_placeholders(&mut self) {
+        self.user_yaw_cont.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_hss_br.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_teet.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_rfrl.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_tfrl.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_tfin.get_or_insert_with(|| Box::new(FastPlaceholder));
+    }
+}
