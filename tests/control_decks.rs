@@ -2,58 +2,21 @@
 //! independent computations.
 #![allow(non_snake_case)]
 
-use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
-use curvefast::control::params::{DeckFurl, FurlSpring, D2R};
+use curvefast::control::params::{DeckFurl, D2R};
 use curvefast::control::*;
 use curvefast::input::fst::PrimaryFile;
-use curvefast::input::grammar::{items, parse_real};
+use curvefast::input::furl::FurlFile;
 
 fn certtest() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/fast-v7.00.01a-certtest")
 }
 
-/// The furl-file inputs this module needs, picked from the file by label (value, label,
-/// description layout), angles converted to radians as FAST does.
-fn furl_inputs(path: &Path) -> DeckFurl {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut v: HashMap<String, String> = HashMap::new();
-    for l in text.lines() {
-        let it = items(l);
-        if it.len() >= 2 {
-            v.insert(it[1].text.to_string(), it[0].text.to_string());
-        }
-    }
-    let r = |k: &str| parse_real(&v[k]).unwrap_or_else(|| panic!("{k}"));
-    let spring = |p: &str| FurlSpring {
-        Mod: r(&format!("{p}Mod")) as i32,
-        Spr: r(&format!("{p}Spr")),
-        Dmp: r(&format!("{p}Dmp")),
-        CDmp: r(&format!("{p}CDmp")),
-        USSP: r(&format!("{p}USSP")) * D2R,
-        DSSP: r(&format!("{p}DSSP")) * D2R,
-        USSpr: r(&format!("{p}USSpr")),
-        DSSpr: r(&format!("{p}DSSpr")),
-        USDP: r(&format!("{p}USDP")) * D2R,
-        DSDP: r(&format!("{p}DSDP")) * D2R,
-        USDmp: r(&format!("{p}USDmp")),
-        DSDmp: r(&format!("{p}DSDmp")),
-    };
-    DeckFurl {
-        rfrl: spring("RFrl"),
-        tfrl: spring("TFrl"),
-        TFinMod: r("TFinMod") as i32,
-        TFinNFoil: r("TFinNFoil") as i32,
-        TFinArea: r("TFinArea"),
-        SubAxInd: v["SubAxInd"].to_ascii_uppercase().starts_with('T'),
-    }
-}
-
 fn deck(n: usize) -> (PrimaryFile, Option<DeckFurl>) {
     let pf = PrimaryFile::read(&certtest().join(format!("Test{n:02}.fst"))).unwrap();
-    let furl = pf.Furling.then(|| furl_inputs(&certtest().join(&pf.FurlFile)));
+    let furl = pf.Furling.then(|| DeckFurl::from_furl_file(&FurlFile::read(&certtest().join(&pf.FurlFile)).unwrap()));
     (pf, furl)
 }
 
@@ -62,6 +25,11 @@ fn every_certtest_deck_builds_its_controllers() {
     for n in 1..=17 {
         let (pf, furl) = deck(n);
         let s = ServoDyn::from_primary(&pf, furl).unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
+        // The same through the whole-deck loader.
+        let d = curvefast::input::deck::Deck::load(&certtest().join(format!("Test{n:02}.fst")))
+            .unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
+        let s2 = ServoDyn::from_loaded_deck(&d).unwrap();
+        assert_eq!(s.p, s2.p);
         assert_eq!(s.user.pitch_cntrl.is_some(), pf.PCMode == 1, "Test{n:02}");
         assert_eq!(s.user.user_vs_cont.is_some(), pf.VSContrl == 2, "Test{n:02}");
         if n >= 15 {

@@ -322,6 +322,13 @@ impl ServoDyn {
         Self::for_deck(p, &ControllerFiles::from_primary(pf))
     }
 
+    /// Builds the module for a loaded deck (primary file and furl file) with the FAST v7 user
+    /// routines.
+    pub fn from_loaded_deck(deck: &crate::input::deck::Deck) -> Result<Self> {
+        let furl = deck.furl.as_ref().map(params::DeckFurl::from_furl_file);
+        Self::from_primary(&deck.primary, furl)
+    }
+
     /// FAST's `Control`: yaw control and the override yaw maneuver, pitch control and the
     /// override pitch maneuvers.
     pub fn control(&mut self, u: &ControlInput<'_>) -> Result<ControlOutput> {

@@ -693,3 +693,43 @@ impl ServoParams {
         Self::from_deck(&DeckServoInputs::from_primary(pf, furl), &pf.path, &|v| pf.line_of(v))
     }
 }
+
+impl DeckFurl {
+    /// The spring/damper and tail-fin inputs of a furl file.
+    pub fn from_furl_file(f: &crate::input::furl::FurlFile) -> Self {
+        DeckFurl {
+            rfrl: FurlSpring {
+                Mod: f.RFrlMod,
+                Spr: f.RFrlSpr,
+                Dmp: f.RFrlDmp,
+                CDmp: f.RFrlCDmp,
+                USSP: f.RFrlUSSP,
+                DSSP: f.RFrlDSSP,
+                USSpr: f.RFrlUSSpr,
+                DSSpr: f.RFrlDSSpr,
+                USDP: f.RFrlUSDP,
+                DSDP: f.RFrlDSDP,
+                USDmp: f.RFrlUSDmp,
+                DSDmp: f.RFrlDSDmp,
+            },
+            tfrl: FurlSpring {
+                Mod: f.TFrlMod,
+                Spr: f.TFrlSpr,
+                Dmp: f.TFrlDmp,
+                CDmp: f.TFrlCDmp,
+                USSP: f.TFrlUSSP,
+                DSSP: f.TFrlDSSP,
+                USSpr: f.TFrlUSSpr,
+                DSSpr: f.TFrlDSSpr,
+                USDP: f.TFrlUSDP,
+                DSDP: f.TFrlDSDP,
+                USDmp: f.TFrlUSDmp,
+                DSDmp: f.TFrlDSDmp,
+            },
+            TFinMod: f.TFinMod,
+            TFinNFoil: f.TFinNFoil,
+            TFinArea: f.TFinArea,
+            SubAxInd: f.SubAxInd,
+        }
+    }
+}
