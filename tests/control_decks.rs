@@ -2,58 +2,21 @@
 //! independent computations.
 #![allow(non_snake_case)]
 
-use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
-use curvefast::control::params::{DeckFurl, FurlSpring, D2R};
+use curvefast::control::params::{DeckFurl, D2R};
 use curvefast::control::*;
 use curvefast::input::fst::PrimaryFile;
-use curvefast::input::grammar::{items, parse_real};
+use curvefast::input::furl::FurlFile;
 
 fn certtest() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/fast-v7.00.01a-certtest")
 }
 
-/// The furl-file inputs this module needs, picked from the file by label (value, label,
-/// description layout), angles converted to radians as FAST does.
-fn furl_inputs(path: &Path) -> DeckFurl {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut v: HashMap<String, String> = HashMap::new();
-    for l in text.lines() {
-        let it = items(l);
-        if it.len() >= 2 {
-            v.insert(it[1].text.to_string(), it[0].text.to_string());
-        }
-    }
-    let r = |k: &str| parse_real(&v[k]).unwrap_or_else(|| panic!("{k}"));
-    let spring = |p: &str| FurlSpring {
-        Mod: r(&format!("{p}Mod")) as i32,
-        Spr: r(&format!("{p}Spr")),
-        Dmp: r(&format!("{p}Dmp")),
-        CDmp: r(&format!("{p}CDmp")),
-        USSP: r(&format!("{p}USSP")) * D2R,
-        DSSP: r(&format!("{p}DSSP")) * D2R,
-        USSpr: r(&format!("{p}USSpr")),
-        DSSpr: r(&format!("{p}DSSpr")),
-        USDP: r(&format!("{p}USDP")) * D2R,
-        DSDP: r(&format!("{p}DSDP")) * D2R,
-        USDmp: r(&format!("{p}USDmp")),
-        DSDmp: r(&format!("{p}DSDmp")),
-    };
-    DeckFurl {
-        rfrl: spring("RFrl"),
-        tfrl: spring("TFrl"),
-        TFinMod: r("TFinMod") as i32,
-        TFinNFoil: r("TFinNFoil") as i32,
-        TFinArea: r("TFinArea"),
-        SubAxInd: v["SubAxInd"].to_ascii_uppercase().starts_with('T'),
-    }
-}
-
 fn deck(n: usize) -> (PrimaryFile, Option<DeckFurl>) {
     let pf = PrimaryFile::read(&certtest().join(format!("Test{n:02}.fst"))).unwrap();
-    let furl = pf.Furling.then(|| furl_inputs(&certtest().join(&pf.FurlFile)));
+    let furl = pf.Furling.then(|| DeckFurl::from_furl_file(&FurlFile::read(&certtest().join(&pf.FurlFile)).unwrap()));
     (pf, furl)
 }
 
@@ -62,6 +25,11 @@ fn every_certtest_deck_builds_its_controllers() {
     for n in 1..=17 {
         let (pf, furl) = deck(n);
         let s = ServoDyn::from_primary(&pf, furl).unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
+        // The same through the whole-deck loader.
+        let d = curvefast::input::deck::Deck::load(&certtest().join(format!("Test{n:02}.fst")))
+            .unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
+        let s2 = ServoDyn::from_loaded_deck(&d).unwrap();
+        assert_eq!(s.p, s2.p);
         assert_eq!(s.user.pitch_cntrl.is_some(), pf.PCMode == 1, "Test{n:02}");
         assert_eq!(s.user.user_vs_cont.is_some(), pf.VSContrl == 2, "Test{n:02}");
         if n >= 15 {
@@ -365,4 +333,26 @@ fn ach_with_tpcon_zero_starts_from_the_initial_pitch() {
     // The controller's clock starts at 0, so its first action waits one control interval.
     let n = first_change.expect("the controller acts");
     assert!(n == 5 || n == 6, "{n}");
+}
+
+#[test]
+fn certtest_controller_files_read() {
+    use curvefast::input::pitch_ipt::PitchIpt;
+    use curvefast::input::spd_trq::SpdTrq;
+    let p = PitchIpt::read(&certtest().join("Pitch.ipt")).unwrap();
+    assert_eq!(p.DESCRIP.trim(), "Speed controller for ADAMS WindPACT 15A1001 model April, 2002.");
+    assert_eq!((p.CntrlRgn, p.NCNST), (3, 11));
+    assert_eq!(p.CNST, vec![-1.0, 20.463, 0.3, 2.6, 90.0, 0.025, 0.0454, 0.5, 0.213, -0.5, 0.0]);
+    assert_eq!(p.TF.iter().map(|t| t.NORDER).collect::<Vec<_>>(), vec![1, 1, 0, 0]);
+    assert_eq!(p.TF[0].Num, vec![2.22, 0.0]);
+    assert_eq!(p.TF[2].Num, vec![9.64]);
+    assert_eq!(p.TF[3].Den, vec![85.696]);
+    let t = SpdTrq::read(&certtest().join("Spd_Trq.dat")).unwrap();
+    assert_eq!(t.RPMSCH.len(), 53);
+    assert_eq!((t.RPMSCH[51], t.TRQSCH[51]), (504.75, 0.0));
+    assert_eq!((t.RPMSCH[33], t.TRQSCH[33]), (330.0, 326.2));
+    // The controllers open the files in lower case; the case-insensitive fallback finds them.
+    let deck = certtest().join("Test13.fst");
+    assert!(curvefast::input::paths::resolve(&deck, 15, "PCMode", "pitch.ipt").unwrap().ends_with("Pitch.ipt"));
+    assert!(curvefast::input::paths::resolve(&deck, 17, "VSContrl", "spd_trq.dat").unwrap().ends_with("Spd_Trq.dat"));
 }

@@ -48,6 +48,11 @@
 //! [`ServoDyn::rths_loads`] makes the four hinge and drivetrain calls of `RtHS` in FAST's
 //! order in one go.
 //!
+//! The one-step lag this implies is visible in FAST v7's own outputs and checked against them
+//! (tests/control_regression.rs): the row printed at time `t` comes from calls with
+//! `ZTime = t - DT`, so a generator switched on at TimGenOn first shows torque in the row after
+//! TimGenOn (Tests 05, 06), and Test11's pitch ramp matches only with that call time.
+//!
 //! # Values for CalcOuts
 //!
 //! After a step, the state holds what FAST's output channels read: `GenTq = 0.001 GenTrq`,
@@ -315,6 +320,13 @@ impl ServoDyn {
     pub fn from_primary(pf: &crate::input::fst::PrimaryFile, furl: Option<params::DeckFurl>) -> Result<Self> {
         let p = ServoParams::from_primary(pf, furl)?;
         Self::for_deck(p, &ControllerFiles::from_primary(pf))
+    }
+
+    /// Builds the module for a loaded deck (primary file and furl file) with the FAST v7 user
+    /// routines.
+    pub fn from_loaded_deck(deck: &crate::input::deck::Deck) -> Result<Self> {
+        let furl = deck.furl.as_ref().map(params::DeckFurl::from_furl_file);
+        Self::from_primary(&deck.primary, furl)
     }
 
     /// FAST's `Control`: yaw control and the override yaw maneuver, pitch control and the

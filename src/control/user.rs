@@ -5,7 +5,7 @@
 //! outputs returned). The distributed FAST v7 executable linked `PitchCntrl` from
 //! PitchCntrl_ACH.f90 and `UserGen` / `UserVSCont` from UserVSCont_KP.f90; those are provided
 //! ([`super::pitch_ach::AchPitchCntrl`], [`super::vs_kp::KpVsCont`]) and installed by
-//! [`UserRoutines::fast_v7_defaults`]. The other slots of UserSubs.f90 were dummy placeholders
+//! [`super::ServoDyn::for_deck`]. The other slots of UserSubs.f90 were dummy placeholders
 //! returning zero; a deck that selects one of them gets [`crate::Error::Unsupported`] naming
 //! the input, rather than a silent zero.
 #![allow(non_snake_case)]
@@ -62,13 +62,13 @@ pub struct GenInput {
 
 /// `UserGen ( HSS_Spd, GBRatio, NumBl, ZTime, DT, GenEff, DelGenTrq, DirRoot, GenTrq, ElecPwr )`.
 pub trait UserGen {
-    /// Returns (GenTrq [N·m, HSS side], ElecPwr [W]).
+    /// Returns (GenTrq in N·m on the HSS side, ElecPwr in W).
     fn user_gen(&mut self, ctx: &UserCtx<'_>, u: &GenInput) -> Result<(f64, f64)>;
 }
 
 /// `UserVSCont`: same arguments as [`UserGen`].
 pub trait UserVSCont {
-    /// Returns (GenTrq [N·m, HSS side], ElecPwr [W]).
+    /// Returns (GenTrq in N·m on the HSS side, ElecPwr in W).
     fn user_vs_cont(&mut self, ctx: &UserCtx<'_>, u: &GenInput) -> Result<(f64, f64)>;
 }
 
@@ -86,7 +86,7 @@ pub trait UserSpringDamper {
 
 /// `UserYawCont ( YawPos, YawRate, WindDir, YawError, NumBl, ZTime, DT, DirRoot, YawPosCom, YawRateCom )`.
 pub trait UserYawCont {
-    /// Returns (YawPosCom [rad], YawRateCom [rad/s]).
+    /// Returns (YawPosCom in rad, YawRateCom in rad/s).
     fn user_yaw_cont(&mut self, ctx: &UserCtx<'_>, YawPos: f64, YawRate: f64, WindDir: f64, YawError: f64) -> Result<(f64, f64)>;
 }
 
@@ -174,5 +174,51 @@ impl ControllerFiles {
             VSContrl_line: pf.line_of("VSContrl").unwrap_or(0),
             GenModel_line: pf.line_of("GenModel").unwrap_or(0),
         }
+    }
+}
+
+/// The dummy routines of FAST v7's UserSubs.f90, which return zero (UserYawCont: commanded
+/// yaw and rate zero; UserHSSBr: no braking; UserTeet, UserRFrl, UserTFrl: no moment;
+/// UserTFin: no loads). Not installed by default: a deck that selects one of these slots is
+/// refused unless the caller opts in with [`UserRoutines::fill_fast_placeholders`], which
+/// reproduces what the distributed FAST v7 executable would have run.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FastPlaceholder;
+
+impl UserHSSBr for FastPlaceholder {
+    fn user_hss_br(&mut self, _: &UserCtx<'_>, _: f64, _: f64, _: f64, _: f64) -> Result<f64> {
+        Ok(0.0)
+    }
+}
+
+impl UserSpringDamper for FastPlaceholder {
+    fn moment(&mut self, _: f64, _: &Path, _: f64, _: f64) -> Result<f64> {
+        Ok(0.0)
+    }
+}
+
+impl UserYawCont for FastPlaceholder {
+    fn user_yaw_cont(&mut self, _: &UserCtx<'_>, _: f64, _: f64, _: f64, _: f64) -> Result<(f64, f64)> {
+        Ok((0.0, 0.0))
+    }
+}
+
+impl UserTFin for FastPlaceholder {
+    fn user_tfin(&mut self, _: f64, _: &Path, _: &TFinUserInput) -> Result<TFinUserOutput> {
+        Ok(TFinUserOutput::default())
+    }
+}
+
+impl UserRoutines {
+    /// Fills the empty slots that FAST v7 shipped as zero-returning placeholders (yaw
+    /// controller, HSS brake, teeter, rotor-furl, tail-furl, tail-fin). PitchCntrl, UserGen
+    /// and UserVSCont stay as they are: FAST v7 linked real routines there.
+    pub fn fill_fast_placeholders(&mut self) {
+        self.user_yaw_cont.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_hss_br.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_teet.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_rfrl.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_tfrl.get_or_insert_with(|| Box::new(FastPlaceholder));
+        self.user_tfin.get_or_insert_with(|| Box::new(FastPlaceholder));
     }
 }
