@@ -73,7 +73,16 @@ impl OutFileSink {
 impl OutputSink for OutFileSink {
     fn row(&mut self, time: f64, outs: &AllOuts) -> crate::Result<()> {
         self.row.clear();
-        self.row.extend(self.channels.iter().map(|c| c.value(&outs.values)));
+        // FAST v7 holds AllOuts in single precision: magnitudes below its smallest normal
+        // number are zero there, and an ES10.3E2 field cannot show them anyway.
+        self.row.extend(self.channels.iter().map(|c| {
+            let v = c.value(&outs.values);
+            if v.abs() < f32::MIN_POSITIVE as f64 {
+                0.0
+            } else {
+                v
+            }
+        }));
         self.writer.write_row(time, &self.row)?;
         Ok(())
     }

@@ -8,6 +8,8 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use curvefast::output::out_file::OutFile;
+use curvefast::post::compare::{compare, CompareOptions};
 use curvefast::sim::driver::{run_deck, RunOptions};
 
 #[derive(clap::Args)]
@@ -25,8 +27,6 @@ pub struct Args {
 }
 
 const TIME_DOMAIN: [u32; 16] = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 15, 16, 17];
-const RMS_TOL: f64 = 0.01;
-const MAX_TOL: f64 = 0.05;
 
 #[derive(Debug, serde::Serialize)]
 struct TestScore {
@@ -41,82 +41,31 @@ struct TestScore {
     wall_s: Option<f64>,
 }
 
-/// A FAST `.out` time series: channel names and rows (time first).
-struct OutTable {
-    names: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
-
-/// Reads a FAST text `.out` file: the header line starting with "Time", a units line, rows.
-// Interim reader for the scoreboard; crate::post::compare supersedes it once it lands.
-fn read_out(path: &Path) -> Result<OutTable, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let text = String::from_utf8_lossy(&bytes);
-    let mut lines = text.lines();
-    let names: Vec<String> = loop {
-        match lines.next() {
-            Some(l) if l.trim_start().starts_with("Time") => break l.split_whitespace().map(str::to_string).collect(),
-            Some(_) => continue,
-            None => return Err(format!("{}: no \"Time\" header line", path.display())),
+/// Worst normalised RMS and maximum errors over the channels (post::compare, the default
+/// tolerances and range floors): (rms, its channel, max, its channel, channels, passed).
+fn score(reference: &Path, new: &Path) -> Result<(f64, String, f64, String, usize, bool), String> {
+    let r = OutFile::read(reference).map_err(|e| e.to_string())?;
+    let n = OutFile::read(new).map_err(|e| e.to_string())?;
+    let c = compare(&r, &n, &CompareOptions::default());
+    if !c.problems.is_empty() || !c.missing.is_empty() {
+        let mut why = c.problems.clone();
+        if !c.missing.is_empty() {
+            why.push(format!("missing channels: {}", c.missing.join(", ")));
         }
-    };
-    lines.next();
-    let mut rows = Vec::new();
-    for (i, l) in lines.enumerate() {
-        if l.trim().is_empty() {
-            continue;
+        return Err(why.join("; "));
+    }
+    let (mut rms, mut rc, mut mx, mut mc) = (0.0f64, String::new(), 0.0f64, String::new());
+    for ch in &c.channels {
+        if !(ch.rms_rel <= rms) {
+            rms = ch.rms_rel;
+            rc = ch.name.clone();
         }
-        let row: Result<Vec<f64>, _> = l.split_whitespace().map(|v| v.parse::<f64>()).collect();
-        match row {
-            Ok(r) if r.len() == names.len() => rows.push(r),
-            _ => return Err(format!("{}: data row {} does not have {} numbers", path.display(), i + 1, names.len())),
+        if !(ch.max_rel <= mx) {
+            mx = ch.max_rel;
+            mc = ch.name.clone();
         }
     }
-    Ok(OutTable { names, rows })
-}
-
-/// Worst normalised RMS and maximum errors over the channels the two files share.
-fn score(reference: &OutTable, new: &OutTable) -> Result<(f64, String, f64, String, usize), String> {
-    let mut rows = Vec::new();
-    let mut j = 0;
-    for r in &reference.rows {
-        while j < new.rows.len() && new.rows[j][0] < r[0] - 1e-6 {
-            j += 1;
-        }
-        if j < new.rows.len() && (new.rows[j][0] - r[0]).abs() <= 1e-6 {
-            rows.push((r, &new.rows[j]));
-        }
-    }
-    if rows.len() < reference.rows.len() {
-        return Err(format!("only {} of the {} reference rows have a row at the same time", rows.len(), reference.rows.len()));
-    }
-    let (mut worst_rms, mut rms_ch, mut worst_max, mut max_ch, mut n) = (0.0f64, String::new(), 0.0f64, String::new(), 0);
-    for (c, name) in reference.names.iter().enumerate().skip(1) {
-        let Some(cn) = new.names.iter().position(|m| m.eq_ignore_ascii_case(name)) else {
-            return Err(format!("channel {name} is missing from the new output"));
-        };
-        n += 1;
-        let (lo, hi) = rows.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (r, _)| (lo.min(r[c]), hi.max(r[c])));
-        let range = if hi - lo > 0.0 { hi - lo } else { hi.abs().max(lo.abs()).max(1e-6) };
-        let mut sum = 0.0;
-        let mut mx = 0.0f64;
-        for (r, m) in &rows {
-            let d = m[cn] - r[c];
-            sum += d * d;
-            mx = mx.max(d.abs());
-        }
-        let rms = (sum / rows.len() as f64).sqrt() / range;
-        let mx = mx / range;
-        if !(rms <= worst_rms) {
-            worst_rms = rms;
-            rms_ch = name.clone();
-        }
-        if !(mx <= worst_max) {
-            worst_max = mx;
-            max_ch = name.clone();
-        }
-    }
-    Ok((worst_rms, rms_ch, worst_max, max_ch, n))
+    Ok((rms, rc, mx, mc, c.channels.len(), c.passed()))
 }
 
 fn project_root(arg: &Option<PathBuf>) -> Result<PathBuf, String> {
@@ -180,9 +129,8 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             }
             Ok(outcome) => {
                 s.wall_s = Some(outcome.report.wall.as_secs_f64());
-                match read_out(&refs.join(format!("{name}.out"))).and_then(|r| read_out(&outcome.out_file).and_then(|m| score(&r, &m))) {
-                    Ok((rms, rc, mx, mc, ch)) => {
-                        let pass = rms <= RMS_TOL && mx <= MAX_TOL;
+                match score(&refs.join(format!("{name}.out")), &outcome.out_file) {
+                    Ok((rms, rc, mx, mc, ch, pass)) => {
                         failed |= !pass;
                         s.status = if pass { "pass".into() } else { "fail".into() };
                         (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(rms), Some(rc), Some(mx), Some(mc), ch);
@@ -223,21 +171,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_reference_scores_zero_against_itself_and_a_perturbation_is_found() {
+    fn a_reference_scores_zero_against_itself() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("regression/fast-v7.00.01a/Test10.out");
-        let r = read_out(&path).unwrap();
-        assert_eq!(r.names[0], "Time");
-        assert!(r.rows.len() > 100);
-        let (rms, _, mx, _, n) = score(&r, &read_out(&path).unwrap()).unwrap();
+        let (rms, _, mx, _, n, pass) = score(&path, &path).unwrap();
         assert_eq!((rms, mx), (0.0, 0.0));
-        assert_eq!(n, r.names.len() - 1);
-        let mut m = read_out(&path).unwrap();
-        let c = m.names.iter().position(|x| x == "RotPwr").unwrap();
-        for row in m.rows.iter_mut() {
-            row[c] *= 1.5;
-        }
-        let (rms, rc, mx, mc, _) = score(&r, &m).unwrap();
-        assert_eq!((rc.as_str(), mc.as_str()), ("RotPwr", "RotPwr"));
-        assert!(rms > RMS_TOL && mx > MAX_TOL);
+        assert!(n > 10 && pass);
     }
 }
