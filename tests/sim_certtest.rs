@@ -49,6 +49,16 @@ fn test10_uae_phase_vi_no_dofs_ramped_wind() {
 }
 
 #[test]
+fn test01_awt27_many_dofs_teeter_fixed_yaw_error() {
+    check("Test01");
+}
+
+#[test]
+fn test11_windpact_pitch_failure() {
+    check("Test11");
+}
+
+#[test]
 fn test14_linearization_is_reported_unsupported() {
     let dir = scratch("Test14");
     let e = run_deck(&dir.join("Test14.fst"), &RunOptions::default()).unwrap_err();
