@@ -3,7 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use curvefast::model::{AeroNodes, Turbine};
+use curvefast::input::deck::Deck;
+use curvefast::model::Turbine;
 use curvefast::output::summary::summary_text;
 
 fn root() -> PathBuf {
@@ -11,19 +12,9 @@ fn root() -> PathBuf {
 }
 
 fn load(n: u32) -> curvefast::Result<Turbine> {
-    use curvefast::input::{aerodyn::AeroDynInput, blade::BladeFile, fst::PrimaryFile, paths::resolve, tower::TowerFile};
     let fst = root().join(format!("legacy_inputs/fast-v7.00.01a-certtest/Test{n:02}.fst"));
-    let p = PrimaryFile::read(&fst).unwrap();
-    let tw = TowerFile::read_for(&resolve(&fst, 1, "TwrFile", &p.TwrFile).unwrap(), p.ADAMSPrep).unwrap();
-    let bl: Vec<BladeFile> = p
-        .BldFile
-        .iter()
-        .map(|b| BladeFile::read_for(&resolve(&fst, 1, "BldFile", b).unwrap(), p.ADAMSPrep).unwrap())
-        .collect();
-    let ad = AeroDynInput::read(&resolve(&fst, 1, "ADFile", &p.ADFile).unwrap()).unwrap();
-    let a = AeroNodes::from_aerodyn(&ad);
-    let refs: Vec<&BladeFile> = bl.iter().collect();
-    Turbine::from_files(&p, &tw, &refs, &a)
+    let deck = Deck::load(&fst)?;
+    Turbine::from_deck(&deck)
 }
 
 /// Decimal places of a printed number (digits after the point of the mantissa).
@@ -86,8 +77,7 @@ fn compare(ours: &str, reference: &str) -> Vec<String> {
 fn fsm_matches_fast_for_every_certtest() {
     let mut report = String::new();
     let mut failed = 0;
-    // Tests 15-17 (SWRT, furling) join once the furl-file reader is on main
-    for n in 1..=14u32 {
+    for n in 1..=17u32 {
         let reference = root().join(format!("regression/fast-v7.00.01a/Test{n:02}.fsm"));
         if !Path::new(&reference).exists() {
             continue;

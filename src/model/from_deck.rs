@@ -10,7 +10,10 @@ use super::Turbine;
 use crate::error::Error;
 use crate::input::aerodyn::AeroDynInput;
 use crate::input::blade::BladeFile;
+use crate::input::deck::Deck;
 use crate::input::fst::PrimaryFile;
+use crate::input::furl::FurlFile;
+use crate::input::platform::PlatformFile;
 use crate::input::tower::TowerFile;
 
 /// The station table of a blade file in InterpBld's form.
@@ -111,20 +114,17 @@ impl Turbine {
         p: &PrimaryFile,
         tower: &TowerFile,
         blades: &[&BladeFile],
+        furl: Option<&FurlFile>,
+        platform: Option<&PlatformFile>,
         aero: &AeroNodes,
     ) -> crate::Result<Turbine> {
-        match p.PtfmModel {
-            0 => {}
-            1 => return Err(Error::Unsupported(format!("{}: PtfmModel = 1 (onshore platform file) is not supported yet", p.path.display()))),
-            m => {
-                return Err(Error::Unsupported(format!(
-                    "{}: PtfmModel = {m} (offshore platform models) is not supported",
-                    p.path.display()
-                )))
-            }
-        }
-        if p.Furling {
-            return Err(Error::Unsupported(format!("{}: Furling = True is not supported yet", p.path.display())));
+        if matches!(p.PtfmModel, 2 | 3) {
+            return Err(Error::Unsupported(format!(
+                "{}:{}: PtfmModel = {} (offshore platform models) is not supported",
+                p.path.display(),
+                p.lines.get("PtfmModel").unwrap_or(0),
+                p.PtfmModel
+            )));
         }
         let nb = p.NumBl;
         let mut t = Turbine::blank(nb);
@@ -281,6 +281,81 @@ impl Turbine {
         o.TwrGagNd = gauges(p, "TwrGagNd", &p.TwrGagNd, p.TwrNodes)?;
         o.BldGagNd = gauges(p, "BldGagNd", &p.BldGagNd, aero.RElm.len())?;
 
+        if p.PtfmModel == 1 {
+            let pf = platform.ok_or_else(|| {
+                Error::Unsupported(format!("{}: PtfmModel = 1 needs the platform file", p.path.display()))
+            })?;
+            if pf.PtfmLdMod != 0 && pf.PtfmLdMod != 1 {
+                return Err(Error::Unsupported(format!(
+                    "{}: PtfmLdMod = {} (platform hydrodynamics) is not supported",
+                    pf.path.display(),
+                    pf.PtfmLdMod
+                )));
+            }
+            let f = &mut t.features;
+            f.PtfmSgDOF = pf.PtfmSgDOF;
+            f.PtfmSwDOF = pf.PtfmSwDOF;
+            f.PtfmHvDOF = pf.PtfmHvDOF;
+            f.PtfmRDOF = pf.PtfmRDOF;
+            f.PtfmPDOF = pf.PtfmPDOF;
+            f.PtfmYDOF = pf.PtfmYDOF;
+            f.CompHydro = pf.CompHydro;
+            let i = &mut t.init;
+            i.PtfmSurge = pf.PtfmSurge;
+            i.PtfmSway = pf.PtfmSway;
+            i.PtfmHeave = pf.PtfmHeave;
+            i.PtfmRoll = pf.PtfmRoll;
+            i.PtfmPitch = pf.PtfmPitch;
+            i.PtfmYaw = pf.PtfmYaw;
+            t.conf.TwrDraft = pf.TwrDraft;
+            t.conf.PtfmCM = pf.PtfmCM;
+            t.conf.PtfmRef = pf.PtfmRef;
+            let m = &mut t.mass;
+            m.PtfmMass = pf.PtfmMass;
+            m.PtfmRIner = pf.PtfmRIner;
+            m.PtfmPIner = pf.PtfmPIner;
+            m.PtfmYIner = pf.PtfmYIner;
+            t.platform.PtfmLdMod = pf.PtfmLdMod;
+        }
+
+        if p.Furling {
+            let ff = furl.ok_or_else(|| {
+                Error::Unsupported(format!("{}: Furling = True needs the furling file", p.path.display()))
+            })?;
+            t.features.RFrlDOF = ff.RFrlDOF;
+            t.features.TFrlDOF = ff.TFrlDOF;
+            t.init.RotFurl = ff.RotFurl;
+            t.init.TailFurl = ff.TailFurl;
+            let k = &mut t.conf;
+            k.Yaw2Shft = ff.Yaw2Shft;
+            k.ShftSkew = ff.ShftSkew;
+            (k.RFrlCMxn, k.RFrlCMyn, k.RFrlCMzn) = (ff.RFrlCMxn, ff.RFrlCMyn, ff.RFrlCMzn);
+            (k.BoomCMxn, k.BoomCMyn, k.BoomCMzn) = (ff.BoomCMxn, ff.BoomCMyn, ff.BoomCMzn);
+            (k.TFinCMxn, k.TFinCMyn, k.TFinCMzn) = (ff.TFinCMxn, ff.TFinCMyn, ff.TFinCMzn);
+            (k.TFinCPxn, k.TFinCPyn, k.TFinCPzn) = (ff.TFinCPxn, ff.TFinCPyn, ff.TFinCPzn);
+            (k.TFinSkew, k.TFinTilt, k.TFinBank) = (ff.TFinSkew, ff.TFinTilt, ff.TFinBank);
+            (k.RFrlPntxn, k.RFrlPntyn, k.RFrlPntzn) = (ff.RFrlPntxn, ff.RFrlPntyn, ff.RFrlPntzn);
+            (k.RFrlSkew, k.RFrlTilt) = (ff.RFrlSkew, ff.RFrlTilt);
+            (k.TFrlPntxn, k.TFrlPntyn, k.TFrlPntzn) = (ff.TFrlPntxn, ff.TFrlPntyn, ff.TFrlPntzn);
+            (k.TFrlSkew, k.TFrlTilt) = (ff.TFrlSkew, ff.TFrlTilt);
+            let m = &mut t.mass;
+            (m.RFrlMass, m.BoomMass, m.TFinMass) = (ff.RFrlMass, ff.BoomMass, ff.TFinMass);
+            (m.RFrlIner, m.TFrlIner) = (ff.RFrlIner, ff.TFrlIner);
+            let r = &mut t.rfurl;
+            (r.RFrlMod, r.RFrlSpr, r.RFrlDmp, r.RFrlCDmp) = (ff.RFrlMod, ff.RFrlSpr, ff.RFrlDmp, ff.RFrlCDmp);
+            (r.RFrlUSSP, r.RFrlDSSP, r.RFrlUSSpr, r.RFrlDSSpr) = (ff.RFrlUSSP, ff.RFrlDSSP, ff.RFrlUSSpr, ff.RFrlDSSpr);
+            (r.RFrlUSDP, r.RFrlDSDP, r.RFrlUSDmp, r.RFrlDSDmp) = (ff.RFrlUSDP, ff.RFrlDSDP, ff.RFrlUSDmp, ff.RFrlDSDmp);
+            let tf = &mut t.tfurl;
+            (tf.TFrlMod, tf.TFrlSpr, tf.TFrlDmp, tf.TFrlCDmp) = (ff.TFrlMod, ff.TFrlSpr, ff.TFrlDmp, ff.TFrlCDmp);
+            (tf.TFrlUSSP, tf.TFrlDSSP, tf.TFrlUSSpr, tf.TFrlDSSpr) = (ff.TFrlUSSP, ff.TFrlDSSP, ff.TFrlUSSpr, ff.TFrlDSSpr);
+            (tf.TFrlUSDP, tf.TFrlDSDP, tf.TFrlUSDmp, tf.TFrlDSDmp) = (ff.TFrlUSDP, ff.TFrlDSDP, ff.TFrlUSDmp, ff.TFrlDSDmp);
+            let ta = &mut t.tailaero;
+            ta.TFinMod = ff.TFinMod;
+            ta.TFinNFoil = ff.TFinNFoil.max(0) as usize;
+            ta.TFinArea = ff.TFinArea;
+            ta.SubAxInd = ff.SubAxInd;
+        }
+
         // tower file
         let tw = &mut t.tower;
         tw.TwrFADmp = tower.TwrFADmp;
@@ -309,5 +384,26 @@ impl Turbine {
         let tables: Vec<BladeStations> = blades.iter().map(|f| blade_stations(f)).collect();
         t.complete(&tables, &tower_stations(tower), aero)?;
         Ok(t)
+    }
+
+    /// FAST's Input() and Coeff on a whole deck: the turbine the simulation runs.
+    pub fn from_deck(deck: &Deck) -> crate::Result<Turbine> {
+        let read;
+        let ad = match &deck.aerodyn {
+            Some(ad) => ad,
+            None => {
+                read = AeroDynInput::read(&deck.paths.aerodyn)?;
+                &read
+            }
+        };
+        let blades: Vec<&BladeFile> = deck.blades.iter().collect();
+        Turbine::from_files(
+            &deck.primary,
+            &deck.tower,
+            &blades,
+            deck.furl.as_ref(),
+            deck.platform.as_ref(),
+            &AeroNodes::from_aerodyn(ad),
+        )
     }
 }
