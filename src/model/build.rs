@@ -284,13 +284,16 @@ impl Turbine {
         tc.THSSBrFl = tc.THSSBrDp + self.drivetrain.HSSBrDT;
         if tc.VSContrl == 1 {
             tc.VS_SySp = tc.VS_RtGnSp / (1.0 + 0.01 * tc.VS_SlPc);
-            if tc.VS_SlPc < f64::EPSILON.sqrt() {
+            // FAST tests against the EPSILON of its REAL(4); the CertTest decks rely on it
+            // (VS_SlPc = 9999.9E-9 means "no region 2 1/2"), so keep single precision's
+            let eps = f32::EPSILON as f64;
+            if tc.VS_SlPc < eps.sqrt() {
                 // no region 2 1/2: jump straight to rated
                 tc.VS_Slope = 9999.9;
                 tc.VS_TrGnSp = tc.VS_RtGnSp;
             } else {
                 tc.VS_Slope = tc.VS_RtTq / (tc.VS_RtGnSp - tc.VS_SySp);
-                tc.VS_TrGnSp = if tc.VS_Rgn2K.abs() < f64::EPSILON {
+                tc.VS_TrGnSp = if tc.VS_Rgn2K.abs() < eps {
                     tc.VS_SySp
                 } else {
                     (tc.VS_Slope
