@@ -1,0 +1,621 @@
+//! FAST v7's CalcOuts: every output channel from the state of the last RtHS evaluation.
+//!
+//! Values go into [`AllOuts`], one slot per FAST output parameter, indexed as FAST's `AllOuts`
+//! array by [`Channel::index`] (slot 0 is the time), so that an OutList resolved by
+//! [`crate::output::channels::resolve`] reads its values with `OutParam::value`.
+//! Units follow FAST: loads in kN and kN m, angles in degrees, speeds in rpm.
+
+#![allow(non_snake_case)]
+
+use std::collections::HashMap;
+
+use crate::output::channels::Channel;
+use crate::structure::coords::V3;
+use crate::structure::params::*;
+use crate::structure::rths::RtHS;
+
+const R2D: f64 = 180.0 / std::f64::consts::PI;
+const RPS2RPM: f64 = 60.0 / std::f64::consts::TAU;
+
+/// Output parameters CalcOuts needs beyond the structural ones (FAST's SetParameters).
+#[derive(Debug, Clone, Default)]
+pub struct OutputParams {
+    /// Length of the flexible tower (TwrFlexL, m).
+    pub TwrFlexL: f64,
+    /// Azimuth of blade 1 pointing up, in the azimuth convention of the outputs (deg).
+    pub AzimB1Up: f64,
+    /// Tip radius normal to the shaft averaged over the blades, and the swept area.
+    pub AvgNrmTpRd: f64,
+    pub ProjArea: f64,
+    pub TipRad: f64,
+    /// Distance of the shaft strain gage from the teeter pin / apex (m).
+    pub ShftGagL: f64,
+    /// Blade and tower gage nodes (0-based analysis-node indices).
+    pub BldGagNd: Vec<usize>,
+    pub TwrGagNd: Vec<usize>,
+}
+
+/// Non-structural values CalcOuts reports: wind, tail-fin aerodynamics, drivetrain.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct OutputInputs {
+    /// Undisturbed hub-height wind (AeroDyn's AD_GetUndisturbedWind), when CompAero.
+    pub HHWndVec: Option<[f64; 3]>,
+    pub TFinAOA: f64,
+    pub TFinCL: f64,
+    pub TFinCD: f64,
+    pub TFinQ: f64,
+    pub TFinKFx: f64,
+    pub TFinKFy: f64,
+    /// HSS brake torque, generator torque (N m) and electrical power (W).
+    pub HSSBrTrq: f64,
+    pub GenTrq: f64,
+    pub ElecPwr: f64,
+}
+
+/// The values of every channel at one time (FAST's `AllOuts(0:533)`).
+#[derive(Debug, Clone)]
+pub struct AllOuts {
+    pub time: f64,
+    /// Indexed by [`Channel::index`]; `values[0]` is the time.
+    pub values: Vec<f64>,
+    index: HashMap<&'static str, usize>,
+}
+
+impl Default for AllOuts {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl AllOuts {
+    pub fn new() -> Self {
+        let index = Channel::all().map(|c| (c.name(), c.index())).collect();
+        AllOuts { time: 0.0, values: vec![0.0; Channel::COUNT], index }
+    }
+
+    /// The current value of a channel by its primary name ("Time" gives the time).
+    pub fn get(&self, name: &str) -> Option<f64> {
+        if name.eq_ignore_ascii_case("time") {
+            return Some(self.time);
+        }
+        Channel::lookup(name).map(|c| self.values[c.index()])
+    }
+
+    #[inline]
+    fn set(&mut self, name: &'static str, v: f64) {
+        // Every name set here must be a FAST channel (checked by the unit tests in debug
+        // builds); at run time a miss is ignored rather than panicking.
+        if let Some(&i) = self.index.get(name) {
+            self.values[i] = v;
+        } else {
+            debug_assert!(false, "CalcOuts sets unknown channel {name}");
+        }
+    }
+
+    #[inline]
+    fn val(&self, name: &'static str) -> f64 {
+        self.index.get(name).map(|&i| self.values[i]).unwrap_or(0.0)
+    }
+}
+
+macro_rules! bl {
+    ($base:literal, $k:expr) => {
+        [concat!($base, "1"), concat!($base, "2"), concat!($base, "3")][$k]
+    };
+}
+
+macro_rules! gage {
+    ($pre:literal, $post:literal, $g:expr) => {
+        [
+            concat!($pre, "1", $post),
+            concat!($pre, "2", $post),
+            concat!($pre, "3", $post),
+            concat!($pre, "4", $post),
+            concat!($pre, "5", $post),
+            concat!($pre, "6", $post),
+            concat!($pre, "7", $post),
+            concat!($pre, "8", $post),
+            concat!($pre, "9", $post),
+        ][$g]
+    };
+}
+
+/// FAST's CalcOuts: fills `out` from the RtHS workspace `r` (its last evaluation, at the
+/// state `QT`, `QDT`), the structural parameters `p`, the output parameters `op` and the
+/// aerodynamic and drivetrain values `oi`.
+#[allow(clippy::too_many_arguments)]
+pub fn calc_outs(
+    out: &mut AllOuts,
+    time: f64,
+    p: &StructParams,
+    op: &OutputParams,
+    r: &RtHS,
+    QT: &[f64; MAXDOF],
+    QDT: &[f64; MAXDOF],
+    oi: &OutputInputs,
+) {
+    for v in out.values.iter_mut() {
+        *v = 0.0;
+    }
+    out.time = time;
+    out.values[0] = time;
+    let di = &r.di;
+    let cs = &r.cs;
+    let QD2T = &r.QD2T;
+    let srt = r.sets.SrtPS.as_slice();
+    let (z1, z2, z3) = (cs.z1, cs.z2, cs.z3);
+    let (a1, a2, a3) = (cs.a1, cs.a2, cs.a3);
+    let (b1, b2, b3) = (cs.b1, cs.b2, cs.b3);
+    let (c1, c2, c3) = (cs.c1, cs.c2, cs.c3);
+    let (d1, d2, d3) = (cs.d1, cs.d2, cs.d3);
+    let (e1, e2, e3) = (cs.e1, cs.e2, cs.e3);
+    let g = p.Gravity;
+
+    // Accelerations and loads including the QD2T terms.
+    let mut AngAccEB = r.AngAccEBt;
+    let mut AngAccER = r.AngAccERt;
+    let mut AngAccEX = r.AngAccEXt;
+    let mut LinAccEIMU = r.LinAccEIMUt;
+    let mut LinAccEO = r.LinAccEOt;
+    let mut LinAccEZ = V3::zeros();
+    let mut FrcONcRt = r.FrcONcRtt;
+    let mut FrcPRot = r.FrcPRott;
+    let mut FrcT0Trb = r.FrcT0Trbt;
+    let mut MomBNcRt = r.MomBNcRtt;
+    let mut MomLPRot = r.MomLPRott;
+    let mut MomNGnRt = r.MomNGnRtt;
+    let mut MomNTail = r.MomNTailt;
+    let mut MomX0Trb = r.MomX0Trbt;
+    for &i in srt {
+        let a = QD2T[i];
+        AngAccEB += r.PAngVelEB[i][0] * a;
+        AngAccER += r.PAngVelER[i][0] * a;
+        LinAccEIMU += r.PLinVelEIMU[i][0] * a;
+        LinAccEO += r.PLinVelEO[i][0] * a;
+        FrcONcRt += r.PFrcONcRt[i] * a;
+        FrcPRot += r.PFrcPRot[i] * a;
+        FrcT0Trb += r.PFrcT0Trb[i] * a;
+        MomBNcRt += r.PMomBNcRt[i] * a;
+        MomLPRot += r.PMomLPRot[i] * a;
+        MomNGnRt += r.PMomNGnRt[i] * a;
+        MomNTail += r.PMomNTail[i] * a;
+        MomX0Trb += r.PMomX0Trb[i] * a;
+    }
+    for &i in r.sets.PYE.as_slice() {
+        AngAccEX += r.PAngVelEX[i][0] * QD2T[i];
+        LinAccEZ += r.PLinVelEZ[i][0] * QD2T[i];
+    }
+    let nb = p.NumBl;
+    let tip = p.BldNodes;
+    let mut LinAccES: [Vec<V3>; MAXBL] = [Vec::new(), Vec::new(), Vec::new()];
+    let mut FrcS0B = [V3::zeros(); MAXBL];
+    let mut MomH0B = [V3::zeros(); MAXBL];
+    for k in 0..nb {
+        let pse = r.sets.PSE[k].as_slice();
+        FrcS0B[k] = r.FrcS0Bt[k];
+        MomH0B[k] = r.MomH0Bt[k];
+        for &i in pse {
+            FrcS0B[k] += r.PFrcS0B[k][i] * QD2T[i];
+            MomH0B[k] += r.PMomH0B[k][i] * QD2T[i];
+        }
+        LinAccES[k] = r.blade[k]
+            .iter()
+            .map(|n| {
+                let mut a = n.LinAccESt;
+                for &i in pse {
+                    a += n.PLinVelES[i][0] * QD2T[i];
+                }
+                a
+            })
+            .collect();
+    }
+    let LinAccET: Vec<V3> = r
+        .tower
+        .iter()
+        .map(|t| {
+            let mut a = t.LinAccETt;
+            for &i in r.sets.PTE.as_slice() {
+                a += t.PLinVelET[i][0] * QD2T[i];
+            }
+            a
+        })
+        .collect();
+    FrcONcRt *= 0.001;
+    FrcPRot *= 0.001;
+    FrcT0Trb *= 0.001;
+    MomBNcRt *= 0.001;
+    MomLPRot *= 0.001;
+    MomNGnRt *= 0.001;
+    MomNTail *= 0.001;
+    MomX0Trb *= 0.001;
+    for k in 0..nb {
+        FrcS0B[k] *= 0.001;
+        MomH0B[k] *= 0.001;
+    }
+
+    // Wind and tail fin.
+    if let Some(w) = oi.HHWndVec {
+        out.set("WindVxi", w[0]);
+        out.set("WindVyi", w[1]);
+        out.set("WindVzi", w[2]);
+        out.set("TotWindV", (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt());
+        let hor = (w[0] * w[0] + w[1] * w[1]).sqrt();
+        out.set("HorWindV", hor);
+        out.set("HorWndDir", w[1].atan2(w[0]) * R2D);
+        out.set("VerWndDir", w[2].atan2(hor) * R2D);
+        out.set("TFinAlpha", oi.TFinAOA * R2D);
+        out.set("TFinCLift", oi.TFinCL);
+        out.set("TFinCDrag", oi.TFinCD);
+        out.set("TFinDnPrs", oi.TFinQ);
+        out.set("TFinCPFx", oi.TFinKFx * 0.001);
+        out.set("TFinCPFy", oi.TFinKFy * 0.001);
+    }
+
+    // Blade motions.
+    for k in 0..nb {
+        let bk = &r.blade[k];
+        let (i1, i2, i3) = (cs.i1[k], cs.i2[k], cs.i3[k]);
+        let (j1, j2, j3) = (cs.j1[k], cs.j2[k], cs.j3[k]);
+        let rSTipPSTip = bk[tip].rS0S - j3 * p.BldFlexL;
+        let rOSTip = bk[tip].rS - r.rO;
+        let xn = rOSTip.dot(&d1);
+        let yn = -rOSTip.dot(&d3);
+        let zn = rOSTip.dot(&d2);
+        out.set(bl!("TipDxc", k), rSTipPSTip.dot(&i1));
+        out.set(bl!("TipDyc", k), rSTipPSTip.dot(&i2));
+        out.set(bl!("TipDzc", k), rSTipPSTip.dot(&i3));
+        out.set(bl!("TipDxb", k), rSTipPSTip.dot(&j1));
+        out.set(bl!("TipDyb", k), rSTipPSTip.dot(&j2));
+        let nl = &cs.nodes[k][tip - 1];
+        out.set(bl!("TipALxb", k), LinAccES[k][tip].dot(&nl.n1));
+        out.set(bl!("TipALyb", k), LinAccES[k][tip].dot(&nl.n2));
+        out.set(bl!("TipALzb", k), LinAccES[k][tip].dot(&nl.n3));
+        out.set(bl!("TipRDxb", k), bk[tip].AngPosHM.dot(&j1) * R2D);
+        out.set(bl!("TipRDyb", k), bk[tip].AngPosHM.dot(&j2) * R2D);
+        let clr = if zn > 0.0 { (xn * xn + yn * yn + zn * zn).sqrt() } else { (xn * xn + yn * yn).sqrt() };
+        out.set(bl!("TipClrnc", k), clr);
+        for (gi, &gn) in op.BldGagNd.iter().enumerate().take(9) {
+            let n = &cs.nodes[k][gn];
+            let a = LinAccES[k][gn];
+            match k {
+                0 => {
+                    out.set(gage!("Spn", "ALxb1", gi), a.dot(&n.n1));
+                    out.set(gage!("Spn", "ALyb1", gi), a.dot(&n.n2));
+                    out.set(gage!("Spn", "ALzb1", gi), a.dot(&n.n3));
+                }
+                1 => {
+                    out.set(gage!("Spn", "ALxb2", gi), a.dot(&n.n1));
+                    out.set(gage!("Spn", "ALyb2", gi), a.dot(&n.n2));
+                    out.set(gage!("Spn", "ALzb2", gi), a.dot(&n.n3));
+                }
+                _ => {
+                    out.set(gage!("Spn", "ALxb3", gi), a.dot(&n.n1));
+                    out.set(gage!("Spn", "ALyb3", gi), a.dot(&n.n2));
+                    out.set(gage!("Spn", "ALzb3", gi), a.dot(&n.n3));
+                }
+            }
+        }
+        out.set(bl!("PtchPMzc", k), r.inputs.BlPitch[k] * R2D);
+    }
+    if nb == 2 {
+        out.set("TeetPya", QT[di.DOF_Teet] * R2D);
+        out.set("TeetVya", QDT[di.DOF_Teet] * R2D);
+        out.set("TeetAya", QD2T[di.DOF_Teet] * R2D);
+    }
+
+    // Shaft motions.
+    let fmod = |x: f64| x - 360.0 * (x / 360.0).trunc();
+    out.set("LSSTipPxa", fmod((QT[DOF_GeAz] + QT[DOF_DrTr]) * R2D + op.AzimB1Up + 90.0));
+    out.set("LSSGagPxa", fmod(QT[DOF_GeAz] * R2D + op.AzimB1Up + 90.0));
+    out.set("LSSTipVxa", (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * RPS2RPM);
+    out.set("LSSTipAxa", (QD2T[DOF_GeAz] + QD2T[DOF_DrTr]) * R2D);
+    out.set("LSSGagVxa", QDT[DOF_GeAz] * RPS2RPM);
+    out.set("LSSGagAxa", QD2T[DOF_GeAz] * R2D);
+    out.set("HSShftV", p.GBRatio * out.val("LSSGagVxa"));
+    out.set("HSShftA", p.GBRatio * out.val("LSSGagAxa"));
+    let wvx = out.val("WindVxi");
+    if wvx != 0.0 {
+        out.set("TipSpdRat", (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * op.AvgNrmTpRd / wvx);
+    }
+
+    // Nacelle IMU.
+    out.set("NcIMUTVxs", r.LinVelEIMU.dot(&c1));
+    out.set("NcIMUTVys", -r.LinVelEIMU.dot(&c3));
+    out.set("NcIMUTVzs", r.LinVelEIMU.dot(&c2));
+    out.set("NcIMUTAxs", LinAccEIMU.dot(&c1));
+    out.set("NcIMUTAys", -LinAccEIMU.dot(&c3));
+    out.set("NcIMUTAzs", LinAccEIMU.dot(&c2));
+    out.set("NcIMURVxs", r.AngVelER.dot(&c1) * R2D);
+    out.set("NcIMURVys", -r.AngVelER.dot(&c3) * R2D);
+    out.set("NcIMURVzs", r.AngVelER.dot(&c2) * R2D);
+    out.set("NcIMURAxs", AngAccER.dot(&c1) * R2D);
+    out.set("NcIMURAys", -AngAccER.dot(&c3) * R2D);
+    out.set("NcIMURAzs", AngAccER.dot(&c2) * R2D);
+
+    // Furl and yaw.
+    out.set("RotFurlP", QT[DOF_RFrl] * R2D);
+    out.set("RotFurlV", QDT[DOF_RFrl] * R2D);
+    out.set("RotFurlA", QD2T[DOF_RFrl] * R2D);
+    out.set("TailFurlP", QT[DOF_TFrl] * R2D);
+    out.set("TailFurlV", QDT[DOF_TFrl] * R2D);
+    out.set("TailFurlA", QD2T[DOF_TFrl] * R2D);
+    out.set("YawPzn", QT[DOF_Yaw] * R2D);
+    out.set("YawVzn", QDT[DOF_Yaw] * R2D);
+    out.set("YawAzn", QD2T[DOF_Yaw] * R2D);
+
+    // Tower top.
+    let rOPO = r.rT0O - a2 * op.TwrFlexL;
+    out.set("YawBrTDxp", rOPO.dot(&b1));
+    out.set("YawBrTDyp", -rOPO.dot(&b3));
+    out.set("YawBrTDzp", rOPO.dot(&b2));
+    out.set("YawBrTDxt", rOPO.dot(&a1));
+    out.set("YawBrTDyt", -rOPO.dot(&a3));
+    out.set("YawBrTDzt", rOPO.dot(&a2));
+    out.set("YawBrTAxp", LinAccEO.dot(&b1));
+    out.set("YawBrTAyp", -LinAccEO.dot(&b3));
+    out.set("YawBrTAzp", LinAccEO.dot(&b2));
+    out.set("YawBrRDxt", r.AngPosXB.dot(&a1) * R2D);
+    out.set("YawBrRDyt", -r.AngPosXB.dot(&a3) * R2D);
+    out.set("YawBrRDzt", r.AngPosXB.dot(&a2) * R2D);
+    out.set("YawBrRVxp", r.AngVelEB.dot(&b1) * R2D);
+    out.set("YawBrRVyp", -r.AngVelEB.dot(&b3) * R2D);
+    out.set("YawBrRVzp", r.AngVelEB.dot(&b2) * R2D);
+    out.set("YawBrRAxp", AngAccEB.dot(&b1) * R2D);
+    out.set("YawBrRAyp", -AngAccEB.dot(&b3) * R2D);
+    out.set("YawBrRAzp", AngAccEB.dot(&b2) * R2D);
+
+    // Tower gages.
+    for (gi, &gn) in op.TwrGagNd.iter().enumerate().take(9) {
+        let a = LinAccET[gn];
+        out.set(gage!("TwHt", "ALxt", gi), a.dot(&cs.t1[gn]));
+        out.set(gage!("TwHt", "ALyt", gi), -a.dot(&cs.t3[gn]));
+        out.set(gage!("TwHt", "ALzt", gi), a.dot(&cs.t2[gn]));
+    }
+
+    // Platform motions.
+    out.set("PtfmTDxt", r.rZ.dot(&a1));
+    out.set("PtfmTDyt", -r.rZ.dot(&a3));
+    out.set("PtfmTDzt", r.rZ.dot(&a2));
+    out.set("PtfmTDxi", QT[DOF_Sg]);
+    out.set("PtfmTDyi", QT[DOF_Sw]);
+    out.set("PtfmTDzi", QT[DOF_Hv]);
+    out.set("PtfmTVxt", r.LinVelEZ.dot(&a1));
+    out.set("PtfmTVyt", -r.LinVelEZ.dot(&a3));
+    out.set("PtfmTVzt", r.LinVelEZ.dot(&a2));
+    out.set("PtfmTVxi", QDT[DOF_Sg]);
+    out.set("PtfmTVyi", QDT[DOF_Sw]);
+    out.set("PtfmTVzi", QDT[DOF_Hv]);
+    out.set("PtfmTAxt", LinAccEZ.dot(&a1));
+    out.set("PtfmTAyt", -LinAccEZ.dot(&a3));
+    out.set("PtfmTAzt", LinAccEZ.dot(&a2));
+    out.set("PtfmTAxi", QD2T[DOF_Sg]);
+    out.set("PtfmTAyi", QD2T[DOF_Sw]);
+    out.set("PtfmTAzi", QD2T[DOF_Hv]);
+    out.set("PtfmRDxi", QT[DOF_R] * R2D);
+    out.set("PtfmRDyi", QT[DOF_P] * R2D);
+    out.set("PtfmRDzi", QT[DOF_Y] * R2D);
+    out.set("PtfmRVxt", r.AngVelEX.dot(&a1) * R2D);
+    out.set("PtfmRVyt", -r.AngVelEX.dot(&a3) * R2D);
+    out.set("PtfmRVzt", r.AngVelEX.dot(&a2) * R2D);
+    out.set("PtfmRVxi", QDT[DOF_R] * R2D);
+    out.set("PtfmRVyi", QDT[DOF_P] * R2D);
+    out.set("PtfmRVzi", QDT[DOF_Y] * R2D);
+    out.set("PtfmRAxt", AngAccEX.dot(&a1) * R2D);
+    out.set("PtfmRAyt", -AngAccEX.dot(&a3) * R2D);
+    out.set("PtfmRAzt", AngAccEX.dot(&a2) * R2D);
+    out.set("PtfmRAxi", QD2T[DOF_R] * R2D);
+    out.set("PtfmRAyi", QD2T[DOF_P] * R2D);
+    out.set("PtfmRAzi", QD2T[DOF_Y] * R2D);
+    if oi.HHWndVec.is_some() {
+        let e = out.val("HorWndDir") - out.val("YawPzn") - out.val("YawBrRDzt") - out.val("PtfmRDzi");
+        out.set("NacYawErr", e);
+    }
+
+    // Blade root and span loads.
+    for k in 0..nb {
+        let bp = &p.blades[k];
+        let (i1, i2, i3) = (cs.i1[k], cs.i2[k], cs.i3[k]);
+        let (j1, j2, j3) = (cs.j1[k], cs.j2[k], cs.j3[k]);
+        out.set(bl!("RootFxc", k), FrcS0B[k].dot(&i1));
+        out.set(bl!("RootFyc", k), FrcS0B[k].dot(&i2));
+        out.set(bl!("RootFzc", k), FrcS0B[k].dot(&i3));
+        out.set(bl!("RootFxb", k), FrcS0B[k].dot(&j1));
+        out.set(bl!("RootFyb", k), FrcS0B[k].dot(&j2));
+        out.set(bl!("RootMxc", k), MomH0B[k].dot(&i1));
+        out.set(bl!("RootMyc", k), MomH0B[k].dot(&i2));
+        out.set(bl!("RootMzc", k), MomH0B[k].dot(&i3));
+        out.set(bl!("RootMxb", k), MomH0B[k].dot(&j1));
+        out.set(bl!("RootMyb", k), MomH0B[k].dot(&j2));
+        let bk = &r.blade[k];
+        for (gi, &gn) in op.BldGagNd.iter().enumerate().take(9) {
+            let r0 = bk[gn].rS0S;
+            let mut m = (bk[tip].rS0S - r0).cross(&(r.FSTipDrag[k] - (z2 * g + LinAccES[k][tip]) * bp.TipMass));
+            for j in (gn + 1)..p.BldNodes {
+                let t = (bk[j].rS0S - r0).cross(&(r.FSAero[k][j] - (z2 * g + LinAccES[k][j]) * bp.MassB[j]));
+                m += (t + r.MMAero[k][j]) * p.DRNodes[j];
+            }
+            let t = (j3 * (0.25 * p.DRNodes[gn])).cross(&(r.FSAero[k][gn] - (z2 * g + LinAccES[k][gn]) * bp.MassB[gn]));
+            m += (t + r.MMAero[k][gn]) * (0.5 * p.DRNodes[gn]);
+            m *= 0.001;
+            let n = &cs.nodes[k][gn];
+            let (x, y, z) = (m.dot(&n.n1), m.dot(&n.n2), m.dot(&n.n3));
+            match k {
+                0 => {
+                    out.set(gage!("Spn", "MLxb1", gi), x);
+                    out.set(gage!("Spn", "MLyb1", gi), y);
+                    out.set(gage!("Spn", "MLzb1", gi), z);
+                }
+                1 => {
+                    out.set(gage!("Spn", "MLxb2", gi), x);
+                    out.set(gage!("Spn", "MLyb2", gi), y);
+                    out.set(gage!("Spn", "MLzb2", gi), z);
+                }
+                _ => {
+                    out.set(gage!("Spn", "MLxb3", gi), x);
+                    out.set(gage!("Spn", "MLyb3", gi), y);
+                    out.set(gage!("Spn", "MLzb3", gi), z);
+                }
+            }
+        }
+    }
+
+    // Shaft loads and rotor performance.
+    let com_denom = 0.5 * p.AirDens * op.ProjArea * wvx * wvx;
+    out.set("LSShftFxa", FrcPRot.dot(&e1));
+    out.set("LSShftFya", FrcPRot.dot(&e2));
+    out.set("LSShftFza", FrcPRot.dot(&e3));
+    out.set("LSShftFys", -FrcPRot.dot(&c3));
+    out.set("LSShftFzs", FrcPRot.dot(&c2));
+    out.set("LSShftMxa", MomLPRot.dot(&e1));
+    out.set("LSSTipMya", MomLPRot.dot(&e2));
+    out.set("LSSTipMza", MomLPRot.dot(&e3));
+    out.set("LSSTipMys", -MomLPRot.dot(&c3));
+    out.set("LSSTipMzs", MomLPRot.dot(&c2));
+    let fxa = out.val("LSShftFxa");
+    if fxa != 0.0 {
+        let ys = -out.val("LSSTipMzs") / fxa;
+        let zs = out.val("LSSTipMys") / fxa;
+        out.set("CThrstAzm", fmod((-zs).atan2(-ys) * R2D + 360.0 + op.AzimB1Up + 90.0));
+        out.set("CThrstRad", ((ys * ys + zs * zs).sqrt() / op.AvgNrmTpRd).min(1.0));
+    }
+    let mxa = out.val("LSShftMxa");
+    out.set("RotPwr", (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * mxa);
+    if com_denom != 0.0 {
+        out.set("RotCq", 1000.0 * mxa / (com_denom * op.TipRad));
+        out.set("RotCp", 1000.0 * out.val("RotPwr") / (com_denom * wvx));
+        out.set("RotCt", 1000.0 * fxa / com_denom);
+    }
+    out.set("LSSGagMya", out.val("LSSTipMya") + op.ShftGagL * out.val("LSShftFza"));
+    out.set("LSSGagMza", out.val("LSSTipMza") - op.ShftGagL * out.val("LSShftFya"));
+    out.set("LSSGagMys", out.val("LSSTipMys") + op.ShftGagL * out.val("LSShftFzs"));
+    out.set("LSSGagMzs", out.val("LSSTipMzs") - op.ShftGagL * out.val("LSShftFys"));
+    out.set("HSShftTq", mxa * r.GBoxEffFac / p.GBRatio);
+    out.set("HSShftPwr", out.val("HSShftTq") * p.GBRatio * QDT[DOF_GeAz]);
+    out.set("HSSBrTq", 0.001 * oi.HSSBrTrq);
+    out.set("GenTq", 0.001 * oi.GenTrq);
+    out.set("GenPwr", 0.001 * oi.ElecPwr);
+    if com_denom != 0.0 {
+        out.set("HSShftCq", 1000.0 * out.val("HSShftTq") / (com_denom * op.TipRad));
+        out.set("HSShftCp", 1000.0 * out.val("HSShftPwr") / (com_denom * wvx));
+        out.set("GenCq", 1000.0 * out.val("GenTq") / (com_denom * op.TipRad));
+        out.set("GenCp", 1000.0 * out.val("GenPwr") / (com_denom * wvx));
+    }
+    out.set("RFrlBrM", MomNGnRt.dot(&cs.rfa));
+    out.set("TFrlBrM", MomNTail.dot(&cs.tfa));
+
+    // Yaw bearing and tower base.
+    out.set("YawBrFxn", FrcONcRt.dot(&d1));
+    out.set("YawBrFyn", -FrcONcRt.dot(&d3));
+    out.set("YawBrFzn", FrcONcRt.dot(&d2));
+    out.set("YawBrFxp", FrcONcRt.dot(&b1));
+    out.set("YawBrFyp", -FrcONcRt.dot(&b3));
+    out.set("YawBrMxn", MomBNcRt.dot(&d1));
+    out.set("YawBrMyn", -MomBNcRt.dot(&d3));
+    out.set("YawBrMzn", MomBNcRt.dot(&d2));
+    out.set("YawBrMxp", MomBNcRt.dot(&b1));
+    out.set("YawBrMyp", -MomBNcRt.dot(&b3));
+    out.set("TwrBsFxt", FrcT0Trb.dot(&a1));
+    out.set("TwrBsFyt", -FrcT0Trb.dot(&a3));
+    out.set("TwrBsFzt", FrcT0Trb.dot(&a2));
+    out.set("TwrBsMxt", MomX0Trb.dot(&a1));
+    out.set("TwrBsMyt", -MomX0Trb.dot(&a3));
+    out.set("TwrBsMzt", MomX0Trb.dot(&a2));
+
+    // Tower gage loads (tower aerodynamic and hydrodynamic loads are zero in FAST v7 on land).
+    let FrcONcRtN = FrcONcRt * 1000.0;
+    let MomBNcRtN = MomBNcRt * 1000.0;
+    for (gi, &gn) in op.TwrGagNd.iter().enumerate().take(9) {
+        let r0 = r.tower[gn].rZT;
+        let mut m = (r.rZO - r0).cross(&(FrcONcRtN - (z2 * g + LinAccEO) * p.YawBrMass)) + MomBNcRtN;
+        for j in (gn + 1)..p.TwrNodes {
+            let t = (r.tower[j].rZT - r0).cross(&(-(z2 * g + LinAccET[j]) * p.MassT[j]));
+            m += t * p.DHNodes[j];
+        }
+        let t = (a2 * (0.25 * p.DHNodes[gn])).cross(&(-(z2 * g + LinAccET[gn]) * p.MassT[gn]));
+        m += t * (0.5 * p.DHNodes[gn]);
+        m *= 0.001;
+        out.set(gage!("TwHt", "MLxt", gi), m.dot(&cs.t1[gn]));
+        out.set(gage!("TwHt", "MLyt", gi), -m.dot(&cs.t3[gn]));
+        out.set(gage!("TwHt", "MLzt", gi), m.dot(&cs.t2[gn]));
+    }
+    // Platform loads (PtfmFxt ...) stay zero: no platform loading without PtfmModel 2/3.
+    let _ = (z1, z3);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slots_follow_fast_allouts_indices() {
+        let outs = AllOuts::new();
+        assert_eq!(outs.values.len(), Channel::COUNT);
+        assert_eq!(outs.index["RootMyc1"], Channel::RootMyc1.index());
+        assert_eq!(outs.index.len(), Channel::COUNT, "primary names are unique");
+    }
+
+    fn loaded_turbine(nb: usize) -> StructParams {
+        let mut p = StructParams::blank(nb, 5, 6);
+        p.RefTwrHt = 30.0;
+        p.HubRad = 1.0;
+        p.BldFlexL = 10.0;
+        p.OverHang = -2.0;
+        p.NacMass = 2000.0;
+        p.HubMass = 500.0;
+        p.YawBrMass = 100.0;
+        p.GBRatio = 30.0;
+        for j in 0..6 {
+            p.HNodes[j] = 2.5 + 5.0 * j as f64;
+            p.DHNodes[j] = 5.0;
+            p.MassT[j] = 200.0;
+        }
+        for j in 0..5 {
+            p.RNodes[j] = 1.0 + 2.0 * j as f64;
+            p.DRNodes[j] = 2.0;
+        }
+        for b in p.blades.iter_mut() {
+            b.TipMass = 3.0;
+            for j in 0..5 {
+                b.MassB[j] = 20.0;
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn every_channel_written_exists_and_weight_reaches_the_tower_base() {
+        for nb in [2, 3] {
+            let p = loaded_turbine(nb);
+            p.validate().unwrap();
+            let mut r = RtHS::new(&p);
+            let mut dofs = Dofs::default();
+            let q = [0.0; MAXDOF];
+            let mut qd = [0.0; MAXDOF];
+            qd[DOF_GeAz] = 2.0;
+            r.evaluate(&p, &mut dofs, 0.0, &q, &qd, &mut crate::structure::NoForcing).unwrap();
+            let op = OutputParams {
+                TwrFlexL: 30.0,
+                AvgNrmTpRd: 11.0,
+                ProjArea: std::f64::consts::PI * 121.0,
+                TipRad: 11.0,
+                BldGagNd: (0..5).collect(),
+                TwrGagNd: (0..6).collect(),
+                ..Default::default()
+            };
+            let oi = OutputInputs { HHWndVec: Some([8.0, 0.0, 0.0]), ..Default::default() };
+            let mut out = AllOuts::new();
+            // Debug builds assert that every name set is a FAST channel.
+            calc_outs(&mut out, 1.0, &p, &op, &r, &q, &qd, &oi);
+            let m_total = p.NacMass + p.HubMass + p.YawBrMass + 6.0 * 1000.0 + nb as f64 * (3.0 + 5.0 * 40.0);
+            let fz = out.get("TwrBsFzt").unwrap();
+            assert!((fz + m_total * p.Gravity / 1000.0).abs() < 1e-9, "{fz} vs {}", -m_total * p.Gravity / 1000.0);
+            assert!((out.get("LSSTipVxa").unwrap() - 2.0 * RPS2RPM).abs() < 1e-12);
+            assert!((out.get("HSShftV").unwrap() - 60.0 * RPS2RPM).abs() < 1e-9);
+            // The centrifugal root force of a spinning blade points outward along i3.
+            let fc: f64 = 2.0f64 * 2.0 * (3.0 * 11.0 + (0..5).map(|j| 40.0 * (2.0 + 2.0 * j as f64)).sum::<f64>()) / 1000.0;
+            let fzc = out.get("RootFzc1").unwrap();
+            let grav = (3.0 + 200.0) * p.Gravity / 1000.0;
+            assert!((fzc - fc).abs() <= grav + 1e-9, "RootFzc1 {fzc} vs centrifugal {fc}");
+        }
+    }
+}
