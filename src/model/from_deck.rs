@@ -109,8 +109,20 @@ impl AeroNodes {
 
 impl Turbine {
     /// Builds the turbine from the primary, tower and blade files and the AeroDyn blade
-    /// discretisation (FAST Input() after the reads, then Coeff).
+    /// discretisation, for decks without furling or platform files (those give
+    /// `Error::Unsupported`; use [`Turbine::from_deck`] or [`Turbine::from_files_with`]).
     pub fn from_files(
+        p: &PrimaryFile,
+        tower: &TowerFile,
+        blades: &[&BladeFile],
+        aero: &AeroNodes,
+    ) -> crate::Result<Turbine> {
+        Turbine::from_files_with(p, tower, blades, None, None, aero)
+    }
+
+    /// Builds the turbine from the deck's files (FAST Input() after the reads, then Coeff):
+    /// the furling file is needed when `Furling`, the platform file when `PtfmModel = 1`.
+    pub fn from_files_with(
         p: &PrimaryFile,
         tower: &TowerFile,
         blades: &[&BladeFile],
@@ -397,7 +409,7 @@ impl Turbine {
             }
         };
         let blades: Vec<&BladeFile> = deck.blades.iter().collect();
-        Turbine::from_files(
+        Turbine::from_files_with(
             &deck.primary,
             &deck.tower,
             &blades,
