@@ -113,3 +113,20 @@ fn blade_without_adams_columns_is_refused_with_its_line() {
     assert!(e.contains("six.dat:") && e.contains("GJStff") && e.contains("17-column"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn analysis_nodes_from_aerodyn_file() {
+    let dir = temp_dir("ad");
+    let file = dir.join("ad.fem");
+    let ad = certtest().join("Test13_AD.ipt");
+    let text = input_text(0, "", false).replace("\"\"  ADFile", &format!("\"{}\"  ADFile", ad.display()));
+    std::fs::write(&file, text).unwrap();
+    let run = io::run(&io::read_input(&file).unwrap()).unwrap();
+    // Table 2.1: root, the 15 analysis nodes, the tip.
+    assert_eq!(run.model.nodes.len(), 17);
+    let ext = io::curve_ext(&run);
+    assert_eq!(ext.NFENodes, 16);
+    assert!((ext.nodes[0].RNodeFE - 2.85833).abs() < 1e-9 && (ext.nodes[14].RNodeFE - 33.89167).abs() < 1e-9);
+    assert_eq!(ext.nodes[15].RNodeFE, 35.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -19,12 +19,13 @@ fn blade() -> BladeFile {
     BladeFile::read(&p).unwrap()
 }
 
-/// The analysis nodes of Test13_AD.ipt: 15 elements of DRNodes = 2.21667 m, RNodes from the
-/// apex 2.85833 ... 33.89167 m.
+/// The analysis nodes of Test13_AD.ipt (the WindPACT deck's AeroDyn file): RNodes from the
+/// apex and DRNodes.
 fn rnodes() -> (Vec<f64>, Vec<f64>) {
-    let dr = 2.21667;
-    let r: Vec<f64> = (0..15).map(|j| 2.85833 + dr * j as f64).collect();
-    (r, vec![dr; 15])
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/fast-v7.00.01a-certtest/Test13_AD.ipt");
+    let (r, dr) = curvefast::fem::aerodyn_elements(&p).unwrap();
+    assert_eq!(r.len(), 15);
+    (r, dr)
 }
 
 fn coeff_nodes(b: &BladeFile) -> AnalysisNodes {

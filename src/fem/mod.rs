@@ -24,10 +24,14 @@ pub mod fit;
 pub mod ext;
 pub mod io;
 
-/// AeroDyn's analysis-node radii (RNodes, from the rotor apex) for the FE nodes of table 2.1.
+/// AeroDyn's analysis nodes (RNodes from the rotor apex, DRNodes) for the FE nodes of
+/// table 2.1, read with the AeroDyn reader.
+pub fn aerodyn_elements(path: &std::path::Path) -> crate::Result<(Vec<f64>, Vec<f64>)> {
+    let ad = crate::input::aerodyn::AeroDynInput::read(path)?;
+    Ok((ad.elements.iter().map(|e| e.RNodes).collect(), ad.elements.iter().map(|e| e.DRNodes).collect()))
+}
+
+/// AeroDyn's RNodes (distance of each analysis node from the rotor apex).
 pub fn aerodyn_nodes(path: &std::path::Path) -> crate::Result<Vec<f64>> {
-    Err(crate::Error::Unsupported(format!(
-        "NElem = 0 needs the AeroDyn reader (crate::input::aerodyn) to read RNodes from {}; use NElem > 0",
-        path.display()
-    )))
+    Ok(aerodyn_elements(path)?.0)
 }
