@@ -36,7 +36,9 @@ fn run_report_json_and_out_blade() {
     assert!(report.contains("Campbell table"));
     assert!(report.contains("BldFl1Sh(2)"), "straight blade: polynomial block");
     // JSON: the documented shape, modes sorted by frequency.
-    let j = io::json(&run);
+    let text = io::json(&run);
+    assert!(text.starts_with("{\"cases\":[{\"rotor_speed_rpm\":0.0,\"modes\":[{\"frequency_hz\":"), "{text}");
+    let j: serde_json::Value = serde_json::from_str(&text).unwrap();
     let cases = j["cases"].as_array().unwrap();
     assert_eq!(cases[1]["rotor_speed_rpm"].as_f64(), Some(20.0));
     let f: Vec<f64> = cases[0]["modes"].as_array().unwrap().iter().map(|m| m["frequency_hz"].as_f64().unwrap()).collect();

@@ -228,6 +228,8 @@ pub fn mode_shapes_block(p: &[[f64; 5]; 3]) -> String {
 
 /// A real in Fortran ES form with a signed two-digit exponent: `-1.23456E-04`.
 pub fn es(v: f64, digits: usize) -> String {
+    // Normalised shapes divide exact zeros by negative references: print them unsigned.
+    let v = if v == 0.0 { 0.0 } else { v };
     if !v.is_finite() {
         return format!("{v}");
     }
@@ -331,21 +333,36 @@ pub fn report(run: &FemRun) -> String {
     s
 }
 
-/// The JSON summary: `{"cases":[{"rotor_speed_rpm":r,"modes":[{"frequency_hz":f,"kind":k}]}]}`.
-pub fn json(run: &FemRun) -> serde_json::Value {
-    let cases: Vec<serde_json::Value> = run
+#[derive(serde::Serialize)]
+struct JsonMode {
+    frequency_hz: f64,
+    kind: &'static str,
+}
+
+#[derive(serde::Serialize)]
+struct JsonCase {
+    rotor_speed_rpm: f64,
+    modes: Vec<JsonMode>,
+}
+
+#[derive(serde::Serialize)]
+struct JsonSummary {
+    cases: Vec<JsonCase>,
+}
+
+/// The JSON summary, `{"cases":[{"rotor_speed_rpm":r,"modes":[{"frequency_hz":f,"kind":k}]}]}`,
+/// modes sorted by frequency (keys in this order).
+pub fn json(run: &FemRun) -> String {
+    let cases = run
         .cases
         .iter()
         .map(|c| {
-            let mut modes: Vec<&Mode> = c.modes.iter().collect();
+            let mut modes: Vec<JsonMode> = c.modes.iter().map(|m| JsonMode { frequency_hz: m.frequency_hz, kind: m.kind.as_str() }).collect();
             modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-            serde_json::json!({
-                "rotor_speed_rpm": c.rpm,
-                "modes": modes.iter().map(|m| serde_json::json!({"frequency_hz": m.frequency_hz, "kind": m.kind.as_str()})).collect::<Vec<_>>(),
-            })
+            JsonCase { rotor_speed_rpm: c.rpm, modes }
         })
         .collect();
-    serde_json::json!({ "cases": cases })
+    serde_json::to_string(&JsonSummary { cases }).unwrap_or_else(|_| "{}".into())
 }
 
 /// The extension section for the run (first rotor speed; root node excluded). Damping, tuner

@@ -48,19 +48,29 @@ fn real_main(args: &Args) -> curvefast::Result<ExitCode> {
     let out = io::out_path(file);
     std::fs::write(&out, io::report(&run)).map_err(|e| curvefast::Error::io(&out, e))?;
     let blade = io::write_out_blade(&run)?;
+    let mut text = String::new();
     if args.json {
-        println!("{}", io::json(&run));
+        text.push_str(&io::json(&run));
+        text.push('\n');
     } else {
-        println!("Wrote {}", out.display());
+        text.push_str(&format!("Wrote {}\n", out.display()));
         if let Some(b) = blade {
-            println!("Wrote {}", b.display());
+            text.push_str(&format!("Wrote {}\n", b.display()));
         }
         match &run.polynomials {
-            Some(p) => print!("{}", io::mode_shapes_block(p)),
-            None => println!("Curved blade: no polynomial mode shapes (use the eigenvector section of OutBlade)."),
+            Some(p) => text.push_str(&io::mode_shapes_block(p)),
+            None => text.push_str("Curved blade: no polynomial mode shapes (use the eigenvector section of OutBlade).\n"),
         }
     }
+    emit(&text);
     Ok(ExitCode::SUCCESS)
+}
+
+/// Writes to stdout; a closed pipe (`| head`) is not an error.
+fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
 }
 
 /// A 35 m tapered, twisted blade with hub radius 1.75 m (benchmark when no file is given).
@@ -95,7 +105,7 @@ fn bench(file: Option<&std::path::Path>) -> curvefast::Result<ExitCode> {
         }
         None => (None, None),
     };
-    println!("{:>10} {:>8} {:>14} {:>14} {:>14}", "elements", "DOFs", "assemble (s)", "eigen (s)", "gyro 2n (s)");
+    emit(&format!("{:>10} {:>8} {:>14} {:>14} {:>14}\n", "elements", "DOFs", "assemble (s)", "eigen (s)", "gyro 2n (s)"));
     for n in [50usize, 200] {
         let model = match (&input, &blade) {
             (Some(i), Some(b)) => fem::blade::blade_model(b, i.HubRad, i.TipRad, &fem::blade::Stations::Equal(n))?,
@@ -115,15 +125,15 @@ fn bench(file: Option<&std::path::Path>) -> curvefast::Result<ExitCode> {
         } else {
             format!("{:>14}", "-")
         };
-        println!(
-            "{:>10} {:>8} {:>14.4} {:>14.4} {}   (f1 = {:.4} Hz)",
+        emit(&format!(
+            "{:>10} {:>8} {:>14.4} {:>14.4} {}   (f1 = {:.4} Hz)\n",
             n,
             6 * n,
             (t1 - t0).as_secs_f64(),
             (t2 - t1).as_secs_f64(),
             gyro,
             modes[0].frequency_hz()
-        );
+        ));
     }
     Ok(ExitCode::SUCCESS)
 }
