@@ -326,4 +326,23 @@ mod tests {
             assert!((sum - total[d]).abs() < 1e-10 * total.norm());
         }
     }
+
+    #[test]
+    fn axial_reduction_of_a_parabolic_deflection() {
+        // u_X = a z² along a straight blade: shortening at z is ½∫(2a s)² ds = 2a²z³/3.
+        let m = beam(4, 1.0, 4.0, [0.0, 0.0, 1.0]);
+        let a = 0.01;
+        let mut q = DVector::zeros(m.n_dof());
+        for (i, n) in m.nodes.iter().enumerate() {
+            let z = n.pos[2] - 1.0;
+            q[6 * i] = a * z * z;
+            q[6 * i + 4] = 2.0 * a * z;
+        }
+        let mats = axial_reduction_matrices(&m).unwrap();
+        for (i, k) in mats.iter().enumerate() {
+            let z = i as f64;
+            let w = 0.5 * (q.transpose() * k * &q)[0];
+            assert!((w - 2.0 * a * a * z.powi(3) / 3.0).abs() < 1e-15, "node {i}: {w}");
+        }
+    }
 }
