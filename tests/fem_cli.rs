@@ -36,7 +36,9 @@ fn run_report_json_and_out_blade() {
     assert!(report.contains("Campbell table"));
     assert!(report.contains("BldFl1Sh(2)"), "straight blade: polynomial block");
     // JSON: the documented shape, modes sorted by frequency.
-    let j = io::json(&run);
+    let text = io::json(&run);
+    assert!(text.starts_with("{\"cases\":[{\"rotor_speed_rpm\":0.0,\"modes\":[{\"frequency_hz\":"), "{text}");
+    let j: serde_json::Value = serde_json::from_str(&text).unwrap();
     let cases = j["cases"].as_array().unwrap();
     assert_eq!(cases[1]["rotor_speed_rpm"].as_f64(), Some(20.0));
     let f: Vec<f64> = cases[0]["modes"].as_array().unwrap().iter().map(|m| m["frequency_hz"].as_f64().unwrap()).collect();
@@ -111,5 +113,22 @@ fn blade_without_adams_columns_is_refused_with_its_line() {
     std::fs::write(&file, input_text(8, "", false).replace(&certtest().join("Baseline_Blade.dat").display().to_string(), &b6.display().to_string())).unwrap();
     let e = io::run(&io::read_input(&file).unwrap()).unwrap_err().to_string();
     assert!(e.contains("six.dat:") && e.contains("GJStff") && e.contains("17-column"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn analysis_nodes_from_aerodyn_file() {
+    let dir = temp_dir("ad");
+    let file = dir.join("ad.fem");
+    let ad = certtest().join("Test13_AD.ipt");
+    let text = input_text(0, "", false).replace("\"\"  ADFile", &format!("\"{}\"  ADFile", ad.display()));
+    std::fs::write(&file, text).unwrap();
+    let run = io::run(&io::read_input(&file).unwrap()).unwrap();
+    // Table 2.1: root, the 15 analysis nodes, the tip.
+    assert_eq!(run.model.nodes.len(), 17);
+    let ext = io::curve_ext(&run);
+    assert_eq!(ext.NFENodes, 16);
+    assert!((ext.nodes[0].RNodeFE - 2.85833).abs() < 1e-9 && (ext.nodes[14].RNodeFE - 33.89167).abs() < 1e-9);
+    assert_eq!(ext.nodes[15].RNodeFE, 35.0);
     let _ = std::fs::remove_dir_all(&dir);
 }
