@@ -231,3 +231,50 @@ fn test10_rotor_loads_match_fast() {
         assert!(rms <= 0.01 * range && max <= 0.05 * range, "{}: RMS {rms}, max {max}, range {range}", names[c]);
     }
 }
+
+/// Every CertTest AeroDyn deck (EQUIL/DYNIN, STEADY/BEDDOES, multi-table RENUM airfoils,
+/// hub-height and full-field wind) on its rotor held rigid at RotSpeed for 3 s (1500 steps at
+/// most, past the 1 s start of the dynamic wake): loads stay
+/// finite and the rotor produces thrust.
+#[test]
+fn every_certtest_deck_runs_rigid() {
+    let dir = root().join("legacy_inputs/fast-v7.00.01a-certtest");
+    for n in 1..=17 {
+        let name = format!("Test{n:02}");
+        let fst_path = dir.join(format!("{name}.fst"));
+        let fst = PrimaryFile::read(&fst_path).unwrap();
+        let ad_path = paths::resolve(&fst_path, 0, "ADFile", &fst.ADFile).unwrap();
+        let input = AeroDynInput::read(&ad_path).unwrap();
+        let t0 = std::time::Instant::now();
+        let mut rr = rotor_untilted(&fst);
+        rr.rot_speed = rr.rot_speed.max(1.0);
+        let mut ad = AeroDyn::init_reading_wind(&input, &rr.config()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let els = ad.params.elements.clone();
+        let mut m = rr.new_markers(els.len());
+        let dt = ad.dt_aero();
+        let steps = ((3.0 / dt).round() as usize).min(1500);
+        let mut thrust = 0.0;
+        for i in 0..=steps {
+            let t = i as f64 * dt;
+            rr.fill_markers(rr.rot_speed * t, &els, &mut m);
+            let loads = ad.calculate_loads(t, &m).unwrap_or_else(|e| panic!("{name} at {t}: {e}"));
+            assert!(loads.blade.iter().flatten().all(|l| l.force.iter().all(|f| f.is_finite())), "{name} at {t}");
+            thrust = rr.torque_thrust(loads, &m, &els).1;
+        }
+        assert!(thrust > 0.0, "{name}: thrust {thrust}");
+        eprintln!("{name}: {:.2} s, {} elements, {} steps", t0.elapsed().as_secs_f64(), els.len(), steps);
+    }
+}
+
+/// [`rotor`] without the tilt check (the rigid helper ignores ShftTilt).
+fn rotor_untilted(fst: &PrimaryFile) -> RigidRotor {
+    RigidRotor {
+        num_blades: fst.NumBl,
+        precone: fst.PreCone[0],
+        hub_rad: fst.HubRad,
+        tip_rad: fst.TipRad,
+        hub_position: Vector3::new(fst.OverHang, 0.0, fst.TowerHt + fst.Twr2Shft),
+        rot_speed: fst.RotSpeed,
+        pitch: fst.BlPitch[..fst.NumBl].to_vec(),
+    }
+}
