@@ -10,7 +10,7 @@ pub mod params;
 pub mod airfoil;
 
 pub use params::AeroParams;
-pub use types::{AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
+pub use types::{from_fast, orientation_from_fast, position_from_fast, AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
 pub mod bem;
 pub mod beddoes;
 pub mod dynin;

@@ -13,6 +13,31 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+/// A FAST vector in its (z1, z2, z3) inertial system (z1 downwind, z2 up, z3 lateral) in
+/// AeroDyn's (x, y, z): `[v[0], -v[2], v[1]]` (FAST.f90, RtHS).
+#[inline]
+pub fn from_fast(v: &[f64; 3]) -> Vector3<f64> {
+    Vector3::new(v[0], -v[2], v[1])
+}
+
+/// A FAST position measured from the inertial origin in AeroDyn's frame, whose origin is at
+/// the nominal tower base: FAST subtracts PtfmRef from the height.
+#[inline]
+pub fn position_from_fast(r: &[f64; 3], ptfm_ref: f64) -> Vector3<f64> {
+    Vector3::new(r[0], -r[2], r[1] - ptfm_ref)
+}
+
+/// An orientation from three FAST unit vectors, each converted with [`from_fast`] into a row.
+/// FAST fills the AeroDyn orientations this way with: blade elements (te1, te2, te3), blade
+/// roots (i1, i2, i3), hub (e1, e2, e3), rotor-furl (c1, -c3, c2), nacelle (d1, -d3, d2).
+/// Rotation velocities are FAST's AngVelEL (hub), AngVelER (rotor-furl), AngVelEN (nacelle) and
+/// AngVelEX (tower, i.e. the platform), element translation velocities LinVelES, all converted
+/// with [`from_fast`].
+pub fn orientation_from_fast(r0: &[f64; 3], r1: &[f64; 3], r2: &[f64; 3]) -> Matrix3<f64> {
+    let (a, b, c) = (from_fast(r0), from_fast(r1), from_fast(r2));
+    Matrix3::new(a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2])
+}
+
 /// A point with a frame attached and its motion (SharedTypes `Marker`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Marker {
@@ -38,6 +63,23 @@ impl Default for Marker {
 }
 
 impl Marker {
+    /// Marker from FAST quantities: position from the inertial origin (PtfmRef subtracted),
+    /// the three FAST frame vectors of [`orientation_from_fast`], and FAST velocities.
+    pub fn from_fast(
+        position: &[f64; 3],
+        ptfm_ref: f64,
+        frame: [&[f64; 3]; 3],
+        translation_vel: &[f64; 3],
+        rotation_vel: &[f64; 3],
+    ) -> Marker {
+        Marker {
+            position: position_from_fast(position, ptfm_ref),
+            orientation: orientation_from_fast(frame[0], frame[1], frame[2]),
+            translation_vel: from_fast(translation_vel),
+            rotation_vel: from_fast(rotation_vel),
+        }
+    }
+
     /// Row `i` (0-based) of the orientation: the marker's i-th axis in inertial coordinates.
     #[inline]
     pub fn axis(&self, i: usize) -> Vector3<f64> {
@@ -111,6 +153,23 @@ pub struct AeroConfig {
     pub tower: Marker,
     pub substructure: Marker,
     pub foundation: Marker,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_conversion() {
+        // FAST z2 (up) is AeroDyn z; FAST z3 is AeroDyn -y.
+        assert_eq!(from_fast(&[1.0, 2.0, 3.0]), Vector3::new(1.0, -3.0, 2.0));
+        assert_eq!(position_from_fast(&[0.0, 90.0, 0.0], 10.0), Vector3::new(0.0, 0.0, 80.0));
+        let o = orientation_from_fast(&[1.0, 0.0, 0.0], &[0.0, 0.0, -1.0], &[0.0, 1.0, 0.0]);
+        assert_eq!(o, Matrix3::identity());
+        let m = Marker::from_fast(&[1.0, 2.0, 3.0], 0.0, [&[1.0, 0.0, 0.0], &[0.0, 0.0, -1.0], &[0.0, 1.0, 0.0]], &[0.0; 3], &[5.0, 0.0, 0.0]);
+        assert_eq!(m.rotation_vel, Vector3::new(5.0, 0.0, 0.0));
+        assert_eq!(m.axis(2), Vector3::new(0.0, 0.0, 1.0));
+    }
 }
 
 impl AeroConfig {
