@@ -29,8 +29,17 @@ pub struct BenchResult {
     pub seconds_per_step: f64,
     /// Mean wall time per blade element and step (s).
     pub seconds_per_element: f64,
+    /// CPU time of this thread per blade element and step (s), where the OS reports it
+    /// (Linux `/proc/thread-self/schedstat`); unlike wall time it does not grow with machine load.
+    pub cpu_seconds_per_element: Option<f64>,
     /// Rotor thrust after the last step (N), to keep the work observable.
     pub final_thrust: f64,
+}
+
+/// CPU time consumed by the calling thread (ns), if the OS exposes it.
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
 }
 
 /// A synthetic airfoil with a linear lift range, stall and flat-plate post-stall behaviour.
@@ -129,9 +138,11 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
     let warm = 120;
     let mut thrust = 0.0;
     let mut t0 = Instant::now();
+    let mut c0 = None;
     for i in 0..warm + steps {
         if i == warm {
             t0 = Instant::now();
+            c0 = thread_cpu_ns();
         }
         let time = i as f64 * 0.01;
         rotor.fill_markers(rotor.rot_speed * time, &els, &mut m);
@@ -142,12 +153,17 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
     }
     let secs = t0.elapsed().as_secs_f64();
     let steps_f = steps.max(1) as f64;
+    let cpu = match (c0, thread_cpu_ns()) {
+        (Some(a), Some(b)) if b >= a => Some((b - a) as f64 * 1e-9 / steps_f / (3 * n) as f64),
+        _ => None,
+    };
     Ok(BenchResult {
         case,
         steps,
         elements_per_step: 3 * n,
         seconds_per_step: secs / steps_f,
         seconds_per_element: secs / steps_f / (3 * n) as f64,
+        cpu_seconds_per_element: cpu,
         final_thrust: thrust,
     })
 }
