@@ -112,8 +112,7 @@ pub struct AeroDyn {
     rhub: f64,
     tlcnst: Vec<f64>,
     hlcnst: Vec<f64>,
-    /// Reference blade-root markers from AD_Init (unused by the loads, kept for the element pitch
-    /// when the caller does not pass blade roots).
+    /// The AD_Init configuration.
     init_config: AeroConfig,
     pub states: AeroStates,
     pub outputs: AeroOutputs,
@@ -340,6 +339,10 @@ impl AeroDyn {
     pub fn printed_elements(&self) -> &[ElementOutput] {
         &self.outputs.printed
     }
+    /// The configuration AD_Init received.
+    pub fn initial_config(&self) -> &AeroConfig {
+        &self.init_config
+    }
     pub fn rotor_state(&self) -> &RotorState {
         &self.states.rotor
     }
@@ -391,10 +394,13 @@ impl AeroDyn {
     /// DTAero has elapsed since the last calculation (or on the first call, or when linearizing)
     /// and returned unchanged otherwise.
     pub fn calculate_loads(&mut self, time: f64, markers: &AeroMarkers) -> Result<&AeroLoads> {
-        if markers.blade.len() != self.nb || markers.blade.iter().any(|b| b.len() != self.nelm) {
+        if markers.blade.len() != self.nb
+            || markers.blade.iter().any(|b| b.len() != self.nelm)
+            || markers.blade_root.len() != self.nb
+        {
             return Err(Error::Unsupported(format!(
-                "AeroDyn markers must be {} blades x {} elements",
-                self.nb, self.nelm
+                "AeroDyn markers must be {} blades x {} elements with {} blade roots",
+                self.nb, self.nelm, self.nb
             )));
         }
         let one_plus_eps = 1.0 + f32::EPSILON as f64;
@@ -469,11 +475,7 @@ impl AeroDyn {
 
         let two_pi_nb = 2.0 * PI / self.nb as f64;
         for ib in 0..self.nb {
-            let root_row0 = if markers.blade_root.len() == self.nb {
-                markers.blade_root[ib].axis(0)
-            } else {
-                self.init_config.blade[ib].axis(0)
-            };
+            let root_row0 = markers.blade_root[ib].axis(0);
             let h2 = hub.axis(2);
             let psi = (-h2.dot(&rf.axis(1))).atan2(h2.dot(&rf.axis(2))) + PI + ib as f64 * two_pi_nb;
             for j in 0..self.nelm {

@@ -354,3 +354,56 @@ fn newtower_potential_flow_upwind_deficit() {
     t.disturb(&mut v, &[0.0, 2.0, 20.0], 30.0, 1.5e-5, &mut warned);
     assert!((v[0] - 12.5).abs() < 1e-12, "{v:?}");
 }
+
+#[test]
+fn renum_interpolates_tables_by_element_reynolds_number() {
+    let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
+    let mut p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    p.multi_tab = MultiTab::ReNum;
+    let f = &mut p.airfoils[0];
+    f.table_id = vec![0.1, 10.0];
+    let cl2: Vec<f64> = f.cl[0].iter().map(|c| 2.0 * c).collect();
+    f.cl.push(cl2);
+    f.cd.push(f.cd[0].clone());
+    f.cm.push(f.cm[0].clone());
+    let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
+    let mut m = rr.new_markers(1);
+    rr.fill_markers(PI / 2.0, &els, &mut m);
+    ad.calculate_loads(0.0, &m).unwrap();
+    let o = ad.printed_elements()[0];
+    let re = ad.w2(0, 0).sqrt() * 1.0 / 1.464e-5 * 1e-6;
+    assert!((o.reynolds - re).abs() < 1e-12);
+    let (cl1, _, _) = clcd(&plate(2.0 * PI), 0, ad.alpha(0, 0), &mut 0.0).unwrap();
+    let w = (re - 0.1) / 9.9;
+    assert!((o.cl - cl1 * (1.0 + w)).abs() < 1e-9, "{} vs {}", o.cl, cl1 * (1.0 + w));
+}
+
+#[test]
+fn gtech_and_drag_variants_change_the_solution() {
+    let run = |inflow: InflowModel, tip: TipLossModel| {
+        let els = elements(8, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
+        let mut p = params(els.clone(), inflow, WakeModel::Swirl, StallModel::Steady);
+        p.tip_loss = tip;
+        let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
+        let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(10.0, 30.0, 40.0)), &rr.config()).unwrap();
+        let mut m = rr.new_markers(8);
+        let mut out = (0.0, 0.0);
+        for i in 0..20 {
+            let t = i as f64 * 0.01;
+            rr.fill_markers(rr.rot_speed * t, &els, &mut m);
+            let l = ad.calculate_loads(t, &m).unwrap();
+            out = rr.torque_thrust(l, &m, &els);
+        }
+        out
+    };
+    let base = run(equil(), TipLossModel::Prandtl);
+    let gtech = run(equil(), TipLossModel::GTech);
+    let db = run(InflowModel::Equil { drag_axial: true, drag_tangential: true }, TipLossModel::Prandtl);
+    let none = run(equil(), TipLossModel::None);
+    assert!(base.0 > 0.0 && base.1 > 0.0);
+    // Tip loss raises the induction near the tip and lowers the thrust.
+    assert!(none.1 > base.1, "no tip loss {} vs Prandtl {}", none.1, base.1);
+    assert!((gtech.1 - base.1).abs() > 1e-3 * base.1);
+    assert!((db.0 - base.0).abs() > 1e-4 * base.0.abs());
+}
