@@ -1043,6 +1043,17 @@ mod tests {
     }
 
     #[test]
+    fn no_name_begins_with_a_sign_character() {
+        // ChckOutLst strips a leading -, _, m or M before the look-up; that is exact only
+        // because no FAST v7 channel name or alias begins with one of them.
+        for c in CATALOGUE {
+            for n in std::iter::once(c.name).chain(c.aliases.iter().copied()) {
+                assert!(!n.starts_with(['-', '_', 'm', 'M']), "{n}");
+            }
+        }
+    }
+
+    #[test]
     fn aliases_and_case() {
         assert_eq!(Channel::lookup("rotthrust"), Some(Channel::LSShftFxa));
         assert_eq!(Channel::lookup("NACYAW"), Some(Channel::YawPzn));
