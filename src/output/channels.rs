@@ -9,9 +9,9 @@
 //!
 //! Primary names are FAST's parameter names (`LSSTipVxa`, `PtchPMzc1`, `HSShftV`); the familiar
 //! spellings (`RotSpeed`, `BldPitch1`, `GenSpeed`) are aliases, also available as associated
-//! constants (`Channel::RotSpeed == Channel::LSSTipVxa`). [`AllOuts`] is FAST's array of every
-//! channel's value at one time, indexed by `Channel`; [`resolve`] turns a deck's OutList into
-//! [`OutParam`]s and [`AllOuts::select`] gives the row to write.
+//! constants (`Channel::RotSpeed == Channel::LSSTipVxa`). [`resolve`] turns a deck's OutList
+//! into [`OutParam`]s; [`OutParam::value`] picks a channel's signed value out of FAST's
+//! `AllOuts` array (see `output::calcouts`).
 //!
 //! Units use U+00B7 (`\u{B7}`, the middle dot of `kN·m`) as one char: files are latin-1, one
 //! byte per char, so the `.out` writer turns it into the single byte 0xB7 FAST wrote.
@@ -894,55 +894,6 @@ impl OutParam {
     }
 }
 
-/// FAST's `AllOuts`: every channel's value at one output time, indexed by [`Channel`]. CalcOuts
-/// fills it; [`AllOuts::select`] picks the deck's channels with their signs (`OutData`).
-#[derive(Debug, Clone, PartialEq)]
-pub struct AllOuts {
-    values: Vec<f64>,
-}
-
-impl Default for AllOuts {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl AllOuts {
-    /// All zeros, as CalcOuts starts each time (so invalid channels stay zero).
-    pub fn new() -> Self {
-        AllOuts { values: vec![0.0; Channel::COUNT] }
-    }
-
-    /// Back to all zeros.
-    pub fn clear(&mut self) {
-        self.values.iter_mut().for_each(|v| *v = 0.0);
-    }
-
-    pub fn as_slice(&self) -> &[f64] {
-        &self.values
-    }
-
-    /// The selected channels' values in OutList order (`OutData(I) = OutSign(I)*AllOuts(OutInd(I))`,
-    /// zero for invalid channels), written into `out`.
-    pub fn select(&self, params: &[OutParam], out: &mut Vec<f64>) {
-        out.clear();
-        out.extend(params.iter().map(|p| p.value(&self.values)));
-    }
-}
-
-impl std::ops::Index<Channel> for AllOuts {
-    type Output = f64;
-    fn index(&self, c: Channel) -> &f64 {
-        &self.values[c.index()]
-    }
-}
-
-impl std::ops::IndexMut<Channel> for AllOuts {
-    fn index_mut(&mut self, c: Channel) -> &mut f64 {
-        &mut self.values[c.index()]
-    }
-}
-
 impl OutChannelSpec {
     /// What the primary file tells: NumBl, NBlGages, NTwGages and CompAero. FAST turns on
     /// CompHydro only through undocumented tower/platform-file features (a `TOWER (CONT)`
@@ -1093,20 +1044,6 @@ mod tests {
         let e = resolve(&names(&list), &OutChannelSpec::default(), Path::new("d.fst")).unwrap_err();
         assert_eq!(e.line, Some(300));
         assert!(resolve(&names(&list[..200]), &OutChannelSpec::default(), Path::new("d.fst")).is_ok());
-    }
-
-    #[test]
-    fn all_outs_select() {
-        let p = resolve(&names(&["RotSpeed", "-GenPwr", "TipDxc3"]), &OutChannelSpec { NumBl: 2, ..Default::default() }, Path::new("d.fst")).unwrap();
-        let mut all = AllOuts::new();
-        all[Channel::RotSpeed] = 12.0;
-        all[Channel::GenPwr] = 500.0;
-        all[Channel::TipDxc3] = 1.0; // invalid on a two-bladed rotor: written as zero
-        let mut out = Vec::new();
-        all.select(&p, &mut out);
-        assert_eq!(out, vec![12.0, -500.0, 0.0]);
-        all.clear();
-        assert!(all.as_slice().iter().all(|&v| v == 0.0));
     }
 
     #[test]
