@@ -93,6 +93,53 @@ impl DeckForcing {
     }
 }
 
+impl DeckForcing {
+    /// FAST.f90's RtHS call of TFinAero: the fin's centre of pressure `(rK1, -rK3, rK2)` and
+    /// its velocity along p1, -p3, p2; the wind with the tower disturbance at AeroDyn's time
+    /// and the CL/CD of airfoil TFinNFoil (CLCD).
+    fn tail_fin(&mut self, time: f64, kin: &RtHS, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF]) -> crate::Result<crate::control::TFinOutput> {
+        use crate::control::TFinInput;
+        let aero = self.aero.as_ref().expect("called with AeroDyn");
+        let cs = &kin.cs;
+        let arr = |v: &V3| [v.x, v.y, v.z];
+        let v = &kin.LinVelEK;
+        let u = TFinInput {
+            TFinCPxi: kin.rK.x,
+            TFinCPyi: -kin.rK.z,
+            TFinCPzi: kin.rK.y,
+            TFinCPVx: v.dot(&cs.p1),
+            TFinCPVy: -v.dot(&cs.p3),
+            TFinCPVz: v.dot(&cs.p2),
+            p1: arr(&cs.p1),
+            p2: arr(&cs.p2),
+            p3: arr(&cs.p3),
+            c1: arr(&cs.c1),
+            TFrlDef: QT[DOF_TFrl],
+            TFrlRate: QDT[DOF_TFrl],
+            PtfmRef: self.PtfmRef,
+            AirDens: aero.air_density(),
+            AvgInfl: Some(aero.avg_infl()),
+        };
+        let foils = &aero.params.airfoils;
+        let mut wind = |pos: [f64; 3]| -> crate::Result<[f64; 3]> {
+            aero.wind_with_disturbance(&pos).map_err(|e| crate::Error::Sim(crate::error::SimError { time, dof: "TFinAero".into(), reason: format!("tail-fin wind: {e}") }))
+        };
+        let mut clcd = |alpha: f64, nfoil: i32| -> crate::Result<(f64, f64, f64)> {
+            let k = usize::try_from(nfoil - 1).ok().filter(|&k| k < foils.len()).ok_or_else(|| {
+                crate::Error::Unsupported(format!("TFinNFoil = {nfoil} names no AeroDyn airfoil"))
+            })?;
+            if foils[k].num_tables() > 1 {
+                return Err(crate::Error::Unsupported("a multi-table tail-fin airfoil (TFinNFoil) is not supported".into()));
+            }
+            let mut multab = 0.0;
+            crate::aero::airfoil::clcd(&foils[k], k, alpha, &mut multab).map_err(|o| {
+                crate::Error::Sim(crate::error::SimError { time, dof: "TFinAero".into(), reason: format!("tail-fin angle of attack {} deg is outside the table of airfoil {}", o.alpha_deg, o.foil + 1) })
+            })
+        };
+        self.servo.tfin_aero(time, &u, &mut wind, &mut clcd)
+    }
+}
+
 impl Forcing for DeckForcing {
     fn control(&mut self, time: f64, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], prev: &RtHS, inputs: &mut StructInputs, dofs: &mut Dofs) -> crate::Result<()> {
         let hh = self.hub_wind(time);
@@ -139,7 +186,10 @@ impl Forcing for DeckForcing {
                 loads.TBDrCon[k] = self.servo.tip_brake_drcon(k, time, rot_spd);
             }
             if self.servo.p.tfin.TFinMod != 0 {
-                return Err(crate::Error::Unsupported("tail-fin aerodynamics (TFinMod != 0) are not connected to the time loop yet".into()));
+                let t = self.tail_fin(time, kin, QT, QDT)?;
+                loads.TFinKFx = t.TFinKFx;
+                loads.TFinKFy = t.TFinKFy;
+                loads.TFinKMz = t.TFinKMz;
             }
         } else {
             loads.CompAero = false;

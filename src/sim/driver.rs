@@ -74,9 +74,12 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     let deck = Deck::load(deck_path)?;
     let fst = &deck.primary;
     check_supported(fst)?;
+    // The controllers' furl springs and the tail-fin aerodynamics are wired below and in
+    // deck_forcing; the turbine model does not take the furl file's geometry, masses and
+    // DOFs yet (model::Turbine::from_files), so a furling deck cannot run.
     if fst.Furling {
         return Err(crate::Error::Unsupported(format!(
-            "{}: furling turbines (Furling = True) are not connected to the time loop yet",
+            "{}: furling turbines (Furling = True): the turbine model does not read the furl file yet",
             deck_path.display()
         )));
     }
@@ -120,7 +123,13 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         inputs.BlPitch[k] = *b;
     }
 
-    let servo = ServoDyn::from_primary(fst, None)?;
+    let furl = if fst.Furling {
+        let f = deck.furl.as_ref().ok_or_else(|| crate::Error::Unsupported("Furling = True but the deck has no furl file".into()))?;
+        Some(deck_furl(f))
+    } else {
+        None
+    };
+    let servo = ServoDyn::from_primary(fst, furl)?;
     let aero = if fst.CompAero {
         let cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
         Some(AeroDyn::init_reading_wind(ad_in, &cfg)?)
@@ -143,4 +152,43 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     let result = sim.run(&mut forcing, &mut sink);
     let report = result?;
     Ok(RunOutcome { out_file, report })
+}
+
+/// The controllers' furl-file inputs (FAST_IO.f90's GetFurl: RFrl*, TFrl*, TFin* model inputs).
+fn deck_furl(f: &crate::input::furl::FurlFile) -> crate::control::params::DeckFurl {
+    use crate::control::params::{DeckFurl, FurlSpring};
+    DeckFurl {
+        rfrl: FurlSpring {
+            Mod: f.RFrlMod,
+            Spr: f.RFrlSpr,
+            Dmp: f.RFrlDmp,
+            CDmp: f.RFrlCDmp,
+            USSP: f.RFrlUSSP,
+            DSSP: f.RFrlDSSP,
+            USSpr: f.RFrlUSSpr,
+            DSSpr: f.RFrlDSSpr,
+            USDP: f.RFrlUSDP,
+            DSDP: f.RFrlDSDP,
+            USDmp: f.RFrlUSDmp,
+            DSDmp: f.RFrlDSDmp,
+        },
+        tfrl: FurlSpring {
+            Mod: f.TFrlMod,
+            Spr: f.TFrlSpr,
+            Dmp: f.TFrlDmp,
+            CDmp: f.TFrlCDmp,
+            USSP: f.TFrlUSSP,
+            DSSP: f.TFrlDSSP,
+            USSpr: f.TFrlUSSpr,
+            DSSpr: f.TFrlDSSpr,
+            USDP: f.TFrlUSDP,
+            DSDP: f.TFrlDSDP,
+            USDmp: f.TFrlUSDmp,
+            DSDmp: f.TFrlDSDmp,
+        },
+        TFinMod: f.TFinMod,
+        TFinNFoil: f.TFinNFoil,
+        TFinArea: f.TFinArea,
+        SubAxInd: f.SubAxInd,
+    }
 }
