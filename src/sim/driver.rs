@@ -74,19 +74,13 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     let deck = Deck::load(deck_path)?;
     let fst = &deck.primary;
     check_supported(fst)?;
-    // The controllers' furl springs and the tail-fin aerodynamics are wired below and in
-    // deck_forcing; the turbine model does not take the furl file's geometry, masses and
-    // DOFs yet (model::Turbine::from_files), so a furling deck cannot run.
-    if fst.Furling {
-        return Err(crate::Error::Unsupported(format!(
-            "{}: furling turbines (Furling = True): the turbine model does not read the furl file yet",
-            deck_path.display()
-        )));
-    }
     let ad_in = deck.aerodyn.as_ref().ok_or_else(|| crate::Error::Unsupported("the deck has no AeroDyn input".into()))?;
     let nodes = AeroNodes::from_aerodyn(ad_in);
     let blades: Vec<&BladeFile> = deck.blades.iter().collect();
-    let t = Turbine::from_files(fst, &deck.tower, &blades, &nodes)?;
+    let t = match (&deck.furl, fst.Furling) {
+        (Some(f), true) => super::furl_model::turbine_with_furl(fst, &deck.tower, &blades, &nodes, f)?,
+        _ => Turbine::from_files(fst, &deck.tower, &blades, &nodes)?,
+    };
     let root = output_root(deck_path, opts);
     if let Some(dir) = root.parent() {
         if !dir.as_os_str().is_empty() {

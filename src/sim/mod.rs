@@ -17,6 +17,7 @@
 
 pub mod deck_forcing;
 pub mod driver;
+pub mod furl_model;
 
 use std::time::{Duration, Instant};
 
