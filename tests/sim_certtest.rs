@@ -59,6 +59,11 @@ fn test11_windpact_pitch_failure() {
 }
 
 #[test]
+fn test15_swrt_free_yaw_rotor_and_tail_furl_tail_fin() {
+    check("Test15");
+}
+
+#[test]
 fn test14_linearization_is_reported_unsupported() {
     let dir = scratch("Test14");
     let e = run_deck(&dir.join("Test14.fst"), &RunOptions::default()).unwrap_err();
