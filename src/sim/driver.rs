@@ -4,10 +4,6 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::input::blade::BladeFile;
-use crate::input::fst::PrimaryFile;
-use crate::input::paths;
-use crate::input::tower::TowerFile;
 
 use super::{check_supported, RunReport};
 
@@ -26,13 +22,6 @@ pub struct RunOutcome {
     pub report: RunReport,
 }
 
-/// The structural input files of a deck, read and checked.
-#[derive(Debug, Clone)]
-pub struct LoadedDeck {
-    pub fst: PrimaryFile,
-    pub tower: TowerFile,
-    pub blades: Vec<BladeFile>,
-}
 
 /// The output root of a deck: `dir/Test01` for `dir/Test01.fst`.
 pub fn output_root(deck: &Path, opts: &RunOptions) -> PathBuf {
@@ -41,20 +30,6 @@ pub fn output_root(deck: &Path, opts: &RunOptions) -> PathBuf {
     dir.join(stem)
 }
 
-/// Reads the primary file and the tower and blade files it names, with FAST's checks.
-pub fn load_deck(deck: &Path) -> crate::Result<LoadedDeck> {
-    let fst = PrimaryFile::read(deck)?;
-    let line = |v: &str| fst.line_of(v).unwrap_or(0);
-    let twr = paths::resolve(deck, line("TwrFile"), "TwrFile", &fst.TwrFile)?;
-    let tower = TowerFile::read_for(&twr, fst.ADAMSPrep)?;
-    let mut blades = Vec::with_capacity(fst.NumBl);
-    for (k, name) in fst.BldFile.iter().enumerate().take(fst.NumBl) {
-        let var = format!("BldFile({})", k + 1);
-        let path = paths::resolve(deck, line(&var), &var, name)?;
-        blades.push(BladeFile::read_for(&path, fst.ADAMSPrep)?);
-    }
-    Ok(LoadedDeck { fst, tower, blades })
-}
 
 /// Runs a deck as FAST v7 does: reads and checks every file (Deck::load), builds the
 /// turbine (SetParameters, Coeff, InitBlDefl), AeroDyn and the controllers, writes the
@@ -64,7 +39,7 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     use crate::aero::{AeroConfig, AeroDyn};
     use crate::control::ServoDyn;
     use crate::input::deck::Deck;
-    use crate::model::{AeroNodes, Turbine};
+    use crate::model::Turbine;
     use crate::output::calcouts::OutputParams;
     use crate::output::fortran_fmt::FortranFormat;
     use crate::output::out_file::{OutColumn, OutHeader, OutWriter};
@@ -75,12 +50,7 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     let fst = &deck.primary;
     check_supported(fst)?;
     let ad_in = deck.aerodyn.as_ref().ok_or_else(|| crate::Error::Unsupported("the deck has no AeroDyn input".into()))?;
-    let nodes = AeroNodes::from_aerodyn(ad_in);
-    let blades: Vec<&BladeFile> = deck.blades.iter().collect();
-    let t = match (&deck.furl, fst.Furling) {
-        (Some(f), true) => super::furl_model::turbine_with_furl(fst, &deck.tower, &blades, &nodes, f)?,
-        _ => Turbine::from_files(fst, &deck.tower, &blades, &nodes)?,
-    };
+    let t = Turbine::from_deck(&deck)?;
     let root = output_root(deck_path, opts);
     if let Some(dir) = root.parent() {
         if !dir.as_os_str().is_empty() {

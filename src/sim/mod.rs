@@ -17,7 +17,6 @@
 
 pub mod deck_forcing;
 pub mod driver;
-pub mod furl_model;
 
 use std::time::{Duration, Instant};
 
