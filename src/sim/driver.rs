@@ -96,7 +96,9 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     let servo = ServoDyn::from_primary(fst, furl)?;
     let aero = if fst.CompAero {
         let cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
-        Some(AeroDyn::init_reading_wind(ad_in, &cfg)?)
+        let ad = AeroDyn::init_reading_wind(ad_in, &cfg)?;
+        write_opt(&ad, &root.with_extension("opt"))?;
+        Some(ad)
     } else {
         None
     };
@@ -116,6 +118,16 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     let result = sim.run(&mut forcing, &mut sink);
     let report = result?;
     Ok(RunOutcome { out_file, report })
+}
+
+/// AeroDyn's `.opt` summary beside the `.out`, as AeroDyn writes it at initialisation.
+fn write_opt(ad: &crate::aero::AeroDyn, path: &Path) -> crate::Result<()> {
+    let now = chrono::Local::now();
+    let (date, time) = (now.format("%d-%b-%Y").to_string(), now.format("%H:%M:%S").to_string());
+    let mut w = std::io::BufWriter::new(std::fs::File::create(path).map_err(|e| crate::Error::io(path, e))?);
+    ad.write_opt(&mut w, crate::aero::output::AERODYN_VERSION, &date, &time, "\r\n")
+        .and_then(|_| std::io::Write::flush(&mut w))
+        .map_err(|e| crate::Error::io(path, e))
 }
 
 /// The controllers' furl-file inputs (FAST_IO.f90's GetFurl: RFrl*, TFrl*, TFin* model inputs).
