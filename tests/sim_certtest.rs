@@ -77,6 +77,33 @@ fn check_opt(test: &str, path: &Path) {
 #[test]
 fn test10_uae_phase_vi_no_dofs_ramped_wind() {
     check("Test10");
+    check_elm_test10();
+}
+
+/// Test10's `.elm` (elements with PrnElm PRINT): AeroDyn's header lines, then one row per output
+/// time whose every column lies within 1% of its range of AeroDyn's own.
+fn check_elm_test10() {
+    let dir = scratch("elm");
+    run_deck(&dir.join("Test10.fst"), &RunOptions::default()).unwrap();
+    let read = |p: &Path| -> Vec<String> {
+        std::fs::read(p).unwrap().iter().map(|&b| b as char).collect::<String>().lines().map(str::to_string).collect()
+    };
+    let ours = read(&dir.join("Test10.elm"));
+    std::fs::remove_dir_all(&dir).ok();
+    let theirs = read(&root().join("regression/fast-v7.00.01a/Test10.elm"));
+    assert_eq!(ours.len(), theirs.len(), "Test10.elm line count");
+    assert_eq!(ours[1..3], theirs[1..3], "Test10.elm names and units");
+    let rows = |l: &[String]| -> Vec<Vec<f64>> {
+        l[3..].iter().map(|r| r.split('\t').map(|v| v.trim().parse::<f64>().unwrap()).collect()).collect()
+    };
+    let (a, b) = (rows(&ours), rows(&theirs));
+    for c in 0..b[0].len() {
+        let col: Vec<f64> = b.iter().map(|r| r[c]).collect();
+        let range = col.iter().cloned().fold(f64::MIN, f64::max) - col.iter().cloned().fold(f64::MAX, f64::min);
+        for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+            assert!((x[c] - y[c]).abs() <= 0.01 * range + 1e-6 * y[c].abs().max(1.0), "Test10.elm row {i} column {}: {} vs {}", ours[1].split('\t').nth(c).unwrap_or("?"), x[c], y[c]);
+        }
+    }
 }
 
 #[test]
@@ -100,4 +127,21 @@ fn test14_linearization_is_reported_unsupported() {
     let e = run_deck(&dir.join("Test14.fst"), &RunOptions::default()).unwrap_err();
     std::fs::remove_dir_all(&dir).ok();
     assert!(matches!(e, curvefast::Error::Unsupported(_)) && e.to_string().contains("AnalMode"), "{e}");
+}
+
+/// With Echo True a run writes DECK.ech beside the deck, echoing the values it read.
+#[test]
+fn echo_file_written_by_runs() {
+    let dir = scratch("echo");
+    let deck = dir.join("Test10.fst");
+    let text: Vec<u8> = std::fs::read(&deck).unwrap();
+    let text: String = text.iter().map(|&b| b as char).collect();
+    let edited = text.replacen("False       Echo", "True        Echo", 1);
+    assert_ne!(edited, text);
+    std::fs::write(&deck, edited.chars().map(|c| c as u8).collect::<Vec<u8>>()).unwrap();
+    run_deck(&deck, &RunOptions::default()).unwrap();
+    let ech = std::fs::read(dir.join("Test10.ech")).unwrap();
+    let ech: String = ech.iter().map(|&b| b as char).collect();
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(ech.contains("TMax") && ech.contains("DT"), "{ech}");
 }

@@ -41,6 +41,8 @@ pub struct DeckForcing {
     pub markers: AeroMarkers,
     /// Hub height (FASTHH), for the hub-height wind the controllers and outputs read.
     pub FASTHH: f64,
+    /// AeroDyn's element file (`.elm`), written at every output time when some element is PRINT.
+    pub elm: Option<(std::path::PathBuf, std::io::BufWriter<std::fs::File>)>,
     pub PtfmRef: f64,
     pub NumBl: usize,
     /// Aerodynamic-centre offsets (rSAerCenn1, rSAerCenn2) per blade and node.
@@ -56,6 +58,7 @@ impl DeckForcing {
             servo,
             markers: AeroMarkers::new(p.NumBl, nelm),
             FASTHH,
+            elm: None,
             PtfmRef: p.PtfmRef,
             NumBl: p.NumBl,
             aer_cen: p.blades.iter().map(|b| b.rSAerCenn1.iter().zip(&b.rSAerCenn2).map(|(&a, &b)| (a, b)).collect()).collect(),
@@ -216,6 +219,16 @@ impl Forcing for DeckForcing {
 }
 
 impl SimForcing for DeckForcing {
+    fn after_output(&mut self, _time: f64) -> crate::Result<()> {
+        if let (Some((path, w)), Some(ad)) = (self.elm.as_mut(), self.aero.as_ref()) {
+            // Rows go out before AeroDyn's next calculation, so they carry its last time, as FAST's do.
+            ad.write_elm_row(w, "\r\n")
+                .and_then(|_| std::io::Write::flush(w))
+                .map_err(|e| crate::Error::io(path, e))?;
+        }
+        Ok(())
+    }
+
     fn output_inputs(&mut self, time: f64, rths: &RtHS) -> OutputInputs {
         let _ = rths;
         let x = &self.servo.x;

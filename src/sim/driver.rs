@@ -47,6 +47,8 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     use crate::structure::rths::StructInputs;
 
     let deck = Deck::load(deck_path)?;
+    // FAST writes DECK.ech while it reads, so it exists even for a deck the run then refuses.
+    deck.write_echo()?;
     let fst = &deck.primary;
     check_supported(fst)?;
     let ad_in = deck.aerodyn.as_ref().ok_or_else(|| crate::Error::Unsupported("the deck has no AeroDyn input".into()))?;
@@ -89,7 +91,7 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
 
     let furl = if fst.Furling {
         let f = deck.furl.as_ref().ok_or_else(|| crate::Error::Unsupported("Furling = True but the deck has no furl file".into()))?;
-        Some(deck_furl(f))
+        Some(crate::control::params::DeckFurl::from_furl_file(f))
     } else {
         None
     };
@@ -103,6 +105,9 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         None
     };
     let mut forcing = super::deck_forcing::DeckForcing::new(aero, servo, &p, t.conf.FASTHH);
+    if let Some(ad) = forcing.aero.as_ref().filter(|ad| ad.writes_elm()) {
+        forcing.elm = Some(open_elm(ad, &root.with_extension("elm"))?);
+    }
 
     let params = deck.resolve_outputs()?;
     let out_file = root.with_extension("out");
@@ -120,6 +125,16 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     Ok(RunOutcome { out_file, report })
 }
 
+/// AeroDyn's `.elm` element file with its header (ElemOpen); rows follow at each output time.
+fn open_elm(ad: &crate::aero::AeroDyn, path: &Path) -> crate::Result<(PathBuf, std::io::BufWriter<std::fs::File>)> {
+    let now = chrono::Local::now();
+    let (date, time) = (now.format("%d-%b-%Y").to_string(), now.format("%H:%M:%S").to_string());
+    let banner = format!("{}(v{})", crate::PROGRAM_NAME, crate::PROGRAM_VERSION);
+    let mut w = std::io::BufWriter::new(std::fs::File::create(path).map_err(|e| crate::Error::io(path, e))?);
+    ad.write_elm_header(&mut w, &banner, &date, &time, "\r\n").map_err(|e| crate::Error::io(path, e))?;
+    Ok((path.to_path_buf(), w))
+}
+
 /// AeroDyn's `.opt` summary beside the `.out`, as AeroDyn writes it at initialisation.
 fn write_opt(ad: &crate::aero::AeroDyn, path: &Path) -> crate::Result<()> {
     let now = chrono::Local::now();
@@ -128,43 +143,4 @@ fn write_opt(ad: &crate::aero::AeroDyn, path: &Path) -> crate::Result<()> {
     ad.write_opt(&mut w, crate::aero::output::AERODYN_VERSION, &date, &time, "\r\n")
         .and_then(|_| std::io::Write::flush(&mut w))
         .map_err(|e| crate::Error::io(path, e))
-}
-
-/// The controllers' furl-file inputs (FAST_IO.f90's GetFurl: RFrl*, TFrl*, TFin* model inputs).
-fn deck_furl(f: &crate::input::furl::FurlFile) -> crate::control::params::DeckFurl {
-    use crate::control::params::{DeckFurl, FurlSpring};
-    DeckFurl {
-        rfrl: FurlSpring {
-            Mod: f.RFrlMod,
-            Spr: f.RFrlSpr,
-            Dmp: f.RFrlDmp,
-            CDmp: f.RFrlCDmp,
-            USSP: f.RFrlUSSP,
-            DSSP: f.RFrlDSSP,
-            USSpr: f.RFrlUSSpr,
-            DSSpr: f.RFrlDSSpr,
-            USDP: f.RFrlUSDP,
-            DSDP: f.RFrlDSDP,
-            USDmp: f.RFrlUSDmp,
-            DSDmp: f.RFrlDSDmp,
-        },
-        tfrl: FurlSpring {
-            Mod: f.TFrlMod,
-            Spr: f.TFrlSpr,
-            Dmp: f.TFrlDmp,
-            CDmp: f.TFrlCDmp,
-            USSP: f.TFrlUSSP,
-            DSSP: f.TFrlDSSP,
-            USSpr: f.TFrlUSSpr,
-            DSSpr: f.TFrlDSSpr,
-            USDP: f.TFrlUSDP,
-            DSDP: f.TFrlDSDP,
-            USDmp: f.TFrlUSDmp,
-            DSDmp: f.TFrlDSDmp,
-        },
-        TFinMod: f.TFinMod,
-        TFinNFoil: f.TFinNFoil,
-        TFinArea: f.TFinArea,
-        SubAxInd: f.SubAxInd,
-    }
 }

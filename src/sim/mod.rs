@@ -32,6 +32,10 @@ use crate::structure::solver::Integrator;
 pub trait SimForcing: Forcing {
     /// The values for CalcOuts at `time`, after the step.
     fn output_inputs(&mut self, time: f64, rths: &RtHS) -> OutputInputs;
+    /// Called after each output row, for the models' own per-output files (AeroDyn's `.elm`).
+    fn after_output(&mut self, _time: f64) -> crate::Result<()> {
+        Ok(())
+    }
 }
 
 /// Where written output rows go (the `.out` writer, a buffer in tests).
@@ -214,6 +218,7 @@ impl Simulation {
             let (q, qd) = (*self.integ.q(), *self.integ.qd());
             calc_outs(&mut self.outs, time, &self.p, &self.op, &self.rths, &q, &qd, &oi);
             sink.row(time, &self.outs)?;
+            forcing.after_output(time)?;
             self.rows += 1;
             self.output_time += t1.elapsed();
         }
