@@ -35,21 +35,11 @@ pub struct DofIndex {
     pub DOF_Teet: usize,
 }
 
-pub const DOF_Sg: usize = 0;
-pub const DOF_Sw: usize = 1;
-pub const DOF_Hv: usize = 2;
-pub const DOF_R: usize = 3;
-pub const DOF_P: usize = 4;
-pub const DOF_Y: usize = 5;
-pub const DOF_TFA1: usize = 6;
-pub const DOF_TSS1: usize = 7;
-pub const DOF_TFA2: usize = 8;
-pub const DOF_TSS2: usize = 9;
-pub const DOF_Yaw: usize = 10;
-pub const DOF_RFrl: usize = 11;
-pub const DOF_GeAz: usize = 12;
-pub const DOF_DrTr: usize = 13;
-pub const DOF_TFrl: usize = 14;
+// The fixed DOF indices are the model's table 3.2 layout; one definition serves both.
+pub use crate::model::dofs::{
+    DOF_DrTr, DOF_GeAz, DOF_Hv, DOF_P, DOF_R, DOF_RFrl, DOF_Sg, DOF_Sw, DOF_TFA1, DOF_TFA2, DOF_TFrl, DOF_TSS1,
+    DOF_TSS2, DOF_Y, DOF_Yaw,
+};
 
 impl DofIndex {
     /// The table 3.2 layout for `num_bl` blades (2 or 3).
