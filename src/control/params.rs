@@ -265,8 +265,8 @@ impl BrakeParams {
     }
 }
 
-/// Rotor-teeter spring/damper/stops (angles in rad).
-#[derive(Debug, Clone, PartialEq)]
+/// Rotor-teeter spring/damper/stops (angles in rad); the default is no teeter model (3 blades).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct TeeterParams {
     /// 0 none, 1 standard, 2 UserTeet (3-bladers: 0).
     pub TeetMod: i32,
@@ -414,25 +414,12 @@ pub struct DeckServoInputs {
     pub YawDamp: f64,
     pub YawNeut: f64,
     /// Teeter inputs (2-bladers only; `None` for 3 blades).
-    pub teeter: Option<DeckTeeter>,
+    pub teeter: Option<TeeterParams>,
     pub TBDrConN: f64,
     pub TBDrConD: f64,
     pub TpBrDT: f64,
     /// Furl-file inputs when Furling is on.
     pub furl: Option<DeckFurl>,
-}
-
-/// Teeter inputs (angles in rad).
-#[derive(Debug, Clone, PartialEq)]
-pub struct DeckTeeter {
-    pub TeetMod: i32,
-    pub TeetDmpP: f64,
-    pub TeetDmp: f64,
-    pub TeetCDmp: f64,
-    pub TeetSStP: f64,
-    pub TeetHStP: f64,
-    pub TeetSSSp: f64,
-    pub TeetHSSp: f64,
 }
 
 /// Furl-file spring/damper and tail-fin inputs (angles in rad). The
@@ -522,26 +509,8 @@ impl ServoParams {
             return bad("GenEff", format!("must be greater than zero, found {}", d.GenEff));
         }
         let teeter = match (&d.teeter, nb) {
-            (Some(t), 2) => TeeterParams {
-                TeetMod: t.TeetMod,
-                TeetDmpP: t.TeetDmpP,
-                TeetDmp: t.TeetDmp,
-                TeetCDmp: t.TeetCDmp,
-                TeetSStP: t.TeetSStP,
-                TeetHStP: t.TeetHStP,
-                TeetSSSp: t.TeetSSSp,
-                TeetHSSp: t.TeetHSSp,
-            },
-            _ => TeeterParams {
-                TeetMod: 0,
-                TeetDmpP: 0.0,
-                TeetDmp: 0.0,
-                TeetCDmp: 0.0,
-                TeetSStP: 0.0,
-                TeetHStP: 0.0,
-                TeetSSSp: 0.0,
-                TeetHSSp: 0.0,
-            },
+            (Some(t), 2) => t.clone(),
+            _ => TeeterParams::default(),
         };
         let (rfrl, tfrl, tfin) = match &d.furl {
             Some(f) => (
@@ -666,7 +635,7 @@ impl DeckServoInputs {
             YawSpr: pf.YawSpr,
             YawDamp: pf.YawDamp,
             YawNeut: pf.YawNeut,
-            teeter: (pf.NumBl == 2).then(|| DeckTeeter {
+            teeter: (pf.NumBl == 2).then(|| TeeterParams {
                 TeetMod: pf.TeetMod,
                 TeetDmpP: pf.TeetDmpP,
                 TeetDmp: pf.TeetDmp,
