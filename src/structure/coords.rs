@@ -238,17 +238,12 @@ impl CoordSys {
         let (d1, d2, d3) = (self.d1, self.d2, self.d3);
 
         // Rotor-furl: rotation of the nacelle triad about the skewed, tilted furl axis.
-        let (cr, sr) = (QT[DOF_RFrl].cos(), QT[DOF_RFrl].sin());
-        self.rf1 = d1 * ((1.0 - p.CRFrlSkw2 * p.CRFrlTlt2) * cr + p.CRFrlSkw2 * p.CRFrlTlt2)
-            + d2 * (p.CRFrlSkew * p.CSRFrlTlt * (1.0 - cr) - p.SRFrlSkew * p.CRFrlTilt * sr)
-            + d3 * (p.CSRFrlSkw * p.CRFrlTlt2 * (cr - 1.0) - p.SRFrlTilt * sr);
-        self.rf2 = d1 * (p.CRFrlSkew * p.CSRFrlTlt * (1.0 - cr) + p.SRFrlSkew * p.CRFrlTilt * sr)
-            + d2 * (p.CRFrlTlt2 * cr + p.SRFrlTlt2)
-            + d3 * (p.SRFrlSkew * p.CSRFrlTlt * (cr - 1.0) + p.CRFrlSkew * p.CRFrlTilt * sr);
-        self.rf3 = d1 * (p.CSRFrlSkw * p.CRFrlTlt2 * (cr - 1.0) + p.SRFrlTilt * sr)
-            + d2 * (p.SRFrlSkew * p.CSRFrlTlt * (cr - 1.0) - p.CRFrlSkew * p.CRFrlTilt * sr)
-            + d3 * ((1.0 - p.SRFrlSkw2 * p.CRFrlTlt2) * cr + p.SRFrlSkw2 * p.CRFrlTlt2);
-        self.rfa = d1 * (p.CRFrlSkew * p.CRFrlTilt) + d2 * p.SRFrlTilt - d3 * (p.SRFrlSkew * p.CRFrlTilt);
+        let rfrl = FurlAxis {
+            CSkew: p.CRFrlSkew, SSkew: p.SRFrlSkew, CTilt: p.CRFrlTilt, STilt: p.SRFrlTilt,
+            CSkw2: p.CRFrlSkw2, SSkw2: p.SRFrlSkw2, CTlt2: p.CRFrlTlt2, STlt2: p.SRFrlTlt2,
+            CSSkw: p.CSRFrlSkw, CSTlt: p.CSRFrlTlt,
+        };
+        (self.rf1, self.rf2, self.rf3, self.rfa) = rfrl.rotate(d1, d2, d3, QT[DOF_RFrl]);
         let (rf1, rf2, rf3) = (self.rf1, self.rf2, self.rf3);
 
         self.c1 = rf1 * (p.CShftSkew * p.CShftTilt) + rf2 * p.SShftTilt - rf3 * (p.SShftSkew * p.CShftTilt);
@@ -336,17 +331,12 @@ impl CoordSys {
             }
         }
 
-        let (ctf, stf) = (QT[DOF_TFrl].cos(), QT[DOF_TFrl].sin());
-        self.tf1 = d1 * ((1.0 - p.CTFrlSkw2 * p.CTFrlTlt2) * ctf + p.CTFrlSkw2 * p.CTFrlTlt2)
-            + d2 * (p.CTFrlSkew * p.CSTFrlTlt * (1.0 - ctf) - p.STFrlSkew * p.CTFrlTilt * stf)
-            + d3 * (p.CSTFrlSkw * p.CTFrlTlt2 * (ctf - 1.0) - p.STFrlTilt * stf);
-        self.tf2 = d1 * (p.CTFrlSkew * p.CSTFrlTlt * (1.0 - ctf) + p.STFrlSkew * p.CTFrlTilt * stf)
-            + d2 * (p.CTFrlTlt2 * ctf + p.STFrlTlt2)
-            + d3 * (p.STFrlSkew * p.CSTFrlTlt * (ctf - 1.0) + p.CTFrlSkew * p.CTFrlTilt * stf);
-        self.tf3 = d1 * (p.CSTFrlSkw * p.CTFrlTlt2 * (ctf - 1.0) + p.STFrlTilt * stf)
-            + d2 * (p.STFrlSkew * p.CSTFrlTlt * (ctf - 1.0) - p.CTFrlSkew * p.CTFrlTilt * stf)
-            + d3 * ((1.0 - p.STFrlSkw2 * p.CTFrlTlt2) * ctf + p.STFrlSkw2 * p.CTFrlTlt2);
-        self.tfa = d1 * (p.CTFrlSkew * p.CTFrlTilt) + d2 * p.STFrlTilt - d3 * (p.STFrlSkew * p.CTFrlTilt);
+        let tfrl = FurlAxis {
+            CSkew: p.CTFrlSkew, SSkew: p.STFrlSkew, CTilt: p.CTFrlTilt, STilt: p.STFrlTilt,
+            CSkw2: p.CTFrlSkw2, SSkw2: p.STFrlSkw2, CTlt2: p.CTFrlTlt2, STlt2: p.STFrlTlt2,
+            CSSkw: p.CSTFrlSkw, CSTlt: p.CSTFrlTlt,
+        };
+        (self.tf1, self.tf2, self.tf3, self.tfa) = tfrl.rotate(d1, d2, d3, QT[DOF_TFrl]);
         let (tf1, tf2, tf3) = (self.tf1, self.tf2, self.tf3);
 
         self.p1 = tf1 * (p.CTFinSkew * p.CTFinTilt) + tf2 * p.STFinTilt - tf3 * (p.STFinSkew * p.CTFinTilt);
@@ -457,5 +447,41 @@ mod tests {
         // At 90 degrees azimuth e2 turns into c3 (FAST: blade 1 pointing sideways).
         assert!((cs.e2 - cs.c3).norm() < 1e-14);
         assert!((cs.j3[0] - cs.e3).norm() < 1e-14);
+    }
+}
+
+/// The sines, cosines and their products of a furl axis's skew and tilt (SetCoordSy's rotor-furl
+/// and tail-furl blocks share one rotation formula).
+#[allow(non_snake_case)]
+struct FurlAxis {
+    CSkew: f64,
+    SSkew: f64,
+    CTilt: f64,
+    STilt: f64,
+    CSkw2: f64,
+    SSkw2: f64,
+    CTlt2: f64,
+    STlt2: f64,
+    CSSkw: f64,
+    CSTlt: f64,
+}
+
+impl FurlAxis {
+    /// The nacelle triad `d1, d2, d3` rotated by `angle` about the skewed, tilted furl axis
+    /// (Rodrigues' formula written out as FAST does), and the axis itself.
+    fn rotate(&self, d1: V3, d2: V3, d3: V3, angle: f64) -> (V3, V3, V3, V3) {
+        let (c, s) = (angle.cos(), angle.sin());
+        let a = self;
+        let e1 = d1 * ((1.0 - a.CSkw2 * a.CTlt2) * c + a.CSkw2 * a.CTlt2)
+            + d2 * (a.CSkew * a.CSTlt * (1.0 - c) - a.SSkew * a.CTilt * s)
+            + d3 * (a.CSSkw * a.CTlt2 * (c - 1.0) - a.STilt * s);
+        let e2 = d1 * (a.CSkew * a.CSTlt * (1.0 - c) + a.SSkew * a.CTilt * s)
+            + d2 * (a.CTlt2 * c + a.STlt2)
+            + d3 * (a.SSkew * a.CSTlt * (c - 1.0) + a.CSkew * a.CTilt * s);
+        let e3 = d1 * (a.CSSkw * a.CTlt2 * (c - 1.0) + a.STilt * s)
+            + d2 * (a.SSkew * a.CSTlt * (c - 1.0) - a.CSkew * a.CTilt * s)
+            + d3 * ((1.0 - a.SSkw2 * a.CTlt2) * c + a.SSkw2 * a.CTlt2);
+        let axis = d1 * (a.CSkew * a.CTilt) + d2 * a.STilt - d3 * (a.SSkew * a.CTilt);
+        (e1, e2, e3, axis)
     }
 }
