@@ -356,72 +356,6 @@ pub struct ServoParams {
     pub tfin: TailFinParams,
 }
 
-/// The control-related inputs of the primary file and the furl file, with FAST's names and
-/// in the units FAST holds them after its input routine (radians, rad/s, fractions; the same
-/// as [`crate::input::fst::PrimaryFile`]). [`ServoParams::from_deck`] derives the model
-/// constants and applies the checks this module's formulas rely on.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DeckServoInputs {
-    pub NumBl: usize,
-    pub DT: f64,
-    pub YCMode: i32,
-    pub TYCOn: f64,
-    pub PCMode: i32,
-    pub TPCOn: f64,
-    pub VSContrl: i32,
-    pub VS_RtGnSp: f64,
-    pub VS_RtTq: f64,
-    pub VS_Rgn2K: f64,
-    pub VS_SlPc: f64,
-    pub GenModel: i32,
-    pub GenTiStr: bool,
-    pub GenTiStp: bool,
-    pub SpdGenOn: f64,
-    pub TimGenOn: f64,
-    pub TimGenOf: f64,
-    pub HSSBrMode: i32,
-    pub THSSBrDp: f64,
-    pub TiDynBrk: Option<f64>,
-    pub TTpBrDp: Vec<f64>,
-    pub TBDepISp: Vec<f64>,
-    pub TYawManS: f64,
-    pub TYawManE: f64,
-    pub NacYawF: f64,
-    pub TPitManS: Vec<f64>,
-    pub TPitManE: Vec<f64>,
-    pub BlPitch: Vec<f64>,
-    pub BlPitchF: Vec<f64>,
-    pub NacYaw: f64,
-    pub GBoxEff: f64,
-    pub GenEff: f64,
-    pub GBRatio: f64,
-    pub GBRevers: bool,
-    pub HSSBrTqF: f64,
-    pub HSSBrDT: f64,
-    pub SIG_SlPc: f64,
-    pub SIG_SySp: f64,
-    pub SIG_RtTq: f64,
-    pub SIG_PORt: f64,
-    pub TEC_Freq: f64,
-    pub TEC_NPol: i32,
-    pub TEC_SRes: f64,
-    pub TEC_RRes: f64,
-    pub TEC_VLL: f64,
-    pub TEC_SLR: f64,
-    pub TEC_RLR: f64,
-    pub TEC_MR: f64,
-    pub YawSpr: f64,
-    pub YawDamp: f64,
-    pub YawNeut: f64,
-    /// Teeter inputs (2-bladers only; `None` for 3 blades).
-    pub teeter: Option<TeeterParams>,
-    pub TBDrConN: f64,
-    pub TBDrConD: f64,
-    pub TpBrDT: f64,
-    /// Furl-file inputs when Furling is on.
-    pub furl: Option<DeckFurl>,
-}
-
 /// Furl-file spring/damper and tail-fin inputs (angles in rad). The
 /// rotor-furl values are in `rfrl`, the tail-furl values in `tfrl`, with the RFrl/TFrl prefix
 /// dropped (`rfrl.USSP` is RFrlUSSP).
@@ -436,15 +370,15 @@ pub struct DeckFurl {
 }
 
 impl ServoParams {
-    /// FAST_IO.f90's derived constants for the control inputs, with the checks that guard
-    /// this module's divisions. `deck` names the file in messages.
-    /// `line_of` gives the line a variable was read from, for messages.
-    pub fn from_deck(
-        d: &DeckServoInputs,
-        deck: &std::path::Path,
-        line_of: &dyn Fn(&str) -> Option<usize>,
+    /// FAST_IO.f90's derived constants for the control inputs of a primary file (and of the
+    /// furl file when the deck furls), with the checks that guard this module's divisions;
+    /// messages name the primary file's lines.
+    pub fn from_primary(
+        d: &crate::input::fst::PrimaryFile,
+        furl: Option<DeckFurl>,
     ) -> Result<Self, crate::error::InputError> {
         use crate::error::InputError;
+        let (deck, line_of) = (&d.path, |v: &str| d.line_of(v));
         let bad = |var: &str, msg: String| Err(InputError::invalid(deck, line_of(var), var, msg));
         let nb = d.NumBl;
         for (name, v) in [
@@ -508,11 +442,21 @@ impl ServoParams {
         if (d.VSContrl == 0 || d.VSContrl == 2) && d.GenEff <= 0.0 && !(d.VSContrl == 0 && d.GenModel == 2) {
             return bad("GenEff", format!("must be greater than zero, found {}", d.GenEff));
         }
-        let teeter = match (&d.teeter, nb) {
-            (Some(t), 2) => t.clone(),
-            _ => TeeterParams::default(),
+        let teeter = if nb == 2 {
+            TeeterParams {
+                TeetMod: d.TeetMod,
+                TeetDmpP: d.TeetDmpP,
+                TeetDmp: d.TeetDmp,
+                TeetCDmp: d.TeetCDmp,
+                TeetSStP: d.TeetSStP,
+                TeetHStP: d.TeetHStP,
+                TeetSSSp: d.TeetSSSp,
+                TeetHSSp: d.TeetHSSp,
+            }
+        } else {
+            TeeterParams::default()
         };
-        let (rfrl, tfrl, tfin) = match &d.furl {
+        let (rfrl, tfrl, tfin) = match &furl {
             Some(f) => (
                 f.rfrl.clone(),
                 f.tfrl.clone(),
@@ -576,90 +520,6 @@ impl ServoParams {
             tfrl,
             tfin,
         })
-    }
-}
-
-impl DeckServoInputs {
-    /// Gathers the control inputs of a primary file; `furl` carries the furl-file inputs when
-    /// the deck furls.
-    pub fn from_primary(pf: &crate::input::fst::PrimaryFile, furl: Option<DeckFurl>) -> Self {
-        DeckServoInputs {
-            NumBl: pf.NumBl,
-            DT: pf.DT,
-            YCMode: pf.YCMode,
-            TYCOn: pf.TYCOn,
-            PCMode: pf.PCMode,
-            TPCOn: pf.TPCOn,
-            VSContrl: pf.VSContrl,
-            VS_RtGnSp: pf.VS_RtGnSp,
-            VS_RtTq: pf.VS_RtTq,
-            VS_Rgn2K: pf.VS_Rgn2K,
-            VS_SlPc: pf.VS_SlPc,
-            GenModel: pf.GenModel,
-            GenTiStr: pf.GenTiStr,
-            GenTiStp: pf.GenTiStp,
-            SpdGenOn: pf.SpdGenOn,
-            TimGenOn: pf.TimGenOn,
-            TimGenOf: pf.TimGenOf,
-            HSSBrMode: pf.HSSBrMode,
-            THSSBrDp: pf.THSSBrDp,
-            TiDynBrk: pf.TiDynBrk,
-            TTpBrDp: pf.TTpBrDp.clone(),
-            TBDepISp: pf.TBDepISp.clone(),
-            TYawManS: pf.TYawManS,
-            TYawManE: pf.TYawManE,
-            NacYawF: pf.NacYawF,
-            TPitManS: pf.TPitManS.clone(),
-            TPitManE: pf.TPitManE.clone(),
-            BlPitch: pf.BlPitch.clone(),
-            BlPitchF: pf.BlPitchF.clone(),
-            NacYaw: pf.NacYaw,
-            GBoxEff: pf.GBoxEff,
-            GenEff: pf.GenEff,
-            GBRatio: pf.GBRatio,
-            GBRevers: pf.GBRevers,
-            HSSBrTqF: pf.HSSBrTqF,
-            HSSBrDT: pf.HSSBrDT,
-            SIG_SlPc: pf.SIG_SlPc,
-            SIG_SySp: pf.SIG_SySp,
-            SIG_RtTq: pf.SIG_RtTq,
-            SIG_PORt: pf.SIG_PORt,
-            TEC_Freq: pf.TEC_Freq,
-            TEC_NPol: pf.TEC_NPol,
-            TEC_SRes: pf.TEC_SRes,
-            TEC_RRes: pf.TEC_RRes,
-            TEC_VLL: pf.TEC_VLL,
-            TEC_SLR: pf.TEC_SLR,
-            TEC_RLR: pf.TEC_RLR,
-            TEC_MR: pf.TEC_MR,
-            YawSpr: pf.YawSpr,
-            YawDamp: pf.YawDamp,
-            YawNeut: pf.YawNeut,
-            teeter: (pf.NumBl == 2).then(|| TeeterParams {
-                TeetMod: pf.TeetMod,
-                TeetDmpP: pf.TeetDmpP,
-                TeetDmp: pf.TeetDmp,
-                TeetCDmp: pf.TeetCDmp,
-                TeetSStP: pf.TeetSStP,
-                TeetHStP: pf.TeetHStP,
-                TeetSSSp: pf.TeetSSSp,
-                TeetHSSp: pf.TeetHSSp,
-            }),
-            TBDrConN: pf.TBDrConN,
-            TBDrConD: pf.TBDrConD,
-            TpBrDT: pf.TpBrDT,
-            furl,
-        }
-    }
-}
-
-impl ServoParams {
-    /// [`ServoParams::from_deck`] for a primary file (messages carry its lines).
-    pub fn from_primary(
-        pf: &crate::input::fst::PrimaryFile,
-        furl: Option<DeckFurl>,
-    ) -> Result<Self, crate::error::InputError> {
-        Self::from_deck(&DeckServoInputs::from_primary(pf, furl), &pf.path, &|v| pf.line_of(v))
     }
 }
 
