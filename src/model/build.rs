@@ -121,9 +121,13 @@ impl Turbine {
             )));
         }
         if self.features.TorsDOF {
-            return Err(crate::Error::Unsupported(
-                "TorsDOF = True needs torsion mode shapes (CurveFAST blade files); FAST blade files have none".into(),
-            ));
+            if let Some(k) = (0..nb).find(|&k| self.blades.CurveExt.get(k).is_none_or(|e| e.is_none())) {
+                return Err(crate::Error::Unsupported(format!(
+                    "TorsDOF = True needs the torsion mode of a CurveFAST blade file (section BLADE TORSION AND \
+                     FINITE-ELEMENT MODE SHAPES, written by curvefem); the file of blade {} has none",
+                    k + 1
+                )));
+            }
         }
         self.derive_input();
 
@@ -202,6 +206,19 @@ impl Turbine {
             b.EAOffBFlp[k] = ib.EAOffBFlp;
             b.EAOffBEdg[k] = ib.EAOffBEdg;
         }
+        // CurveFAST SwpMassCor (remark under eq. 3.24): the node mass carries the length of
+        // the swept or curved reference axis over the element, not just DRNodes
+        for k in 0..nb {
+            if self.blades.CurveExt.get(k).is_some_and(|e| e.as_ref().is_some_and(|e| e.SwpMassCor)) {
+                let root = [blades[k].PrecrvRef.first().copied().unwrap_or(0.0), blades[k].PreswpRef.first().copied().unwrap_or(0.0)];
+                let (_, slope) = self.ref_axis(k, root);
+                let b = &mut self.blades;
+                for j in 0..b.BldNodes {
+                    b.MassB[k][j] *= super::curve::swept_length_factor(slope[j]);
+                }
+            }
+        }
+        let b = &mut self.blades;
         self.modes.BladeShapes = Arc::new(PolynomialModeShapes {
             BldFlexL: b.BldFlexL,
             BldFl1Sh: self.modes.BldFl1Sh.clone(),
@@ -349,7 +366,7 @@ impl Turbine {
             flag[d.DOF_BF[k][0]] = f.FlapDOF1;
             flag[d.DOF_BF[k][1]] = f.FlapDOF2;
             flag[d.DOF_BE[k][0]] = f.EdgeDOF;
-            flag[d.DOF_BT[k][0]] = f.TorsDOF && self.modes.BladeShapes.has_mode(super::BladeMode::Torsion1);
+            flag[d.DOF_BT[k][0]] = f.TorsDOF && self.blades.CurveExt.get(k).is_some_and(|e| e.is_some());
         }
         if nb == 2 {
             flag[DOF_Teet] = f.TeetDOF;

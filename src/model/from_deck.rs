@@ -393,8 +393,12 @@ impl Turbine {
         t.modes.BldEdgSh = blades.iter().map(|f| f.BldEdgSh).collect();
         t.modes.CalcBModes = blades.iter().map(|f| f.CalcBMode.unwrap_or(false)).collect();
 
+        // CurveFAST blade-file extensions, checked against AeroDyn's nodes (table 2.1)
+        t.blades.CurveExt = super::curve::read_extensions(blades, &aero.RElm, p.TipRad)?;
+
         let tables: Vec<BladeStations> = blades.iter().map(|f| blade_stations(f)).collect();
         t.complete(&tables, &tower_stations(tower), aero)?;
+        t.build_curve(blades)?;
         Ok(t)
     }
 

@@ -35,6 +35,7 @@
 
 pub mod build;
 pub mod coeff;
+pub mod curve;
 pub mod from_deck;
 pub mod dofs;
 pub mod init;

@@ -99,6 +99,11 @@ pub struct Blades {
     /// Axial-reduction terms `AxRedBld[k][i][l][j]`, i, l over (flap 1, flap 2, edge 1),
     /// j in `0..=TipNode`.
     pub AxRedBld: Vec<[[Vec<f64>; 3]; 3]>,
+    /// CurveFAST blade-file extension per blade (`None`: a FAST v7 blade file).
+    pub CurveExt: Vec<Option<crate::fem::ext::CurveExt>>,
+    /// The CurveFAST blade description built from it (see [`super::curve`]); `None` for
+    /// FAST v7 blade files, which then run exactly as FAST v7 runs them.
+    pub Curve: Vec<Option<super::curve::CurveBlade>>,
 }
 
 /// FAST module Tower.

@@ -329,9 +329,6 @@ pub fn check_supported(fst: &crate::input::fst::PrimaryFile) -> crate::Result<()
             fst.PtfmModel
         )));
     }
-    if fst.TorsDOF {
-        return Err(crate::Error::Unsupported(format!("{name}: TorsDOF (the CurveFAST blade torsion DOF) is not supported yet")));
-    }
     if fst.ADAMSPrep == 2 || fst.ADAMSPrep == 3 {
         log::warn!("{name}: ADAMSPrep = {}: no ADAMS dataset is written; running the FAST simulation only", fst.ADAMSPrep);
     }

@@ -53,6 +53,26 @@ fn row(t: &Matrix3<f64>, r: usize, x1: &V3, x2: &V3, x3: &V3) -> V3 {
     x1 * t[(r, 0)] + x2 * t[(r, 1)] + x3 * t[(r, 2)]
 }
 
+/// The deflected element system of a CurveFAST blade node in j components (section 3.2,
+/// eqs. 3.2-3.3): the structurally twisted axes, turned onto the undeflected reference-axis
+/// tangent (`RefRot`, TransMat), then by the small rotation of the eigenvector rotations
+/// summed over the modes (SmllRotTrans of Σ q_m {rx, ry, rz}_m). Returns n1, n2, n3 and
+/// whether the rotation was large.
+pub fn curve_element_frame(bp: &BladeParams, j: usize, cts: f64, sts: f64, q: &[f64; 4]) -> ([Vector3<f64>; 3], bool) {
+    let ph = &bp.Phi[j];
+    let mut th = [0.0; 3];
+    for (m, qm) in q.iter().enumerate() {
+        for c in 0..3 {
+            th[c] += qm * ph[m][3 + c];
+        }
+    }
+    let (a, large) = smll_rot_trans(th[0], th[1], th[2]);
+    let r0 = &bp.RefRot[j];
+    let at = a.transpose();
+    let l = [Vector3::new(cts, -sts, 0.0), Vector3::new(sts, cts, 0.0), Vector3::new(0.0, 0.0, 1.0)];
+    ([at * (r0 * l[0]), at * (r0 * l[1]), at * (r0 * l[2])], large)
+}
+
 /// Per blade-node triads.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct NodeTriads {
@@ -293,23 +313,31 @@ impl CoordSys {
             let f1 = di.DOF_BF[k][0];
             let f2 = di.DOF_BF[k][1];
             let e1 = di.DOF_BE[k];
+            let q4 = [QT[f1], QT[f2], QT[e1], QT[di.DOF_BT[k]]];
             for j in 0..p.BldNodes {
                 let (cts, sts) = (bp.CThetaS[j], bp.SThetaS[j]);
-                let lj1 = j1 * cts - j2 * sts;
-                let lj2 = j1 * sts + j2 * cts;
-                let lj3 = j3;
-                let sf = &bp.TwistedSF[j];
-                let theta_oop = sf[0][0][1] * QT[f1] + sf[0][1][1] * QT[f2] + sf[0][2][1] * QT[e1];
-                let theta_ip = -sf[1][0][1] * QT[f1] - sf[1][1][1] * QT[f2] - sf[1][2][1] * QT[e1];
-                let theta_lxb = cts * theta_ip - sts * theta_oop;
-                let theta_lyb = sts * theta_ip + cts * theta_oop;
-                let (tm, large) = smll_rot_trans(theta_lxb, theta_lyb, 0.0);
-                if large {
-                    self.large_rotation = Some("blade deflection");
-                }
-                let n1 = row(&tm, 0, &lj1, &lj2, &lj3);
-                let n2 = row(&tm, 1, &lj1, &lj2, &lj3);
-                let n3 = row(&tm, 2, &lj1, &lj2, &lj3);
+                let (n1, n2, n3) = if bp.curve {
+                    let (n, large) = curve_element_frame(bp, j, cts, sts, &q4);
+                    if large {
+                        self.large_rotation = Some("blade deflection");
+                    }
+                    let jv = |v: &Vector3<f64>| j1 * v.x + j2 * v.y + j3 * v.z;
+                    (jv(&n[0]), jv(&n[1]), jv(&n[2]))
+                } else {
+                    let lj1 = j1 * cts - j2 * sts;
+                    let lj2 = j1 * sts + j2 * cts;
+                    let lj3 = j3;
+                    let sf = &bp.TwistedSF[j];
+                    let theta_oop = sf[0][0][1] * QT[f1] + sf[0][1][1] * QT[f2] + sf[0][2][1] * QT[e1];
+                    let theta_ip = -sf[1][0][1] * QT[f1] - sf[1][1][1] * QT[f2] - sf[1][2][1] * QT[e1];
+                    let theta_lxb = cts * theta_ip - sts * theta_oop;
+                    let theta_lyb = sts * theta_ip + cts * theta_oop;
+                    let (tm, large) = smll_rot_trans(theta_lxb, theta_lyb, 0.0);
+                    if large {
+                        self.large_rotation = Some("blade deflection");
+                    }
+                    (row(&tm, 0, &lj1, &lj2, &lj3), row(&tm, 1, &lj1, &lj2, &lj3), row(&tm, 2, &lj1, &lj2, &lj3))
+                };
                 let cpts = cp * cts - sp * sts;
                 let spts = cp * sts + sp * cts;
                 let m1 = n1 * cpts + n2 * spts;

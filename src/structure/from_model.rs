@@ -176,8 +176,49 @@ impl StructParams {
                 TipMass: m.TipMass[k],
                 CosPreC: c.CosPreC[k],
                 SinPreC: c.SinPreC[k],
+                ..Default::default()
             });
+            if let Some(cb) = b.Curve.get(k).and_then(|c| c.as_ref()) {
+                let bp = p.blades.last_mut().expect("just pushed");
+                bp.curve = true;
+                bp.Phi = cb.Phi.clone();
+                bp.AxRed4 = cb.AxRed.clone();
+                bp.KB4 = cb.KB;
+                bp.CB4 = cb.CB;
+                bp.InerBTor = cb.InerBTor.clone();
+                bp.RefAxis = cb.RefAxis.clone();
+                bp.RefRot = cb.RefSlope[..bn].iter().map(|s| tangent_rotation(s[0], s[1])).collect();
+            }
         }
         p
+    }
+}
+
+/// The rotation (j components) taking j3 onto the unit tangent of a reference axis with
+/// slopes `s1 = dh1/dr`, `s2 = dh2/dr` about the axis j3 x tangent (Rodrigues): the
+/// undeflected local element system of section 3.2 (CurveFAST's TransMat).
+pub fn tangent_rotation(s1: f64, s2: f64) -> nalgebra::Matrix3<f64> {
+    use nalgebra::{Matrix3, Vector3};
+    let t = Vector3::new(s1, s2, 1.0).normalize();
+    let k = Vector3::new(-t.y, t.x, 0.0); // j3 x t, |k| = sin(angle)
+    let s2n = k.norm_squared();
+    if s2n == 0.0 {
+        return Matrix3::identity();
+    }
+    let kx = Matrix3::new(0.0, -k.z, k.y, k.z, 0.0, -k.x, -k.y, k.x, 0.0);
+    Matrix3::identity() + kx + kx * kx * ((1.0 - t.z) / s2n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tangent_rotation_maps_j3_to_the_tangent() {
+        let r = tangent_rotation(0.2, -0.3);
+        let t = nalgebra::Vector3::new(0.2, -0.3, 1.0).normalize();
+        assert!((r * nalgebra::Vector3::z() - t).norm() < 1e-14);
+        assert!((r * r.transpose() - nalgebra::Matrix3::identity()).norm() < 1e-14);
+        assert_eq!(tangent_rotation(0.0, 0.0), nalgebra::Matrix3::identity());
     }
 }

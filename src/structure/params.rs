@@ -122,6 +122,24 @@ pub struct BladeParams {
     pub TipMass: f64,
     pub CosPreC: f64,
     pub SinPreC: f64,
+    /// CurveFAST blade (docs/curvefast-dynamics.md): the fields below drive the kinematics
+    /// and kinetics instead of TwistedSF/AxRedBld/KBF/KBE. False for FAST v7 blade files.
+    pub curve: bool,
+    /// `Phi[node][m][c]`, m = F1, F2, E1, T1; c = ux, uy, uz, rx, ry, rz in the j system
+    /// (eqs. 3.3, 3.5), nodes `0..=BldNodes`.
+    pub Phi: Vec<[[f64; 6]; 4]>,
+    /// `AxRed4[node][m][l]`: S_ml of eq. 3.13, nodes `0..=BldNodes`.
+    pub AxRed4: Vec<[[f64; 4]; 4]>,
+    /// Generalized stiffness (eq. 3.29) and damping (eq. 3.35) over F1, F2, E1, T1.
+    pub KB4: [[f64; 4]; 4],
+    pub CB4: [[f64; 4]; 4],
+    /// Element twist inertia (InerBFlp + InerBEdg) DRNodes + SmllNmbr (kg m^2), eq. 3.24.
+    pub InerBTor: Vec<f64>,
+    /// Undeflected reference-axis offsets along j1, j2 (m), eq. 3.4, nodes `0..=BldNodes`.
+    pub RefAxis: Vec<[f64; 2]>,
+    /// Undeflected element rotation taking j3 onto the local reference-axis tangent (j
+    /// components, applied to column vectors), nodes `0..BldNodes`.
+    pub RefRot: Vec<nalgebra::Matrix3<f64>>,
 }
 
 /// The structural parameters of the turbine, under FAST's names.

@@ -232,7 +232,7 @@ impl DofSets {
             }
         }
         for k in 0..nb {
-            for i in [di.DOF_BF[k][0], di.DOF_BE[k], di.DOF_BF[k][1]] {
+            for i in [di.DOF_BF[k][0], di.DOF_BE[k], di.DOF_BF[k][1], di.DOF_BT[k]] {
                 if f[i] {
                     self.PSE[k].push(i);
                     self.PSBE[k].push(i);
@@ -255,9 +255,13 @@ pub struct BladeNodeKin {
     /// QD2T-independent acceleration.
     pub LinAccESt: V3,
     pub PLinVelES: Partials,
-    /// Partial angular velocities of the element frame for F1, F2, E1 (the other DOFs share
-    /// the hub's, PAngVelEH).
-    pub PAngVelEM: [V3; 3],
+    /// Partial angular velocities of the element frame for F1, F2, E1 and (CurveFAST) T1;
+    /// the other DOFs share the hub's, PAngVelEH.
+    pub PAngVelEM: [V3; 4],
+    /// Angular velocity of the element and its QD2T-independent acceleration (CurveFAST
+    /// blades only: the element twist inertia of eq. 3.24 needs them).
+    pub AngVelEM: V3,
+    pub AngAccEMt: V3,
     /// Angular deflection of the element relative to the hub (AngPosHM), tip only in FAST.
     pub AngPosHM: V3,
 }
@@ -271,7 +275,9 @@ impl Default for BladeNodeKin {
             LinVelES: Z3,
             LinAccESt: Z3,
             PLinVelES: ZP,
-            PAngVelEM: [Z3; 3],
+            PAngVelEM: [Z3; 4],
+            AngVelEM: Z3,
+            AngAccEMt: Z3,
             AngPosHM: Z3,
         }
     }
@@ -511,6 +517,8 @@ fn pangvel_em(di: &DofIndex, n: &BladeNodeKin, pH: &Partials, k: usize, i: usize
         n.PAngVelEM[1]
     } else if i == di.DOF_BE[k] {
         n.PAngVelEM[2]
+    } else if i == di.DOF_BT[k] {
+        n.PAngVelEM[3]
     } else {
         pH[i][0]
     }
@@ -766,6 +774,31 @@ impl RtHS {
             let bp = &p.blades[k];
             let (j1, j2, j3) = (self.cs.j1[k], self.cs.j2[k], self.cs.j3[k]);
             let (qf1, qf2, qe1) = (QT[di.DOF_BF[k][0]], QT[di.DOF_BF[k][1]], QT[di.DOF_BE[k]]);
+            if bp.curve {
+                // eqs. 3.4-3.5 and 3.13: undeflected offsets h1, h2, eigenvector translations,
+                // axial reduction along j3
+                let q4 = [qf1, qf2, qe1, QT[di.DOF_BT[k]]];
+                for j in 0..=p.BldNodes {
+                    let (ph, ax, h) = (&bp.Phi[j], &bp.AxRed4[j], bp.RefAxis[j]);
+                    let r = if j == p.BldNodes { p.BldFlexL } else { p.RNodes[j] };
+                    let mut u = [h[0], h[1], r];
+                    let mut red = 0.0;
+                    for m in 0..4 {
+                        for c in 0..3 {
+                            u[c] += q4[m] * ph[m][c];
+                        }
+                        for l in 0..4 {
+                            red += ax[m][l] * q4[m] * q4[l];
+                        }
+                    }
+                    let rS0S = j1 * u[0] + j2 * u[1] + j3 * (u[2] - 0.5 * red);
+                    let n = &mut self.blade[k][j];
+                    n.rS0S = rS0S;
+                    n.rQS = rS0S + j3 * p.HubRad;
+                    n.rS = n.rQS + self.rQ;
+                }
+                continue;
+            }
             for j in 0..=p.BldNodes {
                 let sf = &bp.TwistedSF[j];
                 let ax = &bp.AxRedBld[j];
@@ -908,12 +941,25 @@ impl RtHS {
             let bp = &p.blades[k];
             let (j1, j2) = (self.cs.j1[k], self.cs.j2[k]);
             let (f1, f2, e1) = (di.DOF_BF[k][0], di.DOF_BF[k][1], di.DOF_BE[k]);
+            if bp.curve {
+                let j3 = self.cs.j3[k];
+                let q4 = [QT[f1], QT[f2], QT[e1], QT[di.DOF_BT[k]]];
+                for j in 0..=p.BldNodes {
+                    let ph = &bp.Phi[j];
+                    let m: [V3; 4] = std::array::from_fn(|m| j1 * ph[m][3] + j2 * ph[m][4] + j3 * ph[m][5]);
+                    let n = &mut self.blade[k][j];
+                    n.PAngVelEM = m;
+                    n.AngPosHM = m[0] * q4[0] + m[1] * q4[1] + m[2] * q4[2] + m[3] * q4[3];
+                }
+                continue;
+            }
             for j in 0..=p.BldNodes {
                 let sf = &bp.TwistedSF[j];
                 let m = [
                     -j1 * sf[1][0][1] + j2 * sf[0][0][1],
                     -j1 * sf[1][1][1] + j2 * sf[0][1][1],
                     -j1 * sf[1][2][1] + j2 * sf[0][2][1],
+                    Z3,
                 ];
                 let n = &mut self.blade[k][j];
                 n.PAngVelEM = m;
@@ -1031,6 +1077,59 @@ impl RtHS {
             let (f1, f2, e1) = (di.DOF_BF[k][0], di.DOF_BF[k][1], di.DOF_BE[k]);
             let (qf1, qf2, qe1) = (QT[f1], QT[f2], QT[e1]);
             let (vf1, vf2, ve1) = (QDT[f1], QDT[f2], QDT[e1]);
+            if bp.curve {
+                let AngAccEHt = self.AngAccEHt;
+                let dof4 = [f1, f2, e1, di.DOF_BT[k]];
+                let q4 = [qf1, qf2, qe1, QT[dof4[3]]];
+                let v4 = [vf1, vf2, ve1, QDT[dof4[3]]];
+                for j in 0..=p.BldNodes {
+                    let (ph, ax) = (&bp.Phi[j], &bp.AxRed4[j]);
+                    let n = &mut self.blade[k][j];
+                    let rQS = n.rQS;
+                    let EwHXrQS = cross(&AngVelEH, &rQS);
+                    let ps = &mut n.PLinVelES;
+                    ps[DOF_Sg] = pQ[DOF_Sg];
+                    ps[DOF_Sw] = pQ[DOF_Sw];
+                    ps[DOF_Hv] = pQ[DOF_Hv];
+                    for &i in PH {
+                        ps[i] = pQ[i];
+                    }
+                    // eqs. 3.14-3.21: partial velocities of the modes with the axial-reduction terms
+                    let mut LinVelHS = Z3;
+                    let mut acc = Z3;
+                    let mut wM = AngVelEH;
+                    let mut aM = AngAccEHt;
+                    for m in 0..4 {
+                        let (mut sq, mut sv) = (0.0, 0.0);
+                        for l in 0..4 {
+                            sq += ax[m][l] * q4[l];
+                            sv += ax[m][l] * v4[l];
+                        }
+                        let d = dof4[m];
+                        ps[d][0] = j1 * ph[m][0] + j2 * ph[m][1] + j3 * (ph[m][2] - sq);
+                        ps[d][1] = cross(&AngVelEH, &ps[d][0]) - j3 * sv;
+                        LinVelHS += ps[d][0] * v4[m];
+                        acc += ps[d][1] * v4[m];
+                        wM += n.PAngVelEM[m] * v4[m];
+                        aM += cross(&AngVelEH, &n.PAngVelEM[m]) * v4[m];
+                    }
+                    let mut vel = LinVelHS + self.LinVelEZ;
+                    let w = EwHXrQS + LinVelHS;
+                    for &i in PH {
+                        ps[i][0] += cross(&pH[i][0], &rQS);
+                        ps[i][1] += cross(&pH[i][0], &w) + cross(&pH[i][1], &rQS);
+                        vel += ps[i][0] * QDT[i];
+                        acc += ps[i][1] * QDT[i];
+                    }
+                    n.LinVelES = vel;
+                    n.LinAccESt = acc;
+                    n.AngVelEM = wM;
+                    n.AngAccEMt = aM;
+                }
+                let tip_vel = self.blade[k][p.BldNodes].LinVelES;
+                self.LinVelESm2[k] = tip_vel.dot(&self.cs.nodes[k][p.BldNodes - 1].m2);
+                continue;
+            }
             for j in 0..=p.BldNodes {
                 let sf = &bp.TwistedSF[j];
                 let ax = &bp.AxRedBld[j];
@@ -1251,6 +1350,27 @@ impl RtHS {
                     let pam = pangvel_em(di, &self.blade[k][j], &self.PAngVelEH, k, i);
                     am[i][naug] += n.PLinVelES[i][0].dot(&t1) + pam.dot(&t3);
                 }
+                if bp.curve {
+                    // eq. 3.24: the element twist inertia, dyadic ((InerBFlp + InerBEdg)
+                    // DRNodes + SmllNmbr) n3 n3 about the deflected element axis
+                    let (jc, n3) = (bp.InerBTor[j], tr.n3);
+                    let jdy = |v: &V3| n3 * (jc * n3.dot(v));
+                    let pw = |i: usize| pangvel_em(di, n, &self.PAngVelEH, k, i);
+                    let trot = -jdy(&n.AngAccEMt) - cross(&n.AngVelEM, &jdy(&n.AngVelEM));
+                    for &i in pse {
+                        PMomH0B[i] -= jdy(&pw(i));
+                    }
+                    MomH0Bt += trot;
+                    for (li, &l) in psbe.iter().enumerate() {
+                        let hl = jdy(&pw(l));
+                        for &i in &psbe[li..] {
+                            am[i][l] += pw(i).dot(&hl);
+                        }
+                    }
+                    for &i in psbe {
+                        am[i][naug] += pw(i).dot(&trot);
+                    }
+                }
             }
             for &i in pse {
                 PFrcPRot[i] += PFrcS0B[i];
@@ -1268,6 +1388,20 @@ impl RtHS {
                 }
             }
             let (bf1, bf2, be1) = (di.DOF_BF[k][0], di.DOF_BF[k][1], di.DOF_BE[k]);
+            if bp.curve {
+                // eqs. 3.28-3.29 (elastic) and 3.35 (damping) over F1, F2, E1, T1
+                let dof4 = [bf1, bf2, be1, di.DOF_BT[k]];
+                for m in 0..4 {
+                    if f[dof4[m]] {
+                        let mut s = 0.0;
+                        for l in 0..4 {
+                            s += -bp.KB4[m][l] * QT[dof4[l]] - bp.CB4[m][l] * QDT[dof4[l]];
+                        }
+                        am[dof4[m]][naug] += s;
+                    }
+                }
+                continue;
+            }
             if f[bf1] {
                 am[bf1][naug] += -bp.KBF[0][0] * QT[bf1] - bp.KBF[0][1] * QT[bf2] - bp.CBF[0][0] * QDT[bf1] - bp.CBF[0][1] * QDT[bf2];
             }
