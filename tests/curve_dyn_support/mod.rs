@@ -1,0 +1,124 @@
+//! Shared set-up of the CurveFAST dynamics tests: the WindPACT 1.5 MW deck of CertTest 13
+//! with its blade files swapped for CurveFAST ones (tests/data/curve, written by `curvefem`
+//! from tests/data/curve/*.fem), run without aerodynamics or controls.
+#![allow(dead_code, non_snake_case)]
+
+use std::path::{Path, PathBuf};
+
+use curvefast::input::blade::BladeFile;
+use curvefast::input::deck::Deck;
+use curvefast::input::fst::PrimaryFile;
+use curvefast::model::{AeroNodes, Turbine};
+use curvefast::output::calcouts::{OutputInputs, OutputParams};
+use curvefast::sim::{MemorySink, RunConfig, SimForcing, Simulation};
+use curvefast::structure::params::{Dofs, StructParams, MAXDOF};
+use curvefast::structure::rths::{Forcing, Loads, NoForcing, RtHS, StructInputs};
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+pub fn data(name: &str) -> PathBuf {
+    root().join("tests/data/curve").join(name)
+}
+
+pub fn test13() -> Deck {
+    Deck::load(&root().join("legacy_inputs/fast-v7.00.01a-certtest/Test13.fst")).expect("Test13 deck")
+}
+
+/// Every DOF off, no gravity, no aerodynamics, rotor parked: the blade modes alone.
+pub fn vacuum(p: &mut PrimaryFile) {
+    p.Gravity = 0.0;
+    p.CompAero = false;
+    p.RotSpeed = 0.0;
+    p.GenDOF = false;
+    p.DrTrDOF = false;
+    p.YawDOF = false;
+    p.TeetDOF = false;
+    p.TwFADOF1 = false;
+    p.TwFADOF2 = false;
+    p.TwSSDOF1 = false;
+    p.TwSSDOF2 = false;
+    p.OoPDefl = 0.0;
+    p.IPDefl = 0.0;
+}
+
+/// The deck's turbine with `blade` (a blade file path) on every blade and `edit` applied to
+/// the primary file.
+pub fn turbine(deck: &Deck, blade: Option<&Path>, edit: impl FnOnce(&mut PrimaryFile)) -> curvefast::Result<Turbine> {
+    let mut p = deck.primary.clone();
+    edit(&mut p);
+    let bf = match blade {
+        Some(path) => BladeFile::read(path)?,
+        None => deck.blades[0].clone(),
+    };
+    let blades: Vec<&BladeFile> = (0..p.NumBl).map(|_| &bf).collect();
+    let ad = deck.aerodyn.as_ref().expect("AeroDyn input");
+    Turbine::from_files_with(&p, &deck.tower, &blades, None, None, &AeroNodes::from_aerodyn(ad))
+}
+
+/// No loads at all (NoForcing) as a SimForcing.
+pub struct Quiet;
+impl Forcing for Quiet {
+    fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &RtHS, i: &mut StructInputs, d: &mut Dofs) -> curvefast::Result<()> {
+        NoForcing.control(t, q, qd, r, i, d)
+    }
+    fn loads(&mut self, t: f64, k: &RtHS, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], l: &mut Loads) -> curvefast::Result<()> {
+        NoForcing.loads(t, k, q, qd, l)
+    }
+}
+impl SimForcing for Quiet {
+    fn output_inputs(&mut self, _: f64, _: &RtHS) -> OutputInputs {
+        OutputInputs::default()
+    }
+}
+
+/// The start of a run of `t`: the structural parameters, DOF flags and initial states as
+/// the deck driver sets them, with `q_extra` added to the initial displacements.
+pub fn simulation(t: &Turbine, dt: f64, tmax: f64, q_extra: &[(usize, f64)]) -> Simulation {
+    let p = StructParams::from_turbine(t);
+    let ic = t.initial_conditions();
+    let mut q0 = [0.0; MAXDOF];
+    let mut qd0 = [0.0; MAXDOF];
+    let mut dofs = Dofs::default();
+    for i in 0..ic.Q.len().min(MAXDOF) {
+        q0[i] = ic.Q[i];
+        qd0[i] = ic.QD[i];
+        dofs.DOF_Flag[i] = ic.DOF_FlagInit[i];
+    }
+    for &(i, v) in q_extra {
+        q0[i] += v;
+    }
+    let mut inputs = StructInputs { YawNeut: t.yaw.YawNeut, YawRateNeut: t.yaw.YawRateNeut, ..Default::default() };
+    for (k, b) in t.cont.BlPitch.iter().enumerate().take(p.NumBl) {
+        inputs.BlPitch[k] = *b;
+    }
+    let cfg = RunConfig { DT: dt, TMax: tmax, TStart: 0.0, DecFact: 1, SttsTime: 1e9 };
+    Simulation::new(p, OutputParams::default(), dofs, &q0, &qd0, inputs, cfg).expect("simulation")
+}
+
+/// Runs `sim` to `tmax` and returns the time and the displacements of every DOF per step.
+pub fn history(sim: &mut Simulation, tmax: f64) -> (Vec<f64>, Vec<[f64; MAXDOF]>) {
+    let mut sink = MemorySink::default();
+    let (mut ts, mut qs) = (vec![sim.time()], vec![*sim.integ.q()]);
+    while sim.time() < tmax - 1e-9 {
+        sim.step(&mut Quiet, &mut sink).expect("step");
+        ts.push(sim.time());
+        qs.push(*sim.integ.q());
+    }
+    (ts, qs)
+}
+
+/// The mean frequency (Hz) of a signal from its upward zero crossings (linear interpolation).
+pub fn zero_crossing_frequency(t: &[f64], x: &[f64]) -> f64 {
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let mut ups = Vec::new();
+    for i in 1..x.len() {
+        let (a, b) = (x[i - 1] - mean, x[i] - mean);
+        if a < 0.0 && b >= 0.0 {
+            ups.push(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
+        }
+    }
+    assert!(ups.len() >= 3, "too few oscillations ({})", ups.len());
+    (ups.len() - 1) as f64 / (ups[ups.len() - 1] - ups[0])
+}
