@@ -52,7 +52,12 @@ pub fn turbine(deck: &Deck, blade: Option<&Path>, edit: impl FnOnce(&mut Primary
         Some(path) => BladeFile::read(path)?,
         None => deck.blades[0].clone(),
     };
-    let blades: Vec<&BladeFile> = (0..p.NumBl).map(|_| &bf).collect();
+    turbine_with_blade(deck, &bf, p)
+}
+
+/// The deck's turbine with the blade file `bf` on every blade and the primary file `p`.
+pub fn turbine_with_blade(deck: &Deck, bf: &BladeFile, p: PrimaryFile) -> curvefast::Result<Turbine> {
+    let blades: Vec<&BladeFile> = (0..p.NumBl).map(|_| bf).collect();
     let ad = deck.aerodyn.as_ref().expect("AeroDyn input");
     Turbine::from_files_with(&p, &deck.tower, &blades, None, None, &AeroNodes::from_aerodyn(ad))
 }
@@ -76,7 +81,11 @@ impl SimForcing for Quiet {
 /// The start of a run of `t`: the structural parameters, DOF flags and initial states as
 /// the deck driver sets them, with `q_extra` added to the initial displacements.
 pub fn simulation(t: &Turbine, dt: f64, tmax: f64, q_extra: &[(usize, f64)]) -> Simulation {
-    let p = StructParams::from_turbine(t);
+    simulation_with(t, StructParams::from_turbine(t), dt, tmax, q_extra)
+}
+
+/// [`simulation`] with the structural parameters given (e.g. edited).
+pub fn simulation_with(t: &Turbine, p: StructParams, dt: f64, tmax: f64, q_extra: &[(usize, f64)]) -> Simulation {
     let ic = t.initial_conditions();
     let mut q0 = [0.0; MAXDOF];
     let mut qd0 = [0.0; MAXDOF];
@@ -121,4 +130,32 @@ pub fn zero_crossing_frequency(t: &[f64], x: &[f64]) -> f64 {
     }
     assert!(ups.len() >= 3, "too few oscillations ({})", ups.len());
     (ups.len() - 1) as f64 / (ups[ups.len() - 1] - ups[0])
+}
+
+/// Runs `sim` to `tmax` and keeps the output channels `names` at every step.
+pub fn outputs(sim: &mut Simulation, tmax: f64, names: &[&str]) -> (Vec<f64>, Vec<Vec<f64>>) {
+    use curvefast::output::channels::{resolve, OutChannelSpec};
+    let mut sink = MemorySink::default();
+    let list: Vec<(String, usize)> = names.iter().map(|n| (n.to_string(), 1)).collect();
+    let spec = OutChannelSpec { NumBl: sim.p.NumBl, ..Default::default() };
+    sink.channels = resolve(&list, &spec, Path::new("test.fst")).expect("channels");
+    while sim.time() < tmax - 1e-9 {
+        sim.step(&mut Quiet, &mut sink).expect("step");
+    }
+    let cols = (0..names.len()).map(|c| sink.rows.iter().map(|r| r[c]).collect()).collect();
+    (sink.times, cols)
+}
+
+/// RMS and maximum of the difference of two signals, as fractions of the first one's range.
+pub fn diff_of_range(a: &[f64], b: &[f64]) -> (f64, f64) {
+    let (lo, hi) = a.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+    let range = (hi - lo).max(1e-30);
+    let n = a.len().min(b.len());
+    let (mut s, mut m) = (0.0f64, 0.0f64);
+    for i in 0..n {
+        let d = (a[i] - b[i]).abs();
+        s += d * d;
+        m = m.max(d);
+    }
+    ((s / n as f64).sqrt() / range, m / range)
 }
