@@ -46,3 +46,42 @@ fn straight_blade_frequencies_match_curvefem() {
 fn swept_blade_frequencies_match_curvefem() {
     check_blade("WP_Swept0_CurveFAST_Blade.dat");
 }
+
+/// The torsion channels: TwstDefl1 (TipRDzc1) carries the tip twist about the tip's axis
+/// (the torsion mode is normalised to 1 rad there), Q_BT1 / QD_BT1 / QD2_BT1 the torsion DOF.
+#[test]
+fn torsion_channels_carry_the_twist() {
+    let deck = test13();
+    let t = turbine(&deck, Some(&data("WP_Swept0_CurveFAST_Blade.dat")), |p| {
+        vacuum(p);
+        p.TorsDOF = true;
+        p.FlapDOF1 = false;
+        p.FlapDOF2 = false;
+        p.EdgeDOF = false;
+    })
+    .expect("turbine");
+    let bt = t.dofs.DOF_BT[0][0];
+    let tmax = 0.5;
+    let mut sim = simulation(&t, 0.001, tmax, &[(bt, 0.01)]);
+    let (ts, c) = outputs(&mut sim, tmax, &["TwstDefl1", "Q_BT1", "QD_BT1", "QD2_BT1", "Q_BT2", "TipRDzb1"]);
+    let r2d = 180.0 / std::f64::consts::PI;
+    let f = t.blades.CurveExt[0].as_ref().unwrap().FreqBT1;
+    let w2 = (std::f64::consts::TAU * f).powi(2);
+    let mut seen = 0.0f64;
+    // (from step 4: during the Runge-Kutta start-up the last RtHS call, whose QD2T CalcOuts
+    // reports as FAST's does, is not at the final state)
+    for i in 4..ts.len() - 1 {
+        // only the torsion DOF moves: the tip twist is the DOF itself (rz = 1 at the tip)
+        assert!((c[0][i] - c[1][i] * r2d).abs() < 1e-4 * 0.01 * r2d, "{} vs {}", c[0][i], c[1][i] * r2d);
+        assert_eq!(c[0][i], c[5][i]);
+        // velocity: central difference of the displacement; acceleration ≈ -ω² q
+        let v = (c[1][i + 1] - c[1][i - 1]) / (ts[i + 1] - ts[i - 1]);
+        assert!((v - c[2][i]).abs() < 0.02 * 0.01 * (w2.sqrt()), "QD_BT1 {} vs {v}", c[2][i]);
+        let h = ts[i + 1] - ts[i];
+        let a = (c[1][i + 1] - 2.0 * c[1][i] + c[1][i - 1]) / (h * h);
+        assert!((c[3][i] - a).abs() < 0.01 * w2 * 0.01, "QD2_BT1 {} vs {a} at step {i}", c[3][i]);
+        assert_eq!(c[4][i], 0.0);
+        seen = seen.max(c[1][i].abs());
+    }
+    assert!(seen > 0.009);
+}

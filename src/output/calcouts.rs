@@ -209,6 +209,23 @@ pub fn calc_outs(
             })
             .collect();
     }
+    // CurveFAST blades: the elements' angular accelerations, for the twist inertia in the
+    // gage moments
+    let mut AngAccEM: [Vec<V3>; MAXBL] = [Vec::new(), Vec::new(), Vec::new()];
+    for k in 0..nb {
+        if p.blades[k].curve {
+            let pse = r.sets.PSE[k].as_slice();
+            AngAccEM[k] = (0..p.BldNodes)
+                .map(|j| {
+                    let mut a = r.blade[k][j].AngAccEMt;
+                    for &i in pse {
+                        a += r.pangvel_em(k, j, i) * QD2T[i];
+                    }
+                    a
+                })
+                .collect();
+        }
+    }
     let LinAccET: Vec<V3> = r
         .tower
         .iter()
@@ -256,7 +273,13 @@ pub fn calc_outs(
         let bk = &r.blade[k];
         let (i1, i2, i3) = (cs.i1[k], cs.i2[k], cs.i3[k]);
         let (j1, j2, j3) = (cs.j1[k], cs.j2[k], cs.j3[k]);
-        let rSTipPSTip = bk[tip].rS0S - j3 * p.BldFlexL;
+        let bp = &p.blades[k];
+        // CurveFAST: deflection from the undeflected curved tip (eq. 3.4's offsets)
+        let rSTipPSTip = if bp.curve {
+            bk[tip].rS0S - j3 * p.BldFlexL - j1 * bp.RefAxis[tip][0] - j2 * bp.RefAxis[tip][1]
+        } else {
+            bk[tip].rS0S - j3 * p.BldFlexL
+        };
         let rOSTip = bk[tip].rS - r.rO;
         let xn = rOSTip.dot(&d1);
         let yn = -rOSTip.dot(&d3);
@@ -272,6 +295,17 @@ pub fn calc_outs(
         out.set(bl!("TipALzb", k), LinAccES[k][tip].dot(&nl.n3));
         out.set(bl!("TipRDxb", k), bk[tip].AngPosHM.dot(&j1) * R2D);
         out.set(bl!("TipRDyb", k), bk[tip].AngPosHM.dot(&j2) * R2D);
+        if bp.curve {
+            // TwstDefl: the tip's rotation about its undeflected axis (j3 for a straight
+            // blade), from the torsion DOF and the bending-twist coupling of the modes
+            let t = bp.RefRot[tip] * nalgebra::Vector3::z();
+            let axis = j1 * t.x + j2 * t.y + j3 * t.z;
+            out.set(bl!("TipRDzc", k), bk[tip].AngPosHM.dot(&axis) * R2D);
+        }
+        let bt = di.DOF_BT[k];
+        out.set(bl!("Q_BT", k), QT[bt]);
+        out.set(bl!("QD_BT", k), QDT[bt]);
+        out.set(bl!("QD2_BT", k), QD2T[bt]);
         let clr = if zn > 0.0 { (xn * xn + yn * yn + zn * zn).sqrt() } else { (xn * xn + yn * yn).sqrt() };
         out.set(bl!("TipClrnc", k), clr);
         for (gi, &gn) in op.BldGagNd.iter().enumerate().take(9) {
@@ -434,8 +468,25 @@ pub fn calc_outs(
                 let t = (bk[j].rS0S - r0).cross(&(r.FSAero[k][j] - (z2 * g + LinAccES[k][j]) * bp.MassB[j]));
                 m += (t + r.MMAero[k][j]) * p.DRNodes[j];
             }
-            let t = (j3 * (0.25 * p.DRNodes[gn])).cross(&(r.FSAero[k][gn] - (z2 * g + LinAccES[k][gn]) * bp.MassB[gn]));
-            m += (t + r.MMAero[k][gn]) * (0.5 * p.DRNodes[gn]);
+            if bp.curve {
+                // CurveFAST, section 3.5.2 with the curved geometry: the outboard half of the
+                // gage element lies along its deflected axis n3, and every element outboard
+                // carries its twist inertia moment (eq. 3.24)
+                let twist = |j: usize| {
+                    let (jc, n3, w) = (bp.InerBTor[j], cs.nodes[k][j].n3, bk[j].AngVelEM);
+                    let h = |v: &V3| n3 * (jc * n3.dot(v));
+                    -h(&AngAccEM[k][j]) - w.cross(&h(&w))
+                };
+                for j in (gn + 1)..p.BldNodes {
+                    m += twist(j);
+                }
+                let arm = cs.nodes[k][gn].n3 * (0.25 * p.DRNodes[gn]);
+                let t = arm.cross(&(r.FSAero[k][gn] - (z2 * g + LinAccES[k][gn]) * bp.MassB[gn]));
+                m += (t + r.MMAero[k][gn]) * (0.5 * p.DRNodes[gn]) + twist(gn) * 0.5;
+            } else {
+                let t = (j3 * (0.25 * p.DRNodes[gn])).cross(&(r.FSAero[k][gn] - (z2 * g + LinAccES[k][gn]) * bp.MassB[gn]));
+                m += (t + r.MMAero[k][gn]) * (0.5 * p.DRNodes[gn]);
+            }
             m *= 0.001;
             let n = &cs.nodes[k][gn];
             let (x, y, z) = (m.dot(&n.n1), m.dot(&n.n2), m.dot(&n.n3));

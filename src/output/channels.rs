@@ -2,7 +2,8 @@
 //!
 //! Every quantity FAST v7.00.01a can write to the `.out` file is one [`Channel`]; its
 //! discriminant is FAST's `AllOuts` index (the named parameters of module `Output` in
-//! FAST_Mods.f90, `Time = 0` to `Wave9Azi = 533`). Each channel carries the units string that
+//! FAST_Mods.f90, `Time = 0` to `Wave9Azi = 533`, then CurveFAST's blade torsion DOF
+//! `Q_BT1`, `QD_BT1`, `QD2_BT1`, ... `QD2_BT3` = 534-542). Each channel carries the units string that
 //! ChckOutLst writes into the header, the aliases ChckOutLst accepts for it (upper case, as its
 //! `SELECT CASE` spells them) and the rule by which ChckOutLst declares it invalid for a turbine
 //! configuration.
@@ -131,6 +132,7 @@ macro_rules! channel_table {
         /// One FAST v7 output quantity; the discriminant is FAST's `AllOuts` index.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
         #[repr(u16)]
+        #[allow(non_camel_case_types)]
         pub enum Channel {
             $( $var = $idx, )*
         }
@@ -683,6 +685,15 @@ channel_table! {
     Wave9Axi = 531, "(m/sec^2)", WaveKin(9), [];
     Wave9Ayi = 532, "(m/sec^2)", WaveKin(9), [];
     Wave9Azi = 533, "(m/sec^2)", WaveKin(9), [];
+    Q_BT1 = 534, "(rad)", Always, [];
+    QD_BT1 = 535, "(rad/s)", Always, [];
+    QD2_BT1 = 536, "(rad/s^2)", Always, [];
+    Q_BT2 = 537, "(rad)", Always, [];
+    QD_BT2 = 538, "(rad/s)", Always, [];
+    QD2_BT2 = 539, "(rad/s^2)", Always, [];
+    Q_BT3 = 540, "(rad)", Blade3, [];
+    QD_BT3 = 541, "(rad/s)", Blade3, [];
+    QD2_BT3 = 542, "(rad/s^2)", Blade3, [];
 }
 
 /// FAST's other names for channels, spelled as OutList.txt spells them, so that code can say
@@ -816,8 +827,9 @@ impl Channel {
 }
 
 impl Channel {
-    /// Number of channels, `Time` included (FAST's `AllOuts(0:533)`).
-    pub const COUNT: usize = 534;
+    /// Number of channels, `Time` included: FAST's `AllOuts(0:533)` and CurveFAST's
+    /// torsion-DOF displacement, velocity and acceleration per blade (534-542).
+    pub const COUNT: usize = 543;
 
     /// FAST's `AllOuts` index.
     pub fn index(self) -> usize {

@@ -187,7 +187,7 @@ impl StructParams {
                 bp.CB4 = cb.CB;
                 bp.InerBTor = cb.InerBTor.clone();
                 bp.RefAxis = cb.RefAxis.clone();
-                bp.RefRot = cb.RefSlope[..bn].iter().map(|s| tangent_rotation(s[0], s[1])).collect();
+                bp.RefRot = cb.RefSlope.iter().map(|s| tangent_rotation(s[0], s[1])).collect();
             }
         }
         p

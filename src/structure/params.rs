@@ -138,7 +138,7 @@ pub struct BladeParams {
     /// Undeflected reference-axis offsets along j1, j2 (m), eq. 3.4, nodes `0..=BldNodes`.
     pub RefAxis: Vec<[f64; 2]>,
     /// Undeflected element rotation taking j3 onto the local reference-axis tangent (j
-    /// components, applied to column vectors), nodes `0..BldNodes`.
+    /// components, applied to column vectors), nodes `0..=BldNodes`.
     pub RefRot: Vec<nalgebra::Matrix3<f64>>,
 }
 
