@@ -7,6 +7,7 @@ use super::bem::{reynolds, skew_correction, vind, GTechState, InductionInputs, I
 use super::beddoes::{self, BeddoesElement, BeddoesGlobal};
 use super::dynin::{DynInflow, RotorFlow};
 use super::params::{AeroParams, InflowModel, MultiTab, StallModel, WakeModel};
+use super::sweep::{sweep_correction, MAX_SWEEP_DEG, VERIFIED_SWEEP_DEG};
 use super::tower::Tower;
 use super::types::{AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
 use crate::inflow::{Wind, WindError};
@@ -95,6 +96,9 @@ pub struct AeroOutputs {
     /// blade (SaveVX, SaveVY, SaveVZ): `wind_at_elements[blade][k]`.
     pub wind_elements: Vec<usize>,
     pub wind_at_elements: Vec<Vec<[f64; 3]>>,
+    /// CurveFAST: local sweep angle Λ (rad) of eq. 3.26, [blade * nelm + element]; zero on
+    /// blades without the sweep correction.
+    pub sweep: Vec<f64>,
 }
 
 /// The AeroDyn module: parameters, wind, states and outputs.
@@ -120,6 +124,9 @@ pub struct AeroDyn {
     set_multab: Vec<Option<f64>>,
     pub linearize: bool,
     strike_warned: Cell<bool>,
+    /// CurveFAST SweepAero per blade: divide CD by cos²Λ (eq. 3.26).
+    sweep_aero: Vec<bool>,
+    sweep_warned: bool,
 }
 
 fn sim_err(time: f64, what: String, reason: impl std::fmt::Display) -> Error {
@@ -205,6 +212,13 @@ impl AeroDyn {
         let wind_elements: Vec<usize> =
             params.elements.iter().enumerate().filter(|(_, e)| e.print_wind).map(|(i, _)| i).collect();
         let wind_at_elements = vec![vec![[0.0; 3]; wind_elements.len()]; nb];
+        if config.sweep_aero.len() > nb {
+            return Err(Error::Unsupported(format!(
+                "AeroDyn: sweep-correction flags given for {} blades, the rotor has {nb}",
+                config.sweep_aero.len()
+            )));
+        }
+        let sweep_aero = (0..nb).map(|k| config.sweep_aero.get(k).copied().unwrap_or(false)).collect();
         Ok(AeroDyn {
             ftables,
             wind,
@@ -244,10 +258,13 @@ impl AeroDyn {
                 v_last_element: [0.0; 3],
                 wind_elements,
                 wind_at_elements,
+                sweep: vec![0.0; n],
             },
             set_multab: vec![None; n],
             linearize: false,
             strike_warned: Cell::new(false),
+            sweep_aero,
+            sweep_warned: false,
             params,
         })
     }
@@ -345,6 +362,15 @@ impl AeroDyn {
     }
     pub fn rotor_state(&self) -> &RotorState {
         &self.states.rotor
+    }
+    /// Whether blade `blade` (0-based) has CurveFAST's sweep-corrected drag (SweepAero).
+    pub fn sweep_aero(&self, blade: usize) -> bool {
+        self.sweep_aero.get(blade).copied().unwrap_or(false)
+    }
+    /// The local sweep angle Λ (rad) of the last load calculation (0-based indices); zero on a
+    /// blade without SweepAero.
+    pub fn sweep_angle(&self, blade: usize, element: usize) -> f64 {
+        self.outputs.sweep[blade * self.nelm + element]
     }
 
     /// AD_GetUndisturbedWind.
@@ -499,7 +525,8 @@ impl AeroDyn {
                 let nvec = cpitch * e0 + spitch * e1;
                 let vnw = nvec.dot(&v);
                 let vnb = -nvec.dot(&m.translation_vel);
-                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb)?;
+                let cd_factor = if self.sweep_aero[ib] { self.sweep_cd_factor(time, ib, j, markers)? } else { 1.0 };
+                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, cd_factor)?;
                 if self.states.dyn_infl || self.states.dyn_init {
                     let rs = self.states.rotor;
                     self.states
@@ -525,8 +552,34 @@ impl AeroDyn {
         Ok(&self.outputs.loads)
     }
 
+    /// CurveFAST eq. 3.26: the factor 1/cos²Λ on the drag coefficient of element `j` of blade
+    /// `ib` (see [`sweep_correction`]), saving Λ; warns once past the 20° the dissertation
+    /// verified and stops past 60°.
+    fn sweep_cd_factor(&mut self, time: f64, ib: usize, j: usize, markers: &AeroMarkers) -> Result<f64> {
+        let s = sweep_correction(&markers.blade_root[ib], &markers.hub.position, &markers.blade[ib][j]);
+        self.outputs.sweep[ib * self.nelm + j] = s.lambda;
+        let deg = s.lambda.to_degrees().abs();
+        if deg > MAX_SWEEP_DEG {
+            return Err(sim_err(
+                time,
+                format!("AeroDyn blade {} element {}", ib + 1, j + 1),
+                format!("local sweep angle {deg:.1} deg exceeds the {MAX_SWEEP_DEG} deg limit of the sweep correction (SweepAero)"),
+            ));
+        }
+        if deg > VERIFIED_SWEEP_DEG && !self.sweep_warned {
+            self.sweep_warned = true;
+            log::warn!(
+                "local sweep angle {deg:.1} deg at blade {} element {} (t = {time} s) is past the {VERIFIED_SWEEP_DEG} deg to which the sweep correction was verified",
+                ib + 1,
+                j + 1
+            );
+        }
+        Ok(s.cd_factor)
+    }
+
     /// ELEMFRC: the normal and tangential forces and the pitching moment of one element
     /// (N, N, N·m over the element length), updating its induction and stall states.
+    /// `cd_factor` is CurveFAST's 1/cos²Λ on the drag coefficient (eq. 3.26), 1 for AeroDyn.
     #[allow(clippy::too_many_arguments)]
     fn element_forces(
         &mut self,
@@ -539,6 +592,7 @@ impl AeroDyn {
         mut vt: f64,
         vnw: f64,
         vnb: f64,
+        cd_factor: f64,
     ) -> Result<(f64, f64, f64)> {
         let idx = ib * self.nelm + j;
         let reynolds_on = self.reynolds_active();
@@ -592,6 +646,7 @@ impl AeroDyn {
                     equil_dt: drag_tangential,
                     eq_aid_mult: if drag_axial { 1.0 } else { 0.0 },
                     atoler: self.params.atoler,
+                    cd_factor,
                 };
                 let (mut a, mut ap) = (st.a[idx], st.ap[idx]);
                 let outcome = vind(
@@ -644,7 +699,7 @@ impl AeroDyn {
         let table_err = |o: super::airfoil::OutsideTable| {
             sim_err(time, what(), format!("angle of attack {} deg is outside the table of airfoil {}", o.alpha_deg, o.foil + 1))
         };
-        let (cla, cda, mut cma) = if self.params.stall == StallModel::Beddoes {
+        let (cla, cda_table, mut cma) = if self.params.stall == StallModel::Beddoes {
             if initial {
                 beddoes::init(&mut st.beddoes[idx], foil, &self.ftables[e.foil], alpha, &mut st.multab_loc);
                 clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
@@ -665,6 +720,9 @@ impl AeroDyn {
         } else {
             clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
         };
+        // Eq. 3.26 (CurveFAST): the drag acts on the full relative velocity; x * 1.0 == x keeps
+        // AeroDyn's numbers bit for bit when the correction is off.
+        let cda = cda_table * cd_factor;
         let qa = 0.5 * self.params.rho * w2 * e.dr * e.chord;
         let (sphi, cphi) = phi.sin_cos();
         let dfn = (cla * cphi + cda * sphi) * qa;

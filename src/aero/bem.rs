@@ -113,6 +113,8 @@ pub struct InductionModels {
     /// EqAIDmult (1 with EQUILDA/DB, else 0).
     pub eq_aid_mult: f64,
     pub atoler: f64,
+    /// CurveFAST's 1/cos²Λ on the drag coefficient (eq. 3.26), 1 for AeroDyn.
+    pub cd_factor: f64,
 }
 
 /// AXIND: one update of the axial (`a2`) and tangential (`a2p`, in/out) induction factors.
@@ -134,6 +136,7 @@ pub fn axind(
     let phi = vna.atan2(vta);
     let alpha = mpi2pi(phi - inp.pitnow);
     let (cla, cda, _) = clcd(foil, foil_index, alpha, multab_loc)?;
+    let cda = cda * m.cd_factor;
     let w2 = vna * vna + vta * vta;
     let sphi = vna / w2.sqrt();
     let cphi = phi.cos();

@@ -19,6 +19,7 @@ pub mod aerodyn;
 pub mod rigid;
 pub mod output;
 pub mod bench;
+pub mod sweep;
 
 pub use aerodyn::{AeroDyn, AeroOutputs, AeroStates, ElementOutput, RotorState};
 

@@ -407,3 +407,140 @@ fn gtech_and_drag_variants_change_the_solution() {
     assert!((gtech.1 - base.1).abs() > 1e-3 * base.1);
     assert!((db.0 - base.0).abs() > 1e-4 * base.0.abs());
 }
+
+/// One element of a one-bladed rigid rotor at azimuth 90° (hub height), induction off, with its
+/// reference axis swept by `sweep` about the rotor-normal axis (aft, toward the root frame's
+/// row 1); returns (lift, drag) per unit length, the element's alpha, W2 and Λ, and the printed CD.
+fn swept_element_loads(sweep: f64, flags: Vec<bool>) -> (f64, f64, f64, f64, f64, f64) {
+    let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
+    let p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
+    let mut cfg = rr.config();
+    cfg.sweep_aero = flags;
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &cfg).unwrap();
+    let mut m = rr.new_markers(1);
+    rr.fill_markers(PI / 2.0, &els, &mut m);
+    let mk = &mut m.blade[0][0];
+    let (e1, t) = (mk.axis(1), mk.axis(2));
+    let (s, c) = sweep.sin_cos();
+    let (e1s, ts) = (c * e1 - s * t, s * e1 + c * t);
+    for k in 0..3 {
+        mk.orientation[(1, k)] = e1s[k];
+        mk.orientation[(2, k)] = ts[k];
+    }
+    let loads = ad.calculate_loads(0.0, &m).unwrap().clone();
+    let l = &loads.blade[0][0];
+    // Zero pitch and twist: force[0] is the normal force, -force[1] the tangential one.
+    let (fn_, ft) = (l.force[0], -l.force[1]);
+    let phi = ad.alpha(0, 0);
+    let lift = fn_ * phi.cos() + ft * phi.sin();
+    let drag = fn_ * phi.sin() - ft * phi.cos();
+    (lift, drag, phi, ad.w2(0, 0), ad.sweep_angle(0, 0), ad.printed_elements()[0].cd)
+}
+
+#[test]
+fn sweep_correction_divides_drag_by_cos2_and_keeps_lift() {
+    let sweep = 15f64.to_radians();
+    let (l_off, d_off, a_off, w2_off, s_off, cd_off) = swept_element_loads(sweep, vec![]);
+    let (l_on, d_on, a_on, w2_on, s_on, cd_on) = swept_element_loads(sweep, vec![true]);
+    // The kinematics do not move: AeroDyn already sees the velocity normal to the swept axis.
+    assert_eq!((a_on, w2_on), (a_off, w2_off));
+    // The element sits on the pitch axis, so Λ is the turn of its reference axis.
+    assert_eq!(s_off, 0.0);
+    assert!((s_on - sweep).abs() < 1e-12, "Λ = {s_on}");
+    let f = 1.0 / sweep.cos().powi(2);
+    assert!((l_on - l_off).abs() < 1e-12 * l_off.abs(), "lift {l_on} vs {l_off}");
+    assert!((d_on / d_off - f).abs() < 1e-12, "drag ratio {} vs 1/cos² {f}", d_on / d_off);
+    assert!((cd_on / cd_off - f).abs() < 1e-14, "printed CD");
+    // The lift is on the normal velocity: the sweep lowers W² by the spanwise part of VT.
+    let (_, _, _, w2_straight, _, _) = swept_element_loads(0.0, vec![true]);
+    let vt2 = (2.0 * PI * 6.0f64).powi(2);
+    assert!((w2_straight - w2_on - vt2 * sweep.sin().powi(2)).abs() < 1e-9 * w2_straight);
+}
+
+#[test]
+fn sweep_correction_leaves_straight_elements_and_unflagged_blades_alone() {
+    let off = swept_element_loads(0.0, vec![]);
+    let on = swept_element_loads(0.0, vec![true]);
+    // Λ is round-off (the rigid rotor's frame at 90° azimuth), the loads are bit for bit.
+    assert!(on.4.abs() < 1e-15, "Λ = {}", on.4);
+    assert_eq!((on.0, on.1, on.2, on.3, on.5), (off.0, off.1, off.2, off.3, off.5), "straight element, flag on");
+    assert_eq!(swept_element_loads(0.0, vec![false]), off, "flag off given explicitly");
+    let sw = 10f64.to_radians();
+    let sw_off = swept_element_loads(sw, vec![]);
+    assert_eq!(swept_element_loads(sw, vec![false]), sw_off, "swept element, flag off");
+}
+
+#[test]
+fn sweep_correction_with_induction_and_three_blades() {
+    // EQUIL with drag in the induction: the correction reaches AXIND too, the flagged blade's
+    // drag grows, the unflagged blades match a plain AeroDyn run exactly.
+    let els = elements(6, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
+    let run = |flags: Vec<bool>| {
+        let p = params(els.clone(), InflowModel::Equil { drag_axial: true, drag_tangential: true }, WakeModel::Swirl, StallModel::Steady);
+        let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
+        let mut cfg = rr.config();
+        cfg.sweep_aero = flags;
+        let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(10.0, 30.0, 40.0)), &cfg).unwrap();
+        let mut m = rr.new_markers(els.len());
+        rr.fill_markers(0.4, &els, &mut m);
+        for b in 0..3 {
+            // Sweep every element by 12° about its rotor-normal axis.
+            for mk in m.blade[b].iter_mut() {
+                let (e1, t) = (mk.axis(1), mk.axis(2));
+                let (s, c) = 12f64.to_radians().sin_cos();
+                let (e1s, ts) = (c * e1 - s * t, s * e1 + c * t);
+                for k in 0..3 {
+                    mk.orientation[(1, k)] = e1s[k];
+                    mk.orientation[(2, k)] = ts[k];
+                }
+            }
+        }
+        ad.calculate_loads(0.0, &m).unwrap();
+        let loads = ad.calculate_loads(0.01, &m).unwrap().clone();
+        let ind: Vec<(f64, f64)> = (0..els.len()).map(|j| ad.induction(0, j)).collect();
+        (loads, ind)
+    };
+    let (plain, ind_plain) = run(vec![]);
+    let (flagged, ind_flagged) = run(vec![true, false, false]);
+    assert_eq!(flagged.blade[1], plain.blade[1]);
+    assert_eq!(flagged.blade[2], plain.blade[2]);
+    assert_ne!(ind_flagged, ind_plain, "the induction sees the corrected drag");
+    // More drag: less driving tangential force on every element of blade 1.
+    for j in 0..els.len() {
+        assert!(-flagged.blade[0][j].force[1] < -plain.blade[0][j].force[1], "element {j}");
+    }
+}
+
+#[test]
+fn sweep_correction_refuses_flags_for_missing_blades() {
+    let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
+    let p = params(els, equil(), WakeModel::None, StallModel::Steady);
+    let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
+    let mut cfg = rr.config();
+    cfg.sweep_aero = vec![true, true];
+    let e = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &cfg).unwrap_err();
+    assert!(e.to_string().contains("2 blades"), "{e}");
+}
+
+#[test]
+fn sweep_past_sixty_degrees_stops_the_run() {
+    let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
+    let p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
+    let mut cfg = rr.config();
+    cfg.sweep_aero = vec![true];
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &cfg).unwrap();
+    let mut m = rr.new_markers(1);
+    rr.fill_markers(PI / 2.0, &els, &mut m);
+    let mk = &mut m.blade[0][0];
+    let (e1, t) = (mk.axis(1), mk.axis(2));
+    let (s, c) = 65f64.to_radians().sin_cos();
+    let (e1s, ts) = (c * e1 - s * t, s * e1 + c * t);
+    for k in 0..3 {
+        mk.orientation[(1, k)] = e1s[k];
+        mk.orientation[(2, k)] = ts[k];
+    }
+    let e = ad.calculate_loads(0.0, &m).unwrap_err().to_string();
+    assert!(e.contains("sweep") && e.contains("element 1"), "{e}");
+}

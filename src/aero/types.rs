@@ -153,6 +153,9 @@ pub struct AeroConfig {
     pub tower: Marker,
     pub substructure: Marker,
     pub foundation: Marker,
+    /// CurveFAST: sweep-corrected drag (the blade file's SweepAero) per blade; blades beyond
+    /// the list (all of them when it is empty, as for every FAST deck) are uncorrected.
+    pub sweep_aero: Vec<bool>,
 }
 
 #[cfg(test)]

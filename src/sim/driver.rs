@@ -31,6 +31,20 @@ pub fn output_root(deck: &Path, opts: &RunOptions) -> PathBuf {
 }
 
 
+/// CurveFAST: the SweepAero flag of each blade's CurveFAST section (fem::ext), false for a
+/// FAST blade file without one, so FAST decks keep AeroDyn's numbers. Errors in the section
+/// name the blade file and line.
+pub fn sweep_aero_flags(deck: &crate::input::deck::Deck) -> crate::Result<Vec<bool>> {
+    deck.blades
+        .iter()
+        .zip(&deck.paths.blades)
+        .map(|(b, path)| match &b.curve_ext {
+            Some(raw) => Ok(crate::fem::ext::parse_curve_ext(path, raw)?.SweepAero),
+            None => Ok(false),
+        })
+        .collect()
+}
+
 /// Runs a deck as FAST v7 does: reads and checks every file (Deck::load), builds the
 /// turbine (SetParameters, Coeff, InitBlDefl), AeroDyn and the controllers, writes the
 /// summary (`ROOT.fsm`) when SumPrint, and marches in time writing `ROOT.out`. A run that stops
@@ -97,7 +111,8 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     };
     let servo = ServoDyn::from_primary(fst, furl)?;
     let aero = if fst.CompAero {
-        let cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
+        let mut cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
+        cfg.sweep_aero = sweep_aero_flags(&deck)?;
         let ad = AeroDyn::init_reading_wind(ad_in, &cfg)?;
         write_opt(&ad, &root.with_extension("opt"))?;
         Some(ad)
