@@ -15,7 +15,8 @@
 //! | [`output`] | channel catalogue, CalcOuts, `.out` / `.fsm` writers and readers, Fortran formats |
 //! | [`sim`] | the glue that owns time stepping and calls the others in order |
 //! | [`fem`] | CurveFEM: rotating, tapered, twisted, curved beam elements and their modes |
-//! | [`post`] | compare, statistics, rainflow/DEL, AEP, studies |
+//! | [`post`] | compare, statistics, rainflow/DEL, AEP, plots |
+//! | [`study`] | parametric design studies: study files, case decks, runs, summaries, Slurm scripts |
 //!
 //! Structure and aero never call each other: the glue in [`sim`] passes kinematics one way and
 //! loads the other. No module below the binaries parses command lines or prints to stdout.
@@ -31,6 +32,7 @@ pub mod output;
 pub mod sim;
 pub mod fem;
 pub mod post;
+pub mod study;
 
 pub use error::{Error, InputError, Result, SimError};
 

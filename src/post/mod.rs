@@ -7,3 +7,4 @@ pub mod fatigue;
 pub mod rainflow;
 pub mod stats;
 pub mod crunch;
+pub mod plot;

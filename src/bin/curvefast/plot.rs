@@ -1,14 +1,71 @@
-//! `curvefast plot`.
+//! `curvefast plot FILE.out... -c CHANNELS [-o OUT.svg|OUT.png]`: time series of chosen
+//! channels, one panel per channel, one line per file (e.g. a run against its reference).
 
+use std::path::PathBuf;
 use std::process::ExitCode;
+
+use curvefast::output::out_file::OutFile;
+use curvefast::post::plot::{Chart, Figure, Series};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Arguments (this subcommand is not available yet).
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    pub rest: Vec<String>,
+    /// `.out` files to draw.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Channels, comma separated or repeated (one panel each).
+    #[arg(long, short = 'c', value_delimiter = ',', required = true)]
+    pub channels: Vec<String>,
+    /// Output file(s): .svg or .png by extension (default: the first file's name with .svg).
+    #[arg(long, short = 'o')]
+    pub output: Vec<PathBuf>,
+    /// Start time (s).
+    #[arg(long)]
+    pub from: Option<f64>,
+    /// End time (s).
+    #[arg(long)]
+    pub to: Option<f64>,
+    /// Image width (pixels).
+    #[arg(long, default_value_t = 900)]
+    pub width: u32,
+    /// Height of each panel (pixels).
+    #[arg(long, default_value_t = 300)]
+    pub height: u32,
 }
 
-pub fn main(_args: Args) -> curvefast::Result<ExitCode> {
-    Err(curvefast::Error::Unsupported("`curvefast plot` is not available yet".into()))
+pub fn main(args: Args) -> curvefast::Result<ExitCode> {
+    let outs: Vec<OutFile> = args.files.iter().map(|f| OutFile::read(f)).collect::<Result<_, _>>()?;
+    let (t0, t1) = (args.from.unwrap_or(f64::NEG_INFINITY), args.to.unwrap_or(f64::INFINITY));
+    let mut panels = Vec::new();
+    for ch in &args.channels {
+        let mut series = Vec::new();
+        let mut unit = String::new();
+        for (f, path) in outs.iter().zip(&args.files) {
+            let Some(k) = f.names.iter().position(|n| n.eq_ignore_ascii_case(ch)) else {
+                return Err(curvefast::Error::Unsupported(format!("{}: no channel {ch}", path.display())));
+            };
+            unit = f.units.get(k).cloned().unwrap_or_default();
+            let (mut x, mut y) = (Vec::new(), Vec::new());
+            for (&t, &v) in f.time().iter().zip(&f.columns[k]) {
+                if t >= t0 && t <= t1 {
+                    x.push(t);
+                    y.push(v);
+                }
+            }
+            series.push(Series { name: path.file_name().map(|s| s.to_string_lossy().to_string()).unwrap_or_default(), x, y });
+        }
+        panels.push(Chart { title: ch.clone(), x_label: "Time (s)".into(), y_label: format!("{ch} {unit}"), series, markers: false });
+    }
+    let fig = Figure { panels, width: args.width.max(200), panel_height: args.height.max(120) };
+    let outputs = if args.output.is_empty() { vec![args.files[0].with_extension("svg")] } else { args.output.clone() };
+    for o in &outputs {
+        let ext = o.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+        let bytes = match ext.as_str() {
+            "svg" => fig.svg().into_bytes(),
+            "png" => fig.png(),
+            _ => return Err(curvefast::Error::Unsupported(format!("{}: the output must end in .svg or .png", o.display()))),
+        };
+        std::fs::write(o, bytes).map_err(|e| curvefast::Error::io(o, e))?;
+        println!("wrote {}", o.display());
+    }
+    Ok(ExitCode::SUCCESS)
 }

@@ -1,14 +1,149 @@
-//! `curvefast study`.
+//! `curvefast study FILE`: run a parametric study (all unfinished cases in parallel, then the
+//! summary), one case (`--case N`, for job arrays), only the summary (`--collect`), or write
+//! Slurm scripts (`--slurm`).
 
+use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Mutex;
+
+use curvefast::study::{self, slurm, Plan, Study};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Arguments (this subcommand is not available yet).
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    pub rest: Vec<String>,
+    /// The study file (TOML).
+    pub file: PathBuf,
+    /// Cases run at once (default: the machine's cores).
+    #[arg(long, short = 'j')]
+    pub jobs: Option<usize>,
+    /// Run only case N (0-based); without N, from SLURM_ARRAY_TASK_ID or AWS_BATCH_JOB_ARRAY_INDEX.
+    #[arg(long, num_args = 0..=1, value_name = "N")]
+    pub case: Option<Option<usize>>,
+    /// Write the summary from the cases already run; run nothing.
+    #[arg(long, conflicts_with_all = ["case", "slurm"])]
+    pub collect: bool,
+    /// Write Slurm scripts (job array of cases, collect job, submit.sh) instead of running.
+    #[arg(long, conflicts_with = "case")]
+    pub slurm: bool,
+    /// Slurm partition for the scripts.
+    #[arg(long, requires = "slurm")]
+    pub partition: Option<String>,
+    /// Slurm time limit per case, e.g. 01:00:00.
+    #[arg(long, requires = "slurm")]
+    pub time: Option<String>,
+    /// Run cases again even when finished.
+    #[arg(long)]
+    pub force: bool,
+    /// List the cases and exit.
+    #[arg(long)]
+    pub list: bool,
+    /// No progress bar.
+    #[arg(long, short = 'q')]
+    pub quiet: bool,
 }
 
-pub fn main(_args: Args) -> curvefast::Result<ExitCode> {
-    Err(curvefast::Error::Unsupported("`curvefast study` is not available yet".into()))
+pub fn main(args: Args) -> curvefast::Result<ExitCode> {
+    let s = Study::read(&args.file)?;
+    let plan = Plan::new(&s);
+    if args.list {
+        for c in &plan.cases {
+            let done = if study::is_finished(&s, &plan, c) { "done" } else { "" };
+            println!("{:>5}  {:<40} {:>6}  {:<8} {done}", c.index, plan.variants[c.variant].id, c.speed, c.seed);
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    if args.slurm {
+        let exe = std::env::current_exe().map_err(|e| curvefast::Error::io(std::path::Path::new("curvefast"), e))?;
+        let opts = slurm::SlurmOptions { exe, partition: args.partition.clone(), time: args.time.clone(), extra: Vec::new() };
+        let submit = slurm::write_scripts(&s, plan.cases.len(), &opts)?;
+        println!("{} cases; Slurm scripts in {}", plan.cases.len(), submit.parent().map(|p| p.display().to_string()).unwrap_or_default());
+        println!("submit with: {}", submit.display());
+        return Ok(ExitCode::SUCCESS);
+    }
+    if let Some(n) = args.case {
+        let n = match n {
+            Some(n) => n,
+            None => match slurm::array_index_from_env() {
+                Some(Ok(n)) => n,
+                Some(Err(m)) => return Err(curvefast::Error::Unsupported(m)),
+                None => return Err(curvefast::Error::Unsupported("--case without N needs SLURM_ARRAY_TASK_ID or AWS_BATCH_JOB_ARRAY_INDEX".into())),
+            },
+        };
+        let Some(case) = plan.cases.get(n) else {
+            return Err(curvefast::Error::Unsupported(format!("case {n} does not exist: the study has cases 0-{}", plan.cases.len().saturating_sub(1))));
+        };
+        if !args.force && study::is_finished(&s, &plan, case) {
+            println!("case {n} ({}) already finished", case.dir.display());
+            return Ok(ExitCode::SUCCESS);
+        }
+        let st = study::run_case(&s, &plan, case);
+        return Ok(if st.ok {
+            println!("case {n} finished in {:.1} s: {}", st.seconds, case.dir.display());
+            ExitCode::SUCCESS
+        } else {
+            eprintln!("case {n} failed: {}", st.reason.unwrap_or_default());
+            ExitCode::FAILURE
+        });
+    }
+    if !args.collect {
+        run_all(&s, &plan, &args)?;
+    }
+    let summary = study::collect(&s, &plan);
+    let files = summary.write(&s, &plan)?;
+    print!("{}", summary.table());
+    for f in &files {
+        println!("wrote {}", f.display());
+    }
+    if summary.failures.is_empty() {
+        Ok(ExitCode::SUCCESS)
+    } else {
+        eprintln!("{} of {} cases failed:", summary.failures.len(), plan.cases.len());
+        for f in &summary.failures {
+            eprintln!("  case {} ({}): {}", f.index, f.dir.display(), f.reason);
+        }
+        Ok(ExitCode::FAILURE)
+    }
+}
+
+/// Runs every unfinished case on a pool of `--jobs` threads with a progress bar.
+fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
+    use rayon::prelude::*;
+    let pending: Vec<&study::Case> = plan.cases.iter().filter(|c| args.force || !study::is_finished(s, plan, c)).collect();
+    let skipped = plan.cases.len() - pending.len();
+    if skipped > 0 {
+        eprintln!("{skipped} of {} cases already finished", plan.cases.len());
+    }
+    if pending.is_empty() {
+        return Ok(());
+    }
+    let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).max(1);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| curvefast::Error::Unsupported(format!("cannot start {jobs} worker threads: {e}")))?;
+    let bar = if args.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(pending.len() as u64) };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} cases, {msg} (eta {eta})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    // Per-run log lines would scroll the bar away; keep warnings and errors unless RUST_LOG asks.
+    if std::env::var_os("RUST_LOG").is_none() {
+        log::set_max_level(log::LevelFilter::Warn);
+    }
+    let failed = Mutex::new(0usize);
+    bar.set_message("0 failed");
+    pool.install(|| {
+        pending.par_iter().for_each(|c| {
+            let st = study::run_case(s, plan, c);
+            if !st.ok {
+                let mut f = failed.lock().unwrap_or_else(|e| e.into_inner());
+                *f += 1;
+                bar.set_message(format!("{} failed", *f));
+                bar.suspend(|| eprintln!("case {} failed: {}", c.index, st.reason.as_deref().unwrap_or("")));
+            }
+            bar.inc(1);
+        })
+    });
+    bar.finish();
+    Ok(())
 }

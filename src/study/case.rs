@@ -1,0 +1,440 @@
+//! Cases of a study: expansion into variants × wind speeds × seeds, each case's deck written
+//! into its own folder, the run, and the status file that lets an interrupted study restart.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::edit;
+use super::file::{Change, Study, WindSource};
+use crate::error::{Error, InputError, Result};
+
+/// A variant: the baseline (no change) or one factor of one variation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variant {
+    /// Folder name.
+    pub id: String,
+    /// Index into `Study::variations`; None for the baseline.
+    pub variation: Option<usize>,
+    pub factor: f64,
+}
+
+/// One run: a variant at a wind speed with one wind file (seed).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// 0-based, the Slurm / AWS Batch array index.
+    pub index: usize,
+    pub variant: usize,
+    pub speed: f64,
+    /// Index into `Study::speeds`.
+    pub speed_index: usize,
+    pub seed: String,
+    pub dir: PathBuf,
+}
+
+/// All variants and cases of a study, in a fixed order (variants, then speeds, then seeds).
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub variants: Vec<Variant>,
+    pub cases: Vec<Case>,
+}
+
+fn slug(s: &str) -> String {
+    let mut out: String = s.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect();
+    while out.contains("__") {
+        out = out.replace("__", "_");
+    }
+    out.trim_matches('_').to_string()
+}
+
+/// A number for file names: `12` for 12.0, `12.5` otherwise.
+pub fn label(v: f64) -> String {
+    if v.fract() == 0.0 && v.abs() < 1e9 {
+        format!("{}", v as i64)
+    } else {
+        format!("{v}")
+    }
+}
+
+impl Plan {
+    /// Expands a study. A factor of exactly 1 is the baseline itself, run once.
+    pub fn new(study: &Study) -> Plan {
+        let mut variants = vec![Variant { id: "baseline".into(), variation: None, factor: 1.0 }];
+        for (k, v) in study.variations.iter().enumerate() {
+            for &f in &v.factors {
+                if f != 1.0 {
+                    variants.push(Variant { id: format!("v{}_{}_x{}", k + 1, slug(&v.name), label(f)), variation: Some(k), factor: f });
+                }
+            }
+        }
+        let seeds: Vec<String> = match &study.wind {
+            WindSource::Files { seeds, .. } => seeds.clone(),
+            _ => vec![String::new()],
+        };
+        let mut cases = Vec::new();
+        for (vi, v) in variants.iter().enumerate() {
+            for (si, &speed) in study.speeds.iter().enumerate() {
+                for seed in &seeds {
+                    let name = if seed.is_empty() { format!("ws{}", label(speed)) } else { format!("ws{}_s{}", label(speed), slug(seed)) };
+                    cases.push(Case {
+                        index: cases.len(),
+                        variant: vi,
+                        speed,
+                        speed_index: si,
+                        seed: seed.clone(),
+                        dir: study.out_dir.join("cases").join(&v.id).join(name),
+                    });
+                }
+            }
+        }
+        Plan { variants, cases }
+    }
+
+    /// The variant index of a variation's factor (the baseline for factor 1).
+    pub fn variant_of(&self, variation: usize, factor: f64) -> usize {
+        if factor == 1.0 {
+            return 0;
+        }
+        self.variants.iter().position(|v| v.variation == Some(variation) && v.factor == factor).unwrap_or(0)
+    }
+}
+
+/// What a case's folder records about its last run.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Status {
+    pub ok: bool,
+    pub reason: Option<String>,
+    /// Everything the case's inputs depend on; a different fingerprint means "run again".
+    pub fingerprint: String,
+    /// The `.out` file, relative to the case folder.
+    pub out_file: Option<String>,
+    pub seconds: f64,
+}
+
+pub const STATUS_FILE: &str = "case.json";
+
+/// The inputs a case depends on, as text.
+pub fn fingerprint(study: &Study, plan: &Plan, case: &Case) -> String {
+    let v = &plan.variants[case.variant];
+    let change = v.variation.map(|k| format!("{:?}", study.variations[k].change));
+    format!(
+        "v1|base={}|blade={:?}|fem={:?}/{}|wind={:?}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
+        study.base.display(),
+        study.blade,
+        study.fem,
+        study.fem_polynomials,
+        study.wind,
+        study.set.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
+        study.set_aerodyn.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
+        change,
+        v.factor,
+        case.speed,
+        case.seed
+    )
+}
+
+/// The case's recorded status, if any.
+pub fn read_status(case: &Case) -> Option<Status> {
+    let text = std::fs::read_to_string(case.dir.join(STATUS_FILE)).ok()?;
+    serde_json::from_str(&text).ok()
+}
+
+/// True when the case ran to the end with the inputs it would have now, and its output exists.
+pub fn is_finished(study: &Study, plan: &Plan, case: &Case) -> bool {
+    read_status(case).is_some_and(|s| {
+        s.ok && s.fingerprint == fingerprint(study, plan, case) && s.out_file.as_ref().is_some_and(|o| case.dir.join(o).exists())
+    })
+}
+
+fn read_text(path: &Path) -> Result<String> {
+    let b = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    // Legacy decks are ASCII or Latin-1: map bytes to chars one to one.
+    Ok(match String::from_utf8(b) {
+        Ok(s) => s,
+        Err(e) => e.into_bytes().iter().map(|&c| c as char).collect(),
+    })
+}
+
+fn write_text(path: &Path, text: &str) -> Result<()> {
+    std::fs::write(path, text).map_err(|e| Error::io(path, e))
+}
+
+fn file_name(p: &Path) -> String {
+    p.file_name().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| "file".into())
+}
+
+fn study_err(study: &Study, line: usize, key: &str, msg: String) -> Error {
+    Error::Input(InputError::invalid(&study.path, (line > 0).then_some(line), key, msg))
+}
+
+/// The file a column variation edits: "blade", "tower", "aerodyn", or a file name of the deck.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Target {
+    Blades,
+    Tower,
+    AeroDyn,
+}
+
+fn target_of(study: &Study, line: usize, file: &str, blades: &[PathBuf], tower: &Path, ad: &Path) -> Result<Target> {
+    let f = file.to_ascii_lowercase();
+    match f.as_str() {
+        "blade" | "blades" => return Ok(Target::Blades),
+        "tower" => return Ok(Target::Tower),
+        "aerodyn" => return Ok(Target::AeroDyn),
+        _ => {}
+    }
+    let same = |p: &Path| file_name(p).eq_ignore_ascii_case(file.rsplit(['/', '\\']).next().unwrap_or(file));
+    if blades.iter().any(|b| same(b)) {
+        Ok(Target::Blades)
+    } else if same(tower) {
+        Ok(Target::Tower)
+    } else if same(ad) {
+        Ok(Target::AeroDyn)
+    } else {
+        Err(study_err(study, line, "file", format!("\"{file}\" is none of blade, tower, aerodyn or the deck's blade, tower and AeroDyn files")))
+    }
+}
+
+/// Writes the case's deck into its folder: the `.fst` with the study's settings and its file
+/// names pointing at the case's blade, tower and AeroDyn files (or, for files the case leaves
+/// alone, at the originals by absolute path); the edited blade files, regenerated through
+/// CurveFEM when the study names a CurveFEM input; the AeroDyn file with the case's wind file;
+/// a steady hub-height wind file when the study asks for one; the base deck's `pitch.ipt`.
+/// Returns the path of the case's `.fst`.
+pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBuf> {
+    let dir = &case.dir;
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let deck = crate::input::deck::Deck::load(&study.base)?;
+    let base = &study.base;
+    let variant = &plan.variants[case.variant];
+    let variation = variant.variation.map(|k| &study.variations[k]);
+    let ad_path = deck.paths.aerodyn.clone();
+    let tower_path = deck.paths.tower.clone();
+    let blade_paths: Vec<PathBuf> = match &study.blade {
+        Some(b) => vec![b.clone(); deck.paths.blades.len()],
+        None => deck.paths.blades.clone(),
+    };
+    let target = match variation.map(|v| (&v.change, v.line)) {
+        Some((Change::Column { file, .. }, line)) => Some(target_of(study, line, file, &blade_paths, &tower_path, &ad_path)?),
+        Some(_) => Some(Target::Blades),
+        None => None,
+    };
+
+    // Blades: one file per distinct source.
+    let mut blade_names: Vec<String> = Vec::new();
+    let mut written: Vec<(PathBuf, String)> = Vec::new();
+    for (k, src) in blade_paths.iter().enumerate() {
+        if let Some((_, name)) = written.iter().find(|(p, _)| p == src) {
+            blade_names.push(name.clone());
+            continue;
+        }
+        let name = if written.is_empty() { file_name(src) } else { format!("B{}_{}", k + 1, file_name(src)) };
+        let mut text = read_text(src)?;
+        let mut edited = false;
+        if let (Some(v), Some(Target::Blades)) = (variation, target) {
+            let f = variant.factor;
+            let r = match &v.change {
+                Change::BladeGj => edit::multiply_column(&text, "GJStff", f).map(|x| x.0),
+                Change::TipSweep => edit::multiply_column(&text, "PreswpRef", f).map(|x| x.0),
+                Change::SweepExponent => edit::scale_sweep_exponent(&text, f),
+                Change::Column { column, .. } => edit::multiply_column(&text, column, f).map(|x| x.0),
+            };
+            text = r.map_err(|m| study_err(study, v.line, "vary", format!("{}: {m}", src.display())))?;
+            edited = true;
+        }
+        let out = dir.join(&name);
+        match &study.fem {
+            Some(fem) => {
+                let raw = dir.join(format!("edited_{name}"));
+                write_text(&raw, &text)?;
+                text = regenerate_blade(fem, &raw, &out, study.fem_polynomials)?;
+            }
+            None => {
+                let blade = crate::input::blade::BladeFile::read(src)?;
+                if edited && blade.curve_ext.is_some() {
+                    return Err(study_err(
+                        study,
+                        variation.map(|v| v.line).unwrap_or(0),
+                        "vary",
+                        format!("edits {}, whose CurveFAST section would then be stale: name the blade's CurveFEM input with fem = \"...\"", src.display()),
+                    ));
+                }
+            }
+        }
+        write_text(&out, &text)?;
+        written.push((src.clone(), name.clone()));
+        blade_names.push(name);
+    }
+
+    // Tower.
+    let tower_name = if target == Some(Target::Tower) {
+        let v = variation.expect("tower target implies a variation");
+        let Change::Column { column, .. } = &v.change else { unreachable!("tower target comes from a column change") };
+        let (t, _) = edit::multiply_column(&read_text(&tower_path)?, column, variant.factor)
+            .map_err(|m| study_err(study, v.line, "column", format!("{}: {m}", tower_path.display())))?;
+        let name = file_name(&tower_path);
+        write_text(&dir.join(&name), &t)?;
+        Some(name)
+    } else {
+        None
+    };
+
+    // AeroDyn file and wind.
+    let mut ad = read_text(&ad_path)?;
+    if target == Some(Target::AeroDyn) {
+        let v = variation.expect("aerodyn target implies a variation");
+        let Change::Column { column, .. } = &v.change else { unreachable!("aerodyn target comes from a column change") };
+        ad = edit::multiply_column(&ad, column, variant.factor)
+            .map_err(|m| study_err(study, v.line, "column", format!("{}: {m}", ad_path.display())))?
+            .0;
+    }
+    for s in &study.set_aerodyn {
+        ad = edit::set_value(&ad, &s.variable, &s.value).map_err(|m| study_err(study, s.line, &s.variable, format!("{m} in {}", ad_path.display())))?;
+    }
+    let wind: Option<String> = match &study.wind {
+        WindSource::Steady { shear } => {
+            let name = format!("steady_{}mps.hh", label(case.speed));
+            let text = format!(
+                "! Steady wind written by curvefast study: {} m/s, power-law shear exponent {}\n! Time  Wind   Wind  Vert.  Horiz.  Vert.  LinV   Gust\n! (s)   Speed  Dir    Speed  Shear   Shear  Shear  Speed\n  0.0   {}  0.0  0.0  0.0  {}  0.0  0.0\n  99999.0   {}  0.0  0.0  0.0  {}  0.0  0.0\n",
+                case.speed, shear, case.speed, shear, case.speed, shear
+            );
+            write_text(&dir.join(&name), &text)?;
+            Some(name)
+        }
+        WindSource::Files { template, .. } => {
+            let name = template.replace("{speed}", &label(case.speed)).replace("{seed}", &case.seed);
+            let p = crate::input::paths::joined(&study.path, &name);
+            Some(std::path::absolute(&p).unwrap_or(p).display().to_string())
+        }
+        WindSource::Base => None,
+    };
+    let keep: &[&str] = if wind.is_some() { &["WindFile"] } else { &[] };
+    ad = edit::absolute_file_names(&ad, &ad_path, keep);
+    if let Some(w) = &wind {
+        ad = edit::set_value(&ad, "WindFile", w).map_err(|m| Error::Unsupported(format!("{}: {m}", ad_path.display())))?;
+    }
+    let ad_name = file_name(&ad_path);
+    write_text(&dir.join(&ad_name), &ad)?;
+
+    // The primary file.
+    let mut keep: Vec<String> = vec!["ADFile".into()];
+    keep.extend((1..=blade_names.len()).map(|k| format!("BldFile({k})")));
+    if tower_name.is_some() {
+        keep.push("TwrFile".into());
+    }
+    let keep_ref: Vec<&str> = keep.iter().map(String::as_str).collect();
+    let mut fst = edit::absolute_file_names(&read_text(base)?, base, &keep_ref);
+    let set = |t: &str, var: &str, val: &str| edit::set_value(t, var, val).map_err(|m| Error::Unsupported(format!("{}: {m}", base.display())));
+    fst = set(&fst, "ADFile", &ad_name)?;
+    for (k, n) in blade_names.iter().enumerate() {
+        fst = set(&fst, &format!("BldFile({})", k + 1), n)?;
+    }
+    if let Some(t) = &tower_name {
+        fst = set(&fst, "TwrFile", t)?;
+    }
+    for s in &study.set {
+        fst = edit::set_value(&fst, &s.variable, &s.value).map_err(|m| study_err(study, s.line, &s.variable, format!("{m} in {}", base.display())))?;
+    }
+    fst = add_outputs(&fst, &deck, study).map_err(|m| Error::Unsupported(format!("{}: {m}", base.display())))?;
+    let fst_path = dir.join(file_name(base));
+    write_text(&fst_path, &fst)?;
+
+    // PitchCntrl reads pitch.ipt from the deck's folder.
+    if let Some(p) = crate::input::paths::find_existing(&base.with_file_name("pitch.ipt")) {
+        std::fs::copy(&p, dir.join(file_name(&p))).map_err(|e| Error::io(&p, e))?;
+    }
+    Ok(fst_path)
+}
+
+/// Adds the channels the summary needs (power, tip deflection, judged channels) to the
+/// OutList when the deck does not write them: one line after the `OutList` heading.
+fn add_outputs(fst: &str, deck: &crate::input::deck::Deck, study: &Study) -> std::result::Result<String, String> {
+    let present: Vec<String> = deck.out_list().map(|(n, _)| n.to_ascii_lowercase()).collect();
+    let mut missing: Vec<&str> = Vec::new();
+    for n in std::iter::once(&study.power).chain(&study.tip).chain(study.channels.iter().map(|c| &c.name)) {
+        if !present.contains(&n.to_ascii_lowercase()) && !missing.iter().any(|m| m.eq_ignore_ascii_case(n)) {
+            missing.push(n);
+        }
+    }
+    if missing.is_empty() {
+        return Ok(fst.to_string());
+    }
+    let crlf = fst.contains("\r\n");
+    let end = if crlf { "\r\n" } else { "\n" };
+    let mut out = String::with_capacity(fst.len() + 80);
+    let mut done = false;
+    for line in fst.split_inclusive('\n') {
+        out.push_str(line);
+        if !done && crate::input::grammar::items(line).first().is_some_and(|i| !i.quoted && i.text.eq_ignore_ascii_case("OutList")) {
+            out.push_str(&format!("\"{}\"    - channels the study summary needs (added by curvefast study){end}", missing.join(",")));
+            done = true;
+        }
+    }
+    if done {
+        Ok(out)
+    } else {
+        Err("no OutList line to add the study's channels to".into())
+    }
+}
+
+/// Runs CurveFEM (input `fem`) on the blade file `edited` and returns the CurveFAST blade file
+/// text for `out`: the edited file with a fresh extension section, and with CurveFEM's fitted
+/// polynomial mode shapes when `polynomials` (straight blades only).
+pub fn regenerate_blade(fem: &Path, edited: &Path, out: &Path, polynomials: bool) -> Result<String> {
+    let mut input = crate::fem::io::read_input(fem)?;
+    input.BldFile = edited.to_path_buf();
+    input.OutBlade = Some(out.to_path_buf());
+    let run = crate::fem::io::run(&input)?;
+    let mut text = crate::fem::io::out_blade_text(&run)?;
+    if polynomials {
+        let Some(p) = &run.polynomials else {
+            return Err(Error::Unsupported(format!("{}: fem_polynomials needs a straight blade (this one is curved)", edited.display())));
+        };
+        text = replace_mode_shapes(&text, p).map_err(|m| Error::Unsupported(format!("{}: {m}", edited.display())))?;
+    }
+    Ok(text)
+}
+
+/// Replaces the BLADE MODE SHAPES section (heading and 15 coefficient lines) by CurveFEM's fit.
+pub fn replace_mode_shapes(text: &str, p: &[[f64; 5]; 3]) -> std::result::Result<String, String> {
+    let crlf = text.contains("\r\n");
+    let lines: Vec<&str> = text.lines().collect();
+    let h = lines.iter().position(|l| l.contains("BLADE MODE SHAPES")).ok_or("no BLADE MODE SHAPES section")?;
+    if lines.len() < h + 16 {
+        return Err("the BLADE MODE SHAPES section has fewer than 15 lines".into());
+    }
+    let block = crate::fem::io::mode_shapes_block(p);
+    let mut out: Vec<&str> = lines[..h].to_vec();
+    out.extend(block.lines());
+    out.extend(&lines[h + 16..]);
+    let end = if crlf { "\r\n" } else { "\n" };
+    Ok(out.join(end) + end)
+}
+
+/// Writes the case's deck and runs it, recording the outcome in the case's status file. A
+/// panic inside the run is caught and recorded as a failure like an error.
+pub fn run_case(study: &Study, plan: &Plan, case: &Case) -> Status {
+    let t0 = std::time::Instant::now();
+    let fp = fingerprint(study, plan, case);
+    let _ = std::fs::remove_file(case.dir.join(STATUS_FILE));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| -> Result<PathBuf> {
+        let fst = write_case_deck(study, plan, case)?;
+        let out = crate::sim::driver::run_deck(&fst, &Default::default())?;
+        Ok(out.out_file)
+    }));
+    let result = match result {
+        Ok(r) => r.map_err(|e| e.to_string()),
+        Err(p) => Err(format!(
+            "panicked: {}",
+            p.downcast_ref::<String>().cloned().or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default()
+        )),
+    };
+    let status = match result {
+        Ok(out) => Status { ok: true, reason: None, fingerprint: fp, out_file: Some(file_name(&out)), seconds: t0.elapsed().as_secs_f64() },
+        Err(reason) => Status { ok: false, reason: Some(reason), fingerprint: fp, out_file: None, seconds: t0.elapsed().as_secs_f64() },
+    };
+    if std::fs::create_dir_all(&case.dir).is_ok() {
+        let _ = std::fs::write(case.dir.join(STATUS_FILE), serde_json::to_string_pretty(&status).unwrap_or_default());
+    }
+    status
+}

@@ -1,0 +1,23 @@
+//! Parametric design studies (Larwood 2009, section 4.2): a study file names a base deck, the
+//! wind speeds and wind files, the channels to judge and the parameters to vary; the study
+//! writes each case's deck into its own folder, runs the cases (skipping those already
+//! finished), and summarises DEL, AEP and maximum tip deflection per variant relative to the
+//! baseline (figures 4.1-4.3).
+//!
+//! | module | what |
+//! |---|---|
+//! | [`file`] | the study file (TOML) and its errors (file:line: key) |
+//! | [`edit`] | text edits of FAST files: set a value, multiply a column, absolute file names, sweep curve |
+//! | [`case`] | variants × speeds × seeds, each case's deck, the run and its status file |
+//! | [`summary`] | per-variant metrics, CSV and charts |
+//! | [`slurm`] | Slurm job-array scripts; array index from Slurm or AWS Batch |
+
+pub mod case;
+pub mod edit;
+pub mod file;
+pub mod slurm;
+pub mod summary;
+
+pub use case::{is_finished, run_case, write_case_deck, Case, Plan, Status, Variant};
+pub use file::{Change, Study, Variation, WindSource};
+pub use summary::{collect, Summary};

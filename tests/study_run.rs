@@ -1,0 +1,140 @@
+//! Study cases written, run, restarted and summarised, on short runs of Test13's WindPACT
+//! turbine in steady wind (the variations change results with the FAST v7 dynamics: blade mass
+//! and wind speed).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use curvefast::study::edit::column_values;
+use curvefast::study::{self, Plan, Study};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+const EXE: &str = env!("CARGO_BIN_EXE_curvefast");
+
+fn scratch(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn study_text(extra_set: &str) -> String {
+    format!(
+        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\ndiscard = 2.0\n[set]\nTMax = 6.0\nTStart = 0.0\n{extra_set}\n[wind]\nspeeds = [8, 14]\nsteady = true\n[[channel]]\nname = \"RootMyc1\"\nm = 10\n[[vary]]\nname = \"Blade mass\"\nwhat = \"column\"\nfile = \"blade\"\ncolumn = \"BMassDen\"\nfactors = [1.1]\n"
+    )
+}
+
+fn write_study(dir: &Path, text: &str) -> PathBuf {
+    let p = dir.join("s.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn case_deck_has_the_edits() {
+    let dir = scratch("study_edits");
+    let s = Study::read(&write_study(&dir, &study_text(""))).unwrap();
+    let plan = Plan::new(&s);
+    let case = &plan.cases[3];
+    assert_eq!(plan.variants[case.variant].factor, 1.1);
+    let fst = study::write_case_deck(&s, &plan, case).unwrap();
+    let text = std::fs::read_to_string(&fst).unwrap();
+    assert!(text.contains("\"Baseline_Blade.dat\"    BldFile(1)"), "blade names point into the case folder");
+    assert!(text.contains("\"Test13_AD.ipt\"         ADFile"));
+    assert!(text.lines().any(|l| l.trim_start().starts_with("6.0") && l.contains("TMax")));
+    let twr = format!("\"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Baseline_Tower.dat\"");
+    assert!(text.contains(&twr), "untouched files by absolute path");
+    assert!(text.contains("\"GenPwr,OoPDefl1,RootMyc1\""), "the summary's channels are added to the OutList");
+    let base = std::fs::read_to_string(format!("{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Baseline_Blade.dat")).unwrap();
+    let edited = std::fs::read_to_string(case.dir.join("Baseline_Blade.dat")).unwrap();
+    let (b, e) = (column_values(&base, "BMassDen").unwrap(), column_values(&edited, "BMassDen").unwrap());
+    assert_eq!(b.len(), 21);
+    for (x, y) in b.iter().zip(&e) {
+        assert!((y / (1.1 * x) - 1.0).abs() < 1e-6, "{x} -> {y}");
+    }
+    assert_eq!(column_values(&base, "FlpStff").unwrap(), column_values(&edited, "FlpStff").unwrap());
+    let ad = std::fs::read_to_string(case.dir.join("Test13_AD.ipt")).unwrap();
+    assert!(ad.contains("\"steady_14mps.hh\"") && ad.contains("/AeroData/WP_Baseline/cylinder.dat\""), "{ad}");
+    let wind = std::fs::read_to_string(case.dir.join("steady_14mps.hh")).unwrap();
+    assert!(wind.lines().filter(|l| !l.starts_with('!')).all(|l| l.split_whitespace().nth(1) == Some("14")));
+    assert!(case.dir.join("Pitch.ipt").exists());
+    // The case deck is a valid deck.
+    curvefast::input::deck::Deck::load(&fst).unwrap();
+}
+
+#[test]
+fn runs_restarts_and_summarises() {
+    let dir = scratch("study_run");
+    let file = write_study(&dir, &study_text(""));
+    let run = || Command::new(EXE).args(["study", file.to_str().unwrap(), "-j", "2", "-q"]).output().unwrap();
+    let o = run();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}\n{}", String::from_utf8_lossy(&o.stdout));
+    let out = dir.join("s-runs");
+    let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv.lines().map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows[0][..7], ["variant", "parameter", "factor", "cases_ok", "cases", "AEP_kWh", "AEP_change_pct"]);
+    assert_eq!(rows.len(), 3);
+    assert_eq!(rows[1][0], "baseline");
+    assert_eq!(rows[1][3..5], ["2", "2"]);
+    let aep: f64 = rows[1][5].parse().unwrap();
+    assert!(aep > 1e5, "AEP of a 1.5 MW turbine in kWh: {aep}");
+    let del_change: f64 = rows[2][8].parse().unwrap();
+    assert!(del_change.abs() > 0.01, "10% more blade mass changes the flap DEL: {del_change}%");
+    for f in ["del_RootMyc1.svg", "del_RootMyc1.png", "aep.svg", "max_tip.png", "cases.csv"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    // Restart: every case is finished, nothing runs again.
+    let status = out.join("cases/baseline/ws8/case.json");
+    let before = std::fs::metadata(&status).unwrap().modified().unwrap();
+    let o = run();
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("4 of 4 cases already finished"));
+    assert_eq!(std::fs::metadata(&status).unwrap().modified().unwrap(), before);
+    // A lost case (interrupted run) is run again, the rest skipped.
+    std::fs::remove_file(&status).unwrap();
+    let o = run();
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("3 of 4 cases already finished"));
+    assert!(status.exists());
+    // --collect alone rewrites the same summary.
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--collect"]).output().unwrap();
+    assert!(o.status.success());
+    assert_eq!(std::fs::read_to_string(out.join("summary.csv")).unwrap(), csv);
+}
+
+#[test]
+fn failing_cases_are_listed_with_nonzero_exit() {
+    let dir = scratch("study_fail");
+    // DT = "abc" breaks every case's deck.
+    let file = write_study(&dir, &study_text("DT = \"abc\""));
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "-q"]).output().unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("4 of 4 cases failed"), "{err}");
+    assert!(err.contains("case 0 (") && err.contains("DT (real) expected, found \"abc\""), "{err}");
+    let cases = std::fs::read_to_string(dir.join("s-runs/cases.csv")).unwrap();
+    assert_eq!(cases.lines().filter(|l| l.contains(",failed,")).count(), 4, "{cases}");
+}
+
+#[test]
+fn one_case_from_the_array_index() {
+    let dir = scratch("study_case");
+    let file = write_study(&dir, &study_text(""));
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--case"]).env("AWS_BATCH_JOB_ARRAY_INDEX", "2").env_remove("SLURM_ARRAY_TASK_ID").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("s-runs/cases/v1_blade_mass_x1.1/ws8/case.json").exists());
+    assert!(!dir.join("s-runs/cases/baseline/ws8/case.json").exists());
+    // Collect with three cases missing: they are listed, exit non-zero.
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--collect"]).output().unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("3 of 4 cases failed"));
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--case", "9"]).output().unwrap();
+    assert!(!o.status.success());
+    // Slurm scripts.
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--slurm"]).output().unwrap();
+    assert!(o.status.success());
+    let sb = std::fs::read_to_string(dir.join("s-runs/slurm/cases.sbatch")).unwrap();
+    assert!(sb.contains("#SBATCH --array=0-3") && sb.contains("--case \"$SLURM_ARRAY_TASK_ID\""), "{sb}");
+    assert!(dir.join("s-runs/slurm/collect.sbatch").exists() && dir.join("s-runs/slurm/submit.sh").exists());
+}
