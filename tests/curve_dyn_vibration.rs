@@ -85,3 +85,33 @@ fn torsion_channels_carry_the_twist() {
     }
     assert!(seen > 0.009);
 }
+
+/// Eq. 3.35: the stiffness-proportional damping of the torsion mode gives the decay of
+/// BldTrDmp (5% of critical in the file), measured from successive peaks of the free
+/// vibration (the effective ratio is ζ ω_seen / ω_CurveFEM, within 2% of ζ here).
+#[test]
+fn torsion_damping_follows_bldtrdmp() {
+    let deck = test13();
+    let t = turbine(&deck, Some(&data("WP_Straight_CurveFAST_Blade.dat")), |p| {
+        vacuum(p);
+        p.TorsDOF = true;
+        p.FlapDOF1 = false;
+        p.FlapDOF2 = false;
+        p.EdgeDOF = false;
+    })
+    .expect("turbine");
+    let ext = t.blades.CurveExt[0].clone().unwrap();
+    let zeta = 0.01 * ext.BldTrDmp;
+    let bt = t.dofs.DOF_BT[0][0];
+    let tmax = 6.0 / ext.FreqBT1;
+    let mut sim = simulation(&t, 0.0005, tmax, &[(bt, 0.01)]);
+    let (_, qs) = history(&mut sim, tmax);
+    let x: Vec<f64> = qs.iter().map(|q| q[bt]).collect();
+    let peaks: Vec<f64> = (1..x.len() - 1).filter(|&i| x[i] > x[i - 1] && x[i] >= x[i + 1] && x[i] > 0.0).map(|i| x[i]).collect();
+    assert!(peaks.len() >= 4, "{} peaks", peaks.len());
+    let n = peaks.len() - 1;
+    let delta = (peaks[0] / peaks[n]).ln() / n as f64; // logarithmic decrement
+    let seen = delta / (4.0 * std::f64::consts::PI * std::f64::consts::PI + delta * delta).sqrt();
+    eprintln!("torsion damping: BldTrDmp {:.2}%, seen {:.3}%", 100.0 * zeta, 100.0 * seen);
+    assert!(((seen - zeta) / zeta).abs() < 0.02, "damping ratio {seen} vs {zeta}");
+}
