@@ -116,6 +116,14 @@ fn fe_nodes_away_from_the_analysis_nodes_are_refused() {
     let err = turbine(&deck, Some(&path), vacuum).unwrap_err().to_string();
     assert!(err.contains(&format!("Moved_Blade.dat:{}: RNodeFE(3)", row + 1)), "{err}");
     assert!(err.contains("RNodes(3) = 7.29167"), "{err}");
+    // a table with a row missing (not the analysis nodes plus the tip)
+    let mut short: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
+    short.remove(row);
+    let nfe = short.iter().position(|l| l.contains("NFENodes")).unwrap();
+    short[nfe] = short[nfe].replacen("16", "15", 1);
+    std::fs::write(&path, short.join("\r\n")).unwrap();
+    let err = turbine(&deck, Some(&path), vacuum).unwrap_err().to_string();
+    assert!(err.contains("NFENodes") && err.contains("15 AeroDyn analysis nodes plus the tip (16 rows") && err.contains("found 15"), "{err}");
     // a FAST blade file with TorsDOF True is refused clearly
     let err = turbine(&deck, None, |p| {
         vacuum(p);

@@ -400,6 +400,20 @@ impl StructParams {
                     return Err(format!("blade {}: {name} has {have} entries, expected {want}", k + 1));
                 }
             }
+            if b.curve {
+                let curve = [
+                    ("Phi", b.Phi.len(), nb + 1),
+                    ("AxRed4", b.AxRed4.len(), nb + 1),
+                    ("InerBTor", b.InerBTor.len(), nb),
+                    ("RefAxis", b.RefAxis.len(), nb + 1),
+                    ("RefRot", b.RefRot.len(), nb + 1),
+                ];
+                for (name, have, want) in curve {
+                    if have != want {
+                        return Err(format!("blade {}: {name} has {have} entries, expected {want}", k + 1));
+                    }
+                }
+            }
         }
         Ok(())
     }
