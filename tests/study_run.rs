@@ -20,7 +20,7 @@ fn scratch(name: &str) -> PathBuf {
 
 fn study_text(extra_set: &str) -> String {
     format!(
-        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\ndiscard = 2.0\n[set]\nTMax = 6.0\nTStart = 0.0\n{extra_set}\n[wind]\nspeeds = [8, 14]\nsteady = true\n[[channel]]\nname = \"RootMyc1\"\nm = 10\n[[vary]]\nname = \"Blade mass\"\nwhat = \"column\"\nfile = \"blade\"\ncolumn = \"BMassDen\"\nfactors = [1.1]\n"
+        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\ndiscard = 2.0\n[set]\nADAMSPrep = 1\nTMax = 6.0\nTStart = 0.0\n{extra_set}\n[wind]\nspeeds = [8, 14]\nsteady = true\n[[channel]]\nname = \"RootMyc1\"\nm = 10\n[[vary]]\nname = \"Blade mass\"\nwhat = \"column\"\nfile = \"blade\"\ncolumn = \"BMassDen\"\nfactors = [1.1]\n"
     )
 }
 

@@ -31,17 +31,22 @@ fi
 WORK=$(mktemp -d /tmp/curvefast-slurm.XXXXXX)
 chmod 755 "$WORK"
 PIDS=()
+KEEP=${KEEP_SLURM_WORK:-}
 cleanup() {
-  for p in "${PIDS[@]}"; do
-    [ -f "$p" ] && kill "$(cat "$p")" 2>/dev/null || true
+  # Stop the daemons this script started (by their pid files), slurmd first, then the work dir.
+  local i
+  for ((i = ${#PIDS[@]} - 1; i >= 0; i--)); do
+    if [ -f "${PIDS[$i]}" ]; then kill "$(cat "${PIDS[$i]}")" 2>/dev/null || true; fi
   done
+  sleep 1
+  if [ -z "$KEEP" ]; then rm -rf "$WORK"; fi
 }
 trap cleanup EXIT
 
 # munge: a fresh key and a daemon of our own (its socket in our directory).
 mkdir -p "$WORK/munge"
 chown munge:munge "$WORK/munge"
-chmod 700 "$WORK/munge"
+chmod 755 "$WORK/munge"
 KEY=$WORK/munge/munge.key
 if command -v mungekey >/dev/null 2>&1; then mungekey --create --keyfile="$KEY" --force; else
   dd if=/dev/urandom of="$KEY" bs=1 count=1024 status=none; fi
@@ -112,6 +117,7 @@ title = "Slurm CI study"
 base = "$ROOT/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst"
 discard = 5.0
 [set]
+ADAMSPrep = 1
 TMax = 15.0
 TStart = 0.0
 [wind]
@@ -157,4 +163,3 @@ if ! diff "$SUM" "$WORK/local-study/ci-runs/summary.csv"; then
 fi
 echo "slurm study OK: summary matches the local run"
 cat "$SUM"
-rm -rf "$WORK"
