@@ -138,3 +138,66 @@ fn one_case_from_the_array_index() {
     assert!(sb.contains("#SBATCH --array=0-3") && sb.contains("--case \"$SLURM_ARRAY_TASK_ID\""), "{sb}");
     assert!(dir.join("s-runs/slurm/collect.sbatch").exists() && dir.join("s-runs/slurm/submit.sh").exists());
 }
+
+fn blade_study(blade: &str, fem: &str, vary: &str) -> String {
+    format!(
+        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\nblade = \"{ROOT}/examples/curvefem/{blade}\"\nfem = \"{ROOT}/examples/curvefem/{fem}\"\n[wind]\nspeeds = [8]\nsteady = true\n{vary}"
+    )
+}
+
+fn freq(text: &str, name: &str) -> f64 {
+    curvefast::study::edit::get_value(text, name).unwrap().parse().unwrap()
+}
+
+#[test]
+fn gj_variant_goes_through_curvefem() {
+    let dir = scratch("study_gj");
+    let vary = "[[vary]]\nwhat = \"gj\"\nfactors = [1.2]\n";
+    let s = Study::read(&write_study(&dir, &blade_study("WP_Baseline_CurveFAST_Blade.dat", "WP_Baseline.fem", vary))).unwrap();
+    let plan = Plan::new(&s);
+    assert_eq!(plan.cases.len(), 2);
+    let mut blades = Vec::new();
+    for c in &plan.cases {
+        study::write_case_deck(&s, &plan, c).unwrap();
+        blades.push(std::fs::read_to_string(c.dir.join("WP_Baseline_CurveFAST_Blade.dat")).unwrap());
+    }
+    let (b, v) = (&blades[0], &blades[1]);
+    for (x, y) in column_values(b, "GJStff").unwrap().iter().zip(column_values(v, "GJStff").unwrap()) {
+        assert!((y / (1.2 * x) - 1.0).abs() < 1e-6);
+    }
+    // The regenerated CurveFAST section: torsion frequency up by about sqrt(1.2) (uniform GJ
+    // scaling of a nearly uncoupled torsion mode), bending frequencies unchanged.
+    let r = freq(v, "FreqBT1") / freq(b, "FreqBT1");
+    assert!((r / 1.2f64.sqrt() - 1.0).abs() < 0.01, "FreqBT1 ratio {r}");
+    assert!((freq(v, "FreqBF1") / freq(b, "FreqBF1") - 1.0).abs() < 1e-3);
+    assert_eq!(v.matches("NFENodes").count(), 1, "one extension section");
+}
+
+#[test]
+fn sweep_variants_reshape_preswpref() {
+    let dir = scratch("study_sweep");
+    let vary = "[[vary]]\nwhat = \"tip_sweep\"\nfactors = [1.2]\n[[vary]]\nwhat = \"sweep_exponent\"\nfactors = [1.5]\n";
+    let s = Study::read(&write_study(&dir, &blade_study("WP_Swept_CurveFAST_Blade.dat", "WP_Swept.fem", vary))).unwrap();
+    let plan = Plan::new(&s);
+    assert_eq!(plan.cases.len(), 3);
+    let mut sweeps = Vec::new();
+    for c in &plan.cases {
+        study::write_case_deck(&s, &plan, c).unwrap();
+        let t = std::fs::read_to_string(c.dir.join("WP_Swept_CurveFAST_Blade.dat")).unwrap();
+        sweeps.push(column_values(&t, "PreswpRef").unwrap());
+    }
+    let n = sweeps[0].len();
+    assert_eq!(sweeps[0][n - 1], 1.5);
+    for k in 0..n {
+        assert!((sweeps[1][k] - 1.2 * sweeps[0][k]).abs() < 1e-6, "tip sweep x 1.2 at {k}");
+    }
+    // Larger exponent: same start and tip, less sweep in between.
+    assert!((sweeps[2][n - 1] - 1.5).abs() < 1e-9);
+    assert!(sweeps[2][n - 5] < sweeps[0][n - 5] && sweeps[2][n - 5] > 0.0);
+    assert!(sweeps[2].iter().zip(&sweeps[0]).all(|(a, b)| (*b == 0.0) == (*a == 0.0)));
+    // Sweep variations of a straight blade are refused with the reason.
+    let s = Study::read(&write_study(&dir, &blade_study("WP_Baseline_CurveFAST_Blade.dat", "WP_Baseline.fem", vary))).unwrap();
+    let plan = Plan::new(&s);
+    let e = study::write_case_deck(&s, &plan, &plan.cases[1]).unwrap_err().to_string();
+    assert!(e.contains("s.toml:7: vary") && e.contains("no tip sweep"), "{e}");
+}

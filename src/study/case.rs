@@ -235,7 +235,7 @@ pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBu
             let f = variant.factor;
             let r = match &v.change {
                 Change::BladeGj => edit::multiply_column(&text, "GJStff", f).map(|x| x.0),
-                Change::TipSweep => edit::multiply_column(&text, "PreswpRef", f).map(|x| x.0),
+                Change::TipSweep => edit::scale_tip_sweep(&text, f),
                 Change::SweepExponent => edit::scale_sweep_exponent(&text, f),
                 Change::Column { column, .. } => edit::multiply_column(&text, column, f).map(|x| x.0),
             };

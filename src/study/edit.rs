@@ -233,6 +233,16 @@ impl SweepCurve {
     }
 }
 
+/// Multiplies the blade's PreswpRef column (tip sweep and the whole curve with it) by `factor`;
+/// a blade without tip sweep is refused (the factor would change nothing).
+pub fn scale_tip_sweep(text: &str, factor: f64) -> Result<String, String> {
+    let sweep = column_values(text, "PreswpRef")?;
+    if sweep.last().is_none_or(|&t| t == 0.0) {
+        return Err("the blade has no tip sweep (PreswpRef at the tip is 0)".into());
+    }
+    Ok(multiply_column(text, "PreswpRef", factor)?.0)
+}
+
 /// Multiplies the sweep exponent of the blade file's PreswpRef curve by `factor`: the curve is
 /// fitted ([`SweepCurve::fit`]) and PreswpRef rewritten from it with the new exponent, tip and
 /// start kept.
