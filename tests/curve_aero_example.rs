@@ -170,7 +170,6 @@ fn decks_run_at_rated_power_without_the_torsion_dof() {
 /// Issue 6, test 5. Twist toward feather is negative TwstDefl1 (FAST's tip rotation about +zb;
 /// positive pitch turns the blade about -zb). Means over 30-60 s.
 #[test]
-#[ignore = "needs the torsion DOF of issue 6"]
 fn swept_rotor_twists_toward_feather_and_lowers_root_flap_moment() {
     let dir = scratch("test5", |t| t.to_string());
     let run = |deck: &str| OutFile::read(&run_deck(&dir.join(deck), &RunOptions::default()).unwrap().out_file).unwrap();
