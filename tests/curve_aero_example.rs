@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::OnceLock;
 
 use curvefast::fem::ext::{parse_curve_ext, CurveExt};
 use curvefast::fem::io;
@@ -142,48 +143,68 @@ fn blade_files_are_curvefem_output() {
     }
 }
 
-fn mean_after(out: &OutFile, channel: &str, t0: f64) -> f64 {
+fn mean_between(out: &OutFile, channel: &str, t0: f64, t1: f64) -> f64 {
     let v = out.column(channel).unwrap_or_else(|| panic!("no channel {channel}"));
-    let sel: Vec<f64> = out.time().iter().zip(v).filter(|(t, _)| **t >= t0).map(|(_, x)| *x).collect();
+    let sel: Vec<f64> = out.time().iter().zip(v).filter(|(t, _)| **t >= t0 && **t < t1).map(|(_, x)| *x).collect();
     assert!(!sel.is_empty());
     sel.iter().sum::<f64>() / sel.len() as f64
 }
 
-/// Until the torsion DOF lands the decks run with TorsDOF switched off: the controller settles
-/// the stretched rotor at rated power in the 12 m/s wind, with the SweepAero correction active on
-/// the swept deck.
+fn mean_after(out: &OutFile, channel: &str, t0: f64) -> f64 {
+    mean_between(out, channel, t0, f64::INFINITY)
+}
+
+/// Both decks run once (release: about 3 s each) and the two tests below share the outputs.
+fn runs() -> &'static (OutFile, OutFile) {
+    static RUNS: OnceLock<(OutFile, OutFile)> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        let dir = scratch("runs", |t| t.to_string());
+        let run = |deck: &str| OutFile::read(&run_deck(&dir.join(deck), &RunOptions::default()).unwrap().out_file).unwrap();
+        let out = (run(SWEPT), run(STRAIGHT));
+        std::fs::remove_dir_all(&dir).ok();
+        out
+    })
+}
+
+/// The controllers settle both stretched rotors at rated power in the 12 m/s wind, without
+/// oscillation over the output window (30-60 s).
 #[test]
-fn decks_run_at_rated_power_without_the_torsion_dof() {
-    let dir = scratch("notors", |t| t.replace("True        TorsDOF", "False       TorsDOF"));
-    for deck in [SWEPT, STRAIGHT] {
-        let out = OutFile::read(&run_deck(&dir.join(deck), &RunOptions::default()).unwrap().out_file).unwrap();
-        assert!((mean_after(&out, "WindVxi", 30.0) - 12.0).abs() < 1e-9);
-        let power = mean_after(&out, "GenPwr", 30.0);
-        assert!((power - 1500.0).abs() < 15.0, "{deck}: GenPwr {power} kW");
-        let pitch = mean_after(&out, "BldPitch1", 30.0);
-        assert!(pitch > 5.0 && pitch < 15.0, "{deck}: pitch {pitch} deg");
+fn decks_run_at_rated_power() {
+    let (swept, straight) = runs();
+    for (name, out) in [(SWEPT, swept), (STRAIGHT, straight)] {
+        assert!((mean_after(out, "WindVxi", 30.0) - 12.0).abs() < 1e-9);
+        let power = mean_after(out, "GenPwr", 30.0);
+        assert!((power - 1500.0).abs() < 15.0, "{name}: GenPwr {power} kW");
+        let pitch = mean_after(out, "BldPitch1", 30.0);
+        assert!(pitch > 2.6 && pitch < 15.0, "{name}: pitch {pitch} deg");
+        // Settled: the means of 30-45 s and 45-60 s agree (the steady wind leaves the 1P
+        // gravity cycle, which averages out over the ~20 revolutions of each half).
+        for ch in ["GenPwr", "BldPitch1", "TwstDefl1", "RootMyb1"] {
+            let (a, b) = (mean_between(out, ch, 30.0, 45.0), mean_between(out, ch, 45.0, 60.1));
+            assert!((a - b).abs() < 0.01 * a.abs().max(0.5), "{name}: {ch} drifts, {a} then {b}");
+        }
     }
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// Issue 6, test 5. Twist toward feather is negative TwstDefl1 (FAST's tip rotation about +zb;
-/// positive pitch turns the blade about -zb). Means over 30-60 s.
+/// positive pitch turns the blade about -zb). Means over 30-60 s; see examples/curve1500/README.md
+/// for the figures.
 #[test]
-#[ignore = "needs the torsion DOF of issue 6"]
 fn swept_rotor_twists_toward_feather_and_lowers_root_flap_moment() {
-    let dir = scratch("test5", |t| t.to_string());
-    let run = |deck: &str| OutFile::read(&run_deck(&dir.join(deck), &RunOptions::default()).unwrap().out_file).unwrap();
-    let (swept, straight) = (run(SWEPT), run(STRAIGHT));
-    let twist_s = mean_after(&swept, "TwstDefl1", 30.0);
-    let twist_t = mean_after(&straight, "TwstDefl1", 30.0);
-    let flap_s = mean_after(&swept, "RootMyb1", 30.0);
-    let flap_t = mean_after(&straight, "RootMyb1", 30.0);
+    let (swept, straight) = runs();
+    let twist_s = mean_after(swept, "TwstDefl1", 30.0);
+    let twist_t = mean_after(straight, "TwstDefl1", 30.0);
+    let flap_s = mean_after(swept, "RootMyb1", 30.0);
+    let flap_t = mean_after(straight, "RootMyb1", 30.0);
+    let oop_s = mean_after(swept, "RootMyc1", 30.0);
+    let oop_t = mean_after(straight, "RootMyc1", 30.0);
     eprintln!(
-        "test 5: tip twist swept {twist_s:.4} deg, straight {twist_t:.4} deg; RootMyb1 swept {flap_s:.1} kN·m, straight {flap_t:.1} kN·m ({:+.1}%)",
-        100.0 * (flap_s / flap_t - 1.0)
+        "test 5: tip twist swept {twist_s:.3} deg, straight {twist_t:.3} deg; RootMyb1 swept {flap_s:.1} kN·m, straight {flap_t:.1} kN·m ({:+.1}%); RootMyc1 {oop_s:.1} vs {oop_t:.1} kN·m ({:+.1}%)",
+        100.0 * (flap_s / flap_t - 1.0),
+        100.0 * (oop_s / oop_t - 1.0)
     );
-    std::fs::remove_dir_all(&dir).ok();
     assert!(twist_s < 0.0, "swept tip twists toward feather: TwstDefl1 = {twist_s} deg");
     assert!(twist_s < twist_t, "more toward feather than the straight twin ({twist_s} vs {twist_t} deg)");
     assert!(flap_s < flap_t, "lower mean root flap moment: {flap_s} vs {flap_t} kN·m");
+    assert!(oop_s < oop_t, "lower mean out-of-plane root moment: {oop_s} vs {oop_t} kN·m");
 }
