@@ -13,7 +13,7 @@ use curvefast::input::blade::{BladeFile, BladeStation};
 use curvefast::input::deck::Deck;
 use curvefast::input::grammar::SourceFile;
 use curvefast::output::out_file::OutFile;
-use curvefast::sim::driver::{run_deck, sweep_aero_flags, RunOptions};
+use curvefast::sim::driver::{is_curvefast, run_deck, sweep_aero_flags, RunOptions};
 
 const SWEPT: &str = "Curve1500.fst";
 const STRAIGHT: &str = "Curve1500_Straight.fst";
@@ -88,6 +88,7 @@ fn decks_load_with_the_documented_design() {
     )
     .unwrap();
     assert_eq!(sweep_aero_flags(&base).unwrap(), vec![false; 3], "FAST blade files: no correction");
+    assert!(is_curvefast(&swept) && is_curvefast(&straight) && !is_curvefast(&base));
     // The blade tables with their ADAMS columns (GJStff, PreswpRef, ...).
     let full = |d: &Deck| BladeFile::parse(&SourceFile::read(&d.paths.blades[0]).unwrap(), true).unwrap();
     let (bs, bt, b0) = (full(&swept), full(&straight), full(&base));

@@ -110,6 +110,20 @@ mod tests {
     }
 
     #[test]
+    fn pitch_keeps_the_in_plane_projection() {
+        // Pitch θ turns the presweep (along j2) about i3, FAST's -z rotation: j2 = sin θ i1 +
+        // cos θ i2. Only the in-plane part counts: tan γ' = tan γ cos θ, tan β' = tan β cos θ.
+        let (th, g, ys, r): (f64, f64, f64, f64) = (0.3, 0.2, 2.0, 30.0);
+        let j2 = Vector3::new(th.sin(), th.cos(), 0.0);
+        let t = g.cos() * Vector3::z() + g.sin() * j2;
+        let e1 = t.cross(&Vector3::new(th.cos(), -th.sin(), 0.0)).normalize();
+        let m = Marker { position: r * Vector3::z() + ys * j2, orientation: rows(e1.cross(&t), e1, t), ..Default::default() };
+        let s = sweep_correction(&root(), &Vector3::zeros(), &m);
+        let want = (g.tan() * th.cos()).atan() - (ys / r * th.cos()).atan();
+        assert!((s.lambda - want).abs() < 1e-14, "{} vs {want}", s.lambda);
+    }
+
+    #[test]
     fn radial_offset_alone_is_sweep_against_the_position_vector() {
         // A straight element parallel to the pitch axis but offset in the rotor plane: the
         // rotational velocity is normal to the position vector, not to the axis, so Λ = -β.

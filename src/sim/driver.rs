@@ -45,6 +45,13 @@ pub fn sweep_aero_flags(deck: &crate::input::deck::Deck) -> crate::Result<Vec<bo
         .collect()
 }
 
+/// A CurveFAST deck: some blade file carries the CurveFAST section. Such decks take CurveFAST's
+/// AeroDyn changes (appendix C: dynamic inflow off below 9 m/s of mean wind instead of 8); FAST
+/// decks keep AeroDyn's.
+pub fn is_curvefast(deck: &crate::input::deck::Deck) -> bool {
+    deck.blades.iter().any(|b| b.curve_ext.is_some())
+}
+
 /// Runs a deck as FAST v7 does: reads and checks every file (Deck::load), builds the
 /// turbine (SetParameters, Coeff, InitBlDefl), AeroDyn and the controllers, writes the
 /// summary (`ROOT.fsm`) when SumPrint, and marches in time writing `ROOT.out`. A run that stops
@@ -113,7 +120,12 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     let aero = if fst.CompAero {
         let mut cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
         cfg.sweep_aero = sweep_aero_flags(&deck)?;
-        let ad = AeroDyn::init_reading_wind(ad_in, &cfg)?;
+        let mut params = crate::aero::AeroParams::from_input(ad_in)?;
+        if is_curvefast(&deck) {
+            // Larwood (2009) appendix C: CurveFAST raised AeroDyn's DYNIN switch from 8 to 9 m/s.
+            params.dynin_min_mean_wind = crate::aero::params::DYNIN_MIN_MEAN_WIND_CURVEFAST;
+        }
+        let ad = AeroDyn::new(params, crate::inflow::Wind::read(&ad_in.Wind)?, &cfg)?;
         write_opt(&ad, &root.with_extension("opt"))?;
         Some(ad)
     } else {
