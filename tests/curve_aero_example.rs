@@ -209,3 +209,23 @@ fn swept_rotor_twists_toward_feather_and_lowers_root_flap_moment() {
     assert!(flap_s < flap_t, "lower mean root flap moment: {flap_s} vs {flap_t} kN·m");
     assert!(oop_s < oop_t, "lower mean out-of-plane root moment: {oop_s} vs {oop_t} kN·m");
 }
+
+/// The drag correction reaches the swept deck's AeroDyn end to end: with the blade file's
+/// SweepAero switched off the run differs, and with it on the extra drag costs rotor torque, so
+/// the pitch controller holds rated speed with less pitch.
+#[test]
+fn sweep_aero_flag_changes_the_swept_run() {
+    let dir = scratch("noswpaero", |t| t.to_string());
+    let blade = dir.join("Curve1500_Swept_CurveFAST_Blade.dat");
+    let text = std::fs::read_to_string(&blade).unwrap();
+    assert!(text.contains("        True   SweepAero"));
+    std::fs::write(&blade, text.replace("        True   SweepAero", "       False   SweepAero")).unwrap();
+    let off = OutFile::read(&run_deck(&dir.join(SWEPT), &RunOptions::default()).unwrap().out_file).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    let (on, _) = runs();
+    let (p_on, p_off) = (mean_after(on, "BldPitch1", 30.0), mean_after(&off, "BldPitch1", 30.0));
+    eprintln!("SweepAero on: pitch {p_on:.4} deg; off: {p_off:.4} deg");
+    assert!(p_on < p_off, "pitch with the drag correction {p_on} vs without {p_off}");
+    // A small effect: Λ stays under 10° on this blade, 1/cos²Λ under 1.03.
+    assert!(p_off - p_on < 0.1, "{p_on} vs {p_off}");
+}
