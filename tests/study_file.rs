@@ -27,7 +27,8 @@ fn the_example_study_reads() {
     assert_eq!(s.variations[1].change, Change::Column { file: "blade".into(), column: "FlpStff".into() });
     assert_eq!(s.wind, WindSource::Steady { shear: 0.2 });
     assert_eq!(s.channels.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(), ["RootMyc1", "RootMxc1"]);
-    assert!(s.fem.is_some() && s.blade.is_some());
+    assert!(s.fem.is_some() && s.blade.is_none());
+    assert!(s.set.iter().any(|x| x.variable == "TorsDOF" && x.value == "True"));
     let p = Plan::new(&s);
     // Baseline plus two factors != 1 per variation, times 12 speeds.
     assert_eq!(p.variants.len(), 5);

@@ -333,7 +333,17 @@ pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBu
         fst = set(&fst, "TwrFile", t)?;
     }
     for s in &study.set {
-        fst = edit::set_value(&fst, &s.variable, &s.value).map_err(|m| study_err(study, s.line, &s.variable, format!("{m} in {}", base.display())))?;
+        fst = match edit::set_value(&fst, &s.variable, &s.value) {
+            Ok(t) => t,
+            // CurveFAST's optional line: a FAST deck has none, so it goes after EdgeDOF.
+            Err(_) if s.variable.eq_ignore_ascii_case("TorsDOF") => edit::insert_after(
+                &fst,
+                "EdgeDOF",
+                &format!("{:<11} TorsDOF     - First torsional blade mode DOF (flag) [CurveFAST; added by curvefast study]", s.value),
+            )
+            .map_err(|m| study_err(study, s.line, &s.variable, format!("{m} in {}", base.display())))?,
+            Err(m) => return Err(study_err(study, s.line, &s.variable, format!("{m} in {}", base.display()))),
+        };
     }
     fst = add_outputs(&fst, &deck, study).map_err(|m| Error::Unsupported(format!("{}: {m}", base.display())))?;
     let fst_path = dir.join(file_name(base));

@@ -75,6 +75,27 @@ pub fn set_value(text: &str, variable: &str, value: &str) -> Result<String, Stri
     }
 }
 
+/// Inserts `new_line` after the line that sets `variable`, with that line's line end.
+pub fn insert_after(text: &str, variable: &str, new_line: &str) -> Result<String, String> {
+    let mut out = String::with_capacity(text.len() + new_line.len() + 2);
+    let mut done = false;
+    for (line, end) in lines_with_ends(text) {
+        out.push_str(line);
+        out.push_str(end);
+        let it = items(line);
+        if !done && it.len() >= 2 && it[1].text.eq_ignore_ascii_case(variable) {
+            out.push_str(new_line);
+            out.push_str(if end.is_empty() { "\n" } else { end });
+            done = true;
+        }
+    }
+    if done {
+        Ok(out)
+    } else {
+        Err(format!("no line sets {variable}"))
+    }
+}
+
 /// The value token of `variable` (as written, quotes removed), if a line sets it.
 pub fn get_value(text: &str, variable: &str) -> Option<String> {
     lines_with_ends(text).into_iter().find_map(|(line, _)| {

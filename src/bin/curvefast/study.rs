@@ -71,6 +71,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         let Some(case) = plan.cases.get(n) else {
             return Err(curvefast::Error::Unsupported(format!("case {n} does not exist: the study has cases 0-{}", plan.cases.len().saturating_sub(1))));
         };
+        quiet_logs();
         if !args.force && study::is_finished(&s, &plan, case) {
             println!("case {n} ({}) already finished", case.dir.display());
             return Ok(ExitCode::SUCCESS);
@@ -104,6 +105,14 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     }
 }
 
+/// Per-run log lines (a line per simulated second) would bury the progress and the batch logs:
+/// keep warnings and errors unless RUST_LOG asks for more.
+fn quiet_logs() {
+    if std::env::var_os("RUST_LOG").is_none() {
+        log::set_max_level(log::LevelFilter::Warn);
+    }
+}
+
 /// Runs every unfinished case on a pool of `--jobs` threads with a progress bar.
 fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
     use rayon::prelude::*;
@@ -126,10 +135,7 @@ fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
             .progress_chars("=> "),
     );
-    // Per-run log lines would scroll the bar away; keep warnings and errors unless RUST_LOG asks.
-    if std::env::var_os("RUST_LOG").is_none() {
-        log::set_max_level(log::LevelFilter::Warn);
-    }
+    quiet_logs();
     let failed = Mutex::new(0usize);
     bar.set_message("0 failed");
     pool.install(|| {
