@@ -201,3 +201,17 @@ fn sweep_variants_reshape_preswpref() {
     let e = study::write_case_deck(&s, &plan, &plan.cases[1]).unwrap_err().to_string();
     assert!(e.contains("s.toml:7: vary") && e.contains("no tip sweep"), "{e}");
 }
+
+#[test]
+fn torsdof_line_is_added_to_a_fast_deck() {
+    let dir = scratch("study_tors");
+    let s = Study::read(&write_study(&dir, &study_text("TorsDOF = true"))).unwrap();
+    let plan = Plan::new(&s);
+    let fst = study::write_case_deck(&s, &plan, &plan.cases[0]).unwrap();
+    let text = std::fs::read_to_string(&fst).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let k = lines.iter().position(|l| l.contains("EdgeDOF")).unwrap();
+    assert!(lines[k + 1].starts_with("True        TorsDOF"), "{}", lines[k + 1]);
+    let p = curvefast::input::fst::PrimaryFile::read(&fst).unwrap();
+    assert!(p.TorsDOF);
+}

@@ -137,10 +137,18 @@ fn draw_chart(c: &mut dyn Canvas, chart: &Chart, x0: f64, y0: f64, w: f64, h: f6
                 c.rect(x - 3.0, y - 3.0, 6.0, 6.0, color);
             }
         }
-        // Legend, top right inside the plot.
-        let lw = s.name.chars().count() as f64 * CHAR_W;
+    }
+    // Legend, top right inside the plot, on a white box over the lines.
+    let widest = chart.series.iter().map(|s| s.name.chars().count()).max().unwrap_or(0) as f64 * CHAR_W;
+    if !chart.series.is_empty() {
+        let (bx, by, bw, bh) = (px + pw - widest - 46.0, py + 4.0, widest + 42.0, 14.0 * chart.series.len() as f64 + 2.0);
+        c.rect(bx, by, bw, bh, (255, 255, 255));
+        c.line(&[(bx, by), (bx + bw, by), (bx + bw, by + bh), (bx, by + bh), (bx, by)], GREY, 1.0);
+    }
+    for (i, s) in chart.series.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
         let ly = py + 12.0 + 14.0 * i as f64;
-        let lx = px + pw - 10.0 - lw;
+        let lx = px + pw - 6.0 - widest;
         c.line(&[(lx - 28.0, ly), (lx - 6.0, ly)], color, 2.0);
         c.text(lx, ly, &s.name, 0, false);
     }

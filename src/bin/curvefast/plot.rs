@@ -51,7 +51,10 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
                     y.push(v);
                 }
             }
-            series.push(Series { name: path.file_name().map(|s| s.to_string_lossy().to_string()).unwrap_or_default(), x, y });
+            series.push(Series { name: String::new(), x, y });
+        }
+        for (s, name) in series.iter_mut().zip(legend_names(&args.files)) {
+            s.name = name;
         }
         panels.push(Chart { title: ch.clone(), x_label: "Time (s)".into(), y_label: format!("{ch} {unit}"), series, markers: false });
     }
@@ -68,4 +71,20 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         println!("wrote {}", o.display());
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Legend names: the file names, or as many trailing path components as make them distinct
+/// (a run and its reference are often both `DECK.out`).
+fn legend_names(files: &[PathBuf]) -> Vec<String> {
+    let parts: Vec<Vec<String>> =
+        files.iter().map(|f| f.components().rev().map(|c| c.as_os_str().to_string_lossy().to_string()).collect()).collect();
+    let max = parts.iter().map(Vec::len).max().unwrap_or(1);
+    for n in 1..=max {
+        let names: Vec<String> = parts.iter().map(|p| p.iter().take(n).rev().cloned().collect::<Vec<_>>().join("/")).collect();
+        let distinct = names.iter().enumerate().all(|(i, a)| names.iter().skip(i + 1).all(|b| a != b));
+        if distinct || n == max {
+            return names;
+        }
+    }
+    Vec::new()
 }
