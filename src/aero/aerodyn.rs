@@ -5,7 +5,7 @@
 use super::airfoil::{beddoes_ftables, clcd, mpi2pi, FTables};
 use super::bem::{reynolds, skew_correction, vind, GTechState, InductionInputs, InductionModels, VindMemory, VindOutcome};
 use super::beddoes::{self, BeddoesElement, BeddoesGlobal};
-use super::dynin::{DynInflow, RotorFlow};
+use super::dynin::{DynInflow, ModeShape, RotorFlow};
 use super::params::{AeroParams, InflowModel, MultiTab, StallModel, WakeModel};
 use super::tower::Tower;
 use super::types::{AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
@@ -390,6 +390,22 @@ impl AeroDyn {
         vec![per_blade; self.nb]
     }
 
+    /// Whether [`AeroDyn::calculate_loads`] at `time` computes new loads (the first call, or
+    /// DTAero elapsed since the last calculation) rather than returning the last ones; when
+    /// linearizing it computes them in any case.
+    #[inline]
+    pub fn is_new_step(&self, time: f64) -> bool {
+        let one_plus_eps = 1.0 + f32::EPSILON as f64;
+        let st = &self.states;
+        st.no_loads_calculated || time * one_plus_eps - st.old_time >= self.params.dt_aero
+    }
+
+    /// Whether [`AeroDyn::calculate_loads`] at `time` reads the markers at all.
+    #[inline]
+    pub fn reads_markers(&self, time: f64) -> bool {
+        self.linearize || self.is_new_step(time)
+    }
+
     /// AD_CalculateLoads: the loads per unit length on every element at `time`, recomputed when
     /// DTAero has elapsed since the last calculation (or on the first call, or when linearizing)
     /// and returned unchanged otherwise.
@@ -403,9 +419,9 @@ impl AeroDyn {
                 self.nb, self.nelm, self.nb
             )));
         }
-        let one_plus_eps = 1.0 + f32::EPSILON as f64;
+        let new_step = self.is_new_step(time);
         let st = &mut self.states;
-        if st.no_loads_calculated || time * one_plus_eps - st.old_time >= self.params.dt_aero {
+        if new_step {
             st.dt = time - st.old_time;
             st.old_time = time;
         } else if !self.linearize {
@@ -474,6 +490,7 @@ impl AeroDyn {
         }
 
         let two_pi_nb = 2.0 * PI / self.nb as f64;
+        let wind_zero = DynInflow::wind_azimuth_zero(&self.states.rotor.vrotor);
         for ib in 0..self.nb {
             let root_row0 = markers.blade_root[ib].axis(0);
             let h2 = hub.axis(2);
@@ -499,13 +516,19 @@ impl AeroDyn {
                 let nvec = cpitch * e0 + spitch * e1;
                 let vnw = nvec.dot(&v);
                 let vnb = -nvec.dot(&m.translation_vel);
-                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb)?;
-                if self.states.dyn_infl || self.states.dyn_init {
-                    let rs = self.states.rotor;
-                    self.states
-                        .dynin
-                        .get_rm(ib, j, rlocal, self.r, dfn, dft, psi, self.params.wake == WakeModel::Swirl, &rs.vrotor)
-                        .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), format!("{e:?}")))?;
+                // VINDINF and GetRM share the element's mode shapes (GetRM runs whenever
+                // either flag is set, so xphi's radius check fails exactly where it did).
+                let shape = if self.states.dyn_infl || self.states.dyn_init {
+                    Some(
+                        ModeShape::new(rlocal, self.r, psi, wind_zero)
+                            .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), format!("{e:?}")))?,
+                    )
+                } else {
+                    None
+                };
+                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, shape.as_ref())?;
+                if let Some(shape) = &shape {
+                    self.states.dynin.get_rm(ib, j, self.r, dfn, dft, self.params.wake == WakeModel::Swirl, shape);
                 }
                 let dr = self.params.elements[j].dr;
                 let l = &mut self.outputs.loads.blade[ib][j];
@@ -539,6 +562,7 @@ impl AeroDyn {
         mut vt: f64,
         vnw: f64,
         vnb: f64,
+        shape: Option<&ModeShape>,
     ) -> Result<(f64, f64, f64)> {
         let idx = ib * self.nelm + j;
         let reynolds_on = self.reynolds_active();
@@ -559,10 +583,8 @@ impl AeroDyn {
             st.dyn_init = true;
         } else if wake && !initial {
             if st.dyn_infl {
-                let (a, vt_new) = st
-                    .dynin
-                    .vindinf(rlocal, self.r, vnw, vnb, vt, psi, swirl, &st.rotor.vrotor)
-                    .map_err(|er| sim_err(time, what(), format!("{er:?}")))?;
+                let shape = shape.expect("mode shapes are computed whenever DYNIN is on");
+                let (a, vt_new) = st.dynin.vindinf(vnw, vnb, vt, swirl, shape);
                 st.a[idx] = a;
                 vt = vt_new;
             } else {

@@ -357,61 +357,41 @@ impl DynInflow {
     /// WindAzimuthZero: the azimuth measured from the in-plane wind direction.
     #[inline]
     pub fn wind_psi(psi: f64, vrotor: &[f64; 3]) -> f64 {
-        psi - vrotor[1].atan2(-vrotor[2])
+        psi - Self::wind_azimuth_zero(vrotor)
+    }
+
+    /// The in-plane wind direction WindAzimuthZero subtracts from the azimuth; fixed over one
+    /// aerodynamic step, so the caller computes it once per step.
+    #[inline]
+    pub fn wind_azimuth_zero(vrotor: &[f64; 3]) -> f64 {
+        vrotor[1].atan2(-vrotor[2])
     }
 
     /// GetRM: save element (blade `ib`, element `j`) load projections for the next step.
     #[allow(clippy::too_many_arguments)]
-    pub fn get_rm(
-        &mut self,
-        ib: usize,
-        j: usize,
-        rlocal: f64,
-        r: f64,
-        dfn: f64,
-        dft: f64,
-        psi: f64,
-        swirl: bool,
-        vrotor: &[f64; 3],
-    ) -> Result<(), DyninError> {
+    pub fn get_rm(&mut self, ib: usize, j: usize, r: f64, dfn: f64, dft: f64, swirl: bool, shape: &ModeShape) {
         let felem = if swirl { (dfn * dfn + dft * dft).sqrt() } else { dfn } / r;
-        let rzero = rlocal / r;
-        let wpsi = Self::wind_psi(psi, vrotor);
+        let rmc = &mut self.rmc[ib][j];
+        let rms = &mut self.rms[ib][j];
         for mode in 0..MAX_INFL0 {
-            self.rmc[ib][j][mode] = felem * xphi(rzero, mode)?;
+            rmc[mode] = felem * shape.phi[mode];
         }
         for mode in MAX_INFL0..MAX_INFL {
-            let p = felem * xphi(rzero, mode)?;
-            let (s, c) = (MR[mode] as f64 * wpsi).sin_cos();
-            self.rmc[ib][j][mode] = p * c;
-            self.rms[ib][j][mode] = p * s;
+            let p = felem * shape.phi[mode];
+            rmc[mode] = p * shape.cos[mode];
+            rms[mode] = p * shape.sin[mode];
         }
-        Ok(())
     }
 
     /// VINDINF: the axial induction factor of an element from the inflow states, and the
     /// swirl-corrected tangential velocity. Returns (a, vt).
-    #[allow(clippy::too_many_arguments)]
-    pub fn vindinf(
-        &self,
-        rlocal: f64,
-        r: f64,
-        vnw: f64,
-        vnb: f64,
-        vt: f64,
-        psi: f64,
-        swirl: bool,
-        vrotor: &[f64; 3],
-    ) -> Result<(f64, f64), DyninError> {
-        let rzero = rlocal / r;
-        let wpsi = Self::wind_psi(psi, vrotor);
+    pub fn vindinf(&self, vnw: f64, vnb: f64, vt: f64, swirl: bool, shape: &ModeShape) -> (f64, f64) {
         let mut a = 0.0;
         for mode in 0..MAX_INFL0 {
-            a += xphi(rzero, mode)? * self.x_alpha[mode];
+            a += shape.phi[mode] * self.x_alpha[mode];
         }
         for mode in MAX_INFL0..MAX_INFL {
-            let (s, c) = (MR[mode] as f64 * wpsi).sin_cos();
-            a += xphi(rzero, mode)? * (self.x_alpha[mode] * c + self.x_beta[mode] * s);
+            a += shape.phi[mode] * (self.x_alpha[mode] * shape.cos[mode] + self.x_beta[mode] * shape.sin[mode]);
         }
         a = -a * self.tip_speed / vnw;
         let mut vt = vt;
@@ -422,7 +402,42 @@ impl DynInflow {
                 vt *= 1.0 + a2p;
             }
         }
-        Ok((a, vt))
+        (a, vt)
+    }
+}
+
+/// What VINDINF and GetRM need of one element at one step: the radial shape functions xphi at
+/// r/R and cos/sin(MRTrm * psi') of the wind-relative azimuth psi' (WindAzimuthZero). Both
+/// routines see the same element position, so it is computed once.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ModeShape {
+    pub phi: [f64; MAX_INFL],
+    pub cos: [f64; MAX_INFL],
+    pub sin: [f64; MAX_INFL],
+}
+
+impl ModeShape {
+    /// `rlocal / r` must lie in [0, 1] (xphi's check). `wind_zero` is
+    /// [`DynInflow::wind_azimuth_zero`] of this step.
+    pub fn new(rlocal: f64, r: f64, psi: f64, wind_zero: f64) -> Result<Self, DyninError> {
+        let rzero = rlocal / r;
+        let wpsi = psi - wind_zero;
+        let mut m = ModeShape::default();
+        for mode in 0..MAX_INFL {
+            m.phi[mode] = xphi(rzero, mode)?;
+        }
+        // MRTrm is 1, 1, 2, 3 for the harmonic modes: one sin/cos per distinct harmonic.
+        let mut last: Option<(i32, f64, f64)> = None;
+        for mode in MAX_INFL0..MAX_INFL {
+            let (s, c) = match last {
+                Some((mr, s, c)) if mr == MR[mode] => (s, c),
+                _ => (MR[mode] as f64 * wpsi).sin_cos(),
+            };
+            last = Some((MR[mode], s, c));
+            m.sin[mode] = s;
+            m.cos[mode] = c;
+        }
+        Ok(m)
     }
 }
 
@@ -458,6 +473,23 @@ mod tests {
         assert!(xphi(1.01, 0).is_err());
         assert!(xphi(-0.1, 0).is_err());
         assert!((xphi(1.0, 1).unwrap() - (2.645751 - 6.6143783)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mode_shapes_are_the_xphi_and_harmonics_of_the_wind_azimuth() {
+        let vrotor = [8.0, 1.5, -0.7];
+        let (rlocal, r, psi) = (12.0, 20.0, 2.3);
+        let zero = DynInflow::wind_azimuth_zero(&vrotor);
+        let m = ModeShape::new(rlocal, r, psi, zero).unwrap();
+        let wpsi = DynInflow::wind_psi(psi, &vrotor);
+        for mode in 0..MAX_INFL {
+            assert_eq!(m.phi[mode], xphi(rlocal / r, mode).unwrap());
+        }
+        for mode in MAX_INFL0..MAX_INFL {
+            let (s, c) = (MR[mode] as f64 * wpsi).sin_cos();
+            assert_eq!((m.sin[mode], m.cos[mode]), (s, c), "mode {mode}");
+        }
+        assert!(ModeShape::new(21.0, r, psi, zero).is_err());
     }
 
     #[test]

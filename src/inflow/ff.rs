@@ -89,11 +89,6 @@ impl FullField {
     }
 
     #[inline]
-    fn at(&self, it: usize, comp: usize, iy: usize, iz: usize) -> f64 {
-        self.data[((it * self.nz + iz) * self.ny + iy) * 3 + comp]
-    }
-
-    #[inline]
     fn tower_at(&self, it: usize, comp: usize, iz: usize) -> f64 {
         self.tower[(it * self.n_tower + iz) * 3 + comp]
     }
@@ -170,17 +165,18 @@ impl FullField {
             let izhi = izhi.min(nz);
             let iyhi = iyhi.min(ny);
             let (zl, zh, yl, yh) = ((izlo - 1) as usize, (izhi - 1) as usize, (iylo - 1) as usize, (iyhi - 1) as usize);
+            // The four corners of the two time slices, as offsets of component 0 (see `at`).
+            let slices = [(itlo - 1) as usize, (ithi - 1) as usize];
+            let corner = |it: usize, iy: usize, iz: usize| ((it * self.nz + iz) * self.ny + iy) * 3;
+            let corners = slices.map(|it| [corner(it, yl, zl), corner(it, yl, zh), corner(it, yh, zl), corner(it, yh, zh)]);
+            let d = &self.data;
             for (c, o) in out.iter_mut().enumerate().take(self.ncomp) {
                 let mut wnd = [0.0; 2];
-                for (ig, it) in (itlo..=ithi).enumerate() {
-                    let it = (it - 1) as usize;
-                    let w_yl_zl = self.at(it, c, yl, zl);
-                    let w_yl_zh = self.at(it, c, yl, zh);
-                    let w_yh_zl = self.at(it, c, yh, zl);
-                    let w_yh_zh = self.at(it, c, yh, zh);
+                for (w, k) in wnd.iter_mut().zip(&corners) {
+                    let (w_yl_zl, w_yl_zh, w_yh_zl, w_yh_zh) = (d[k[0] + c], d[k[1] + c], d[k[2] + c], d[k[3] + c]);
                     let w_yl_z = (w_yl_zh - w_yl_zl) * z + w_yl_zl;
                     let w_yh_z = (w_yh_zh - w_yh_zl) * z + w_yh_zl;
-                    wnd[ig] = (w_yh_z - w_yl_z) * y + w_yl_z;
+                    *w = (w_yh_z - w_yl_z) * y + w_yl_z;
                 }
                 *o = (wnd[1] - wnd[0]) * t + wnd[0];
             }

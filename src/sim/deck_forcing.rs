@@ -174,8 +174,12 @@ impl Forcing for DeckForcing {
 
     fn loads(&mut self, time: f64, kin: &RtHS, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], loads: &mut Loads) -> crate::Result<()> {
         let p_ref = self.PtfmRef;
-        if self.aero.is_some() {
-            self.fill_markers(kin, p_ref);
+        if let Some(aero) = self.aero.as_ref() {
+            // Between aerodynamic steps AeroDyn returns its last loads without reading the
+            // markers (the corrector and later Runge-Kutta stages): skip filling them.
+            if aero.reads_markers(time) {
+                self.fill_markers(kin, p_ref);
+            }
             let aero = self.aero.as_mut().expect("checked");
             let l = aero.calculate_loads(time, &self.markers)?;
             for (k, blade) in l.blade.iter().enumerate().take(self.NumBl) {
