@@ -385,11 +385,15 @@ impl AeroDyn {
     }
 
     fn wind_at(&self, time: f64, position: &[f64; 3]) -> std::result::Result<[f64; 3], WindError> {
-        let mut v = self.wind.velocity(time, position)?;
+        Ok(self.disturbed(self.wind.velocity(time, position)?, position))
+    }
+
+    /// The tower effect on the undisturbed wind `v` at `position`.
+    fn disturbed(&self, mut v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
         let mut warned = self.strike_warned.get();
         self.tower.disturb(&mut v, position, self.params.ref_ht, self.params.kin_visc, &mut warned);
         self.strike_warned.set(warned);
-        Ok(v)
+        v
     }
 
     /// ADIntrfaceOptions%SetMulTabLoc / MulTabLoc for one element (0-based indices).
@@ -517,6 +521,7 @@ impl AeroDyn {
 
         let two_pi_nb = 2.0 * PI / self.nb as f64;
         let wind_zero = DynInflow::wind_azimuth_zero(&self.states.rotor.vrotor);
+        let wind_now = self.wind.at_time(time);
         for ib in 0..self.nb {
             let root_row0 = markers.blade_root[ib].axis(0);
             let h2 = hub.axis(2);
@@ -533,7 +538,9 @@ impl AeroDyn {
                 }
                 let pos = [m.position[0], m.position[1], m.position[2]];
                 let vel = self
-                    .wind_at(time, &pos)
+                    .wind
+                    .velocity_at(&wind_now, &pos)
+                    .map(|v| self.disturbed(v, &pos))
                     .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), e))?;
                 let v = Vector3::new(vel[0], vel[1], vel[2]);
                 let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);

@@ -30,6 +30,22 @@ pub struct HubHeight {
     pub linearize: Option<[f64; 7]>,
 }
 
+/// The parameters of one time with sin and cos of the direction (see [`HubHeight::at_time`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HhAtTime {
+    pub s: HhState,
+    pub sd: f64,
+    pub cd: f64,
+}
+
+impl HhAtTime {
+    /// HH_GetWindSpeed at `p` for this time.
+    #[inline]
+    pub fn velocity(&self, hh: &HubHeight, p: &[f64; 3]) -> [f64; 3] {
+        hh.velocity_of(self, p)
+    }
+}
+
 /// The interpolated parameters at one time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HhState {
@@ -188,8 +204,22 @@ impl HubHeight {
 
     /// HH_GetWindSpeed.
     pub fn velocity(&self, time: f64, p: &[f64; 3]) -> [f64; 3] {
+        self.at_time(time).velocity(self, p)
+    }
+
+    /// The parameters at `time` with the direction's sine and cosine, for evaluating many
+    /// points at one time ([`HhAtTime::velocity`] equals [`HubHeight::velocity`]).
+    #[inline]
+    pub fn at_time(&self, time: f64) -> HhAtTime {
         let s = self.state(time);
         let (sd, cd) = s.direction.sin_cos();
+        HhAtTime { s, sd, cd }
+    }
+
+    /// HH_GetWindSpeed from the parameters of one time.
+    #[inline]
+    fn velocity_of(&self, t: &HhAtTime, p: &[f64; 3]) -> [f64; 3] {
+        let (s, sd, cd) = (&t.s, t.sd, t.cd);
         let v1 = s.speed
             * ((p[2] / self.ref_ht).powf(s.vert_shear)
                 + (s.horiz_shear * (p[1] * cd + p[0] * sd) + s.vert_lin_shear * (p[2] - self.ref_ht))
@@ -239,6 +269,18 @@ mod tests {
         assert!((late[1] + 17.0).abs() < 1e-12 && late[0].abs() < 1e-12);
         let early = w.velocity(-1.0, &[0.0, 0.0, 30.0]);
         assert_eq!(early, [5.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn one_time_many_points_equals_velocity() {
+        let mut w = ramp();
+        w.ref_ht = 30.0;
+        for &t in &[-1.0, 0.0, 3.3, 7.0, 10.0, 12.0] {
+            let at = w.at_time(t);
+            for p in [[0.0, 0.0, 30.0], [1.0, -4.0, 22.0], [-2.0, 6.0, 41.0]] {
+                assert_eq!(at.velocity(&w, &p), w.velocity(t, &p));
+            }
+        }
     }
 
     #[test]

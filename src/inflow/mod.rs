@@ -63,6 +63,25 @@ impl Wind {
         }
     }
 
+    /// The time-dependent part of [`Wind::velocity`] evaluated once, for many points at one
+    /// time (AeroDyn's element loop).
+    #[inline]
+    pub fn at_time(&self, time: f64) -> WindAtTime {
+        match self {
+            Wind::HubHeight(h) => WindAtTime { time, hh: Some(h.at_time(time)) },
+            Wind::FullField(_) => WindAtTime { time, hh: None },
+        }
+    }
+
+    /// [`Wind::velocity`] at the time `t` was made for (identical values).
+    #[inline]
+    pub fn velocity_at(&self, t: &WindAtTime, position: &[f64; 3]) -> Result<[f64; 3], WindError> {
+        match (self, &t.hh) {
+            (Wind::HubHeight(h), Some(s)) => Ok(s.velocity(h, position)),
+            _ => self.velocity(t.time, position),
+        }
+    }
+
     /// The rotor-disk "average" velocity of DiskVel (WindInf_ADhack_diskVel): for hub-height wind
     /// the interpolated speed, direction and vertical speed without shear or gust; for full-field
     /// wind (MeanFFWS, 0, 0).
@@ -81,6 +100,14 @@ impl Wind {
             Wind::FullField(f) => f.mean_ws,
         }
     }
+}
+
+/// See [`Wind::at_time`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WindAtTime {
+    pub time: f64,
+    /// Hub-height parameters at `time` (None for full-field wind).
+    pub hh: Option<hh::HhAtTime>,
 }
 
 impl Wind {
