@@ -2,6 +2,11 @@
 //! decks Test13 (WindPACT, turbulence), Test15 (SWRT, furl) and Test17 (SWRT, turbulence).
 //! For reference, FAST v7 built with gfortran -O2 takes about 2.4 s for Test13 and 4.1 s for
 //! Test15 on the project machine.
+//!
+//! Besides the wall time of the time loop each line reports the CPU time of the whole run
+//! (reading the deck included) of the running thread (Linux
+//! `/proc/thread-self/schedstat`): on a shared machine the wall time grows with the load, the
+//! CPU time much less, so compare CPU times between runs made at different moments.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -19,6 +24,12 @@ pub struct Args {
     pub root: Option<PathBuf>,
 }
 
+/// CPU time consumed by the calling thread (ns), where the OS reports it.
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let root = [args.root.clone(), std::env::current_dir().ok(), Some(PathBuf::from(env!("CARGO_MANIFEST_DIR")))]
         .into_iter()
@@ -30,12 +41,18 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let mut code = ExitCode::SUCCESS;
     for n in &args.tests {
         let deck = root.join(format!("legacy_inputs/fast-v7.00.01a-certtest/Test{n:02}.fst"));
-        match run_deck(&deck, &RunOptions { out_dir: Some(scratch.clone()) }) {
+        let cpu0 = thread_cpu_ns();
+        let run = run_deck(&deck, &RunOptions { out_dir: Some(scratch.clone()) });
+        let cpu = match (cpu0, thread_cpu_ns()) {
+            (Some(a), Some(b)) => format!(", CPU {:.3} s for the whole run", (b.saturating_sub(a)) as f64 * 1e-9),
+            _ => String::new(),
+        };
+        match run {
             Ok(o) => {
                 let r = o.report;
                 let s = &r.stages;
                 println!(
-                    "Test{n:02}: wall {:.3} s, simulated {:.2} s, ratio {:.1}, {:.1} us/step ({} steps, {} RtHS calls)",
+                    "Test{n:02}: wall {:.3} s{cpu}, simulated {:.2} s, ratio {:.1}, {:.1} us/step ({} steps, {} RtHS calls)",
                     r.wall.as_secs_f64(),
                     r.simulated,
                     r.ratio(),
