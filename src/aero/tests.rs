@@ -129,13 +129,18 @@ fn loads_held_between_aero_steps() {
     let rr = rotor(3, 1.0, 11.0, 60.0, 2.0);
     let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
     let mut m = rr.new_markers(4);
+    assert!(ad.reads_markers(0.0), "the first call always calculates");
     rr.fill_markers(0.0, &els, &mut m);
     ad.calculate_loads(0.0, &m).unwrap();
     rr.fill_markers(0.3, &els, &mut m);
+    assert!(ad.reads_markers(0.01));
     let l1 = ad.calculate_loads(0.01, &m).unwrap().clone();
     rr.fill_markers(0.35, &els, &mut m);
+    // The glue skips filling the markers when AeroDyn will not read them.
+    assert!(!ad.reads_markers(0.015) && !ad.is_new_step(0.015));
     let l2 = ad.calculate_loads(0.015, &m).unwrap().clone();
     assert_eq!(l1, l2, "held within DTAero");
+    assert!(ad.reads_markers(0.02));
     assert_eq!(ad.time(), 0.01);
     let l3 = ad.calculate_loads(0.02, &m).unwrap().clone();
     assert_ne!(l1, l3);
