@@ -5,7 +5,7 @@
 use super::airfoil::{beddoes_ftables, clcd, mpi2pi, FTables};
 use super::bem::{reynolds, skew_correction, vind, GTechState, InductionInputs, InductionModels, VindMemory, VindOutcome};
 use super::beddoes::{self, BeddoesElement, BeddoesGlobal};
-use super::dynin::{DynInflow, RotorFlow};
+use super::dynin::{DynInflow, ModeShape, RotorFlow};
 use super::params::{AeroParams, InflowModel, MultiTab, StallModel, WakeModel};
 use super::sweep::{sweep_correction, MAX_SWEEP_DEG, VERIFIED_SWEEP_DEG};
 use super::tower::Tower;
@@ -385,11 +385,15 @@ impl AeroDyn {
     }
 
     fn wind_at(&self, time: f64, position: &[f64; 3]) -> std::result::Result<[f64; 3], WindError> {
-        let mut v = self.wind.velocity(time, position)?;
+        Ok(self.disturbed(self.wind.velocity(time, position)?, position))
+    }
+
+    /// The tower effect on the undisturbed wind `v` at `position`.
+    fn disturbed(&self, mut v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
         let mut warned = self.strike_warned.get();
         self.tower.disturb(&mut v, position, self.params.ref_ht, self.params.kin_visc, &mut warned);
         self.strike_warned.set(warned);
-        Ok(v)
+        v
     }
 
     /// ADIntrfaceOptions%SetMulTabLoc / MulTabLoc for one element (0-based indices).
@@ -416,6 +420,22 @@ impl AeroDyn {
         vec![per_blade; self.nb]
     }
 
+    /// Whether [`AeroDyn::calculate_loads`] at `time` computes new loads (the first call, or
+    /// DTAero elapsed since the last calculation) rather than returning the last ones; when
+    /// linearizing it computes them in any case.
+    #[inline]
+    pub fn is_new_step(&self, time: f64) -> bool {
+        let one_plus_eps = 1.0 + f32::EPSILON as f64;
+        let st = &self.states;
+        st.no_loads_calculated || time * one_plus_eps - st.old_time >= self.params.dt_aero
+    }
+
+    /// Whether [`AeroDyn::calculate_loads`] at `time` reads the markers at all.
+    #[inline]
+    pub fn reads_markers(&self, time: f64) -> bool {
+        self.linearize || self.is_new_step(time)
+    }
+
     /// AD_CalculateLoads: the loads per unit length on every element at `time`, recomputed when
     /// DTAero has elapsed since the last calculation (or on the first call, or when linearizing)
     /// and returned unchanged otherwise.
@@ -429,9 +449,9 @@ impl AeroDyn {
                 self.nb, self.nelm, self.nb
             )));
         }
-        let one_plus_eps = 1.0 + f32::EPSILON as f64;
+        let new_step = self.is_new_step(time);
         let st = &mut self.states;
-        if st.no_loads_calculated || time * one_plus_eps - st.old_time >= self.params.dt_aero {
+        if new_step {
             st.dt = time - st.old_time;
             st.old_time = time;
         } else if !self.linearize {
@@ -500,6 +520,8 @@ impl AeroDyn {
         }
 
         let two_pi_nb = 2.0 * PI / self.nb as f64;
+        let wind_zero = DynInflow::wind_azimuth_zero(&self.states.rotor.vrotor);
+        let wind_now = self.wind.at_time(time);
         for ib in 0..self.nb {
             let root_row0 = markers.blade_root[ib].axis(0);
             let h2 = hub.axis(2);
@@ -516,7 +538,9 @@ impl AeroDyn {
                 }
                 let pos = [m.position[0], m.position[1], m.position[2]];
                 let vel = self
-                    .wind_at(time, &pos)
+                    .wind
+                    .velocity_at(&wind_now, &pos)
+                    .map(|v| self.disturbed(v, &pos))
                     .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), e))?;
                 let v = Vector3::new(vel[0], vel[1], vel[2]);
                 let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);
@@ -526,13 +550,19 @@ impl AeroDyn {
                 let vnw = nvec.dot(&v);
                 let vnb = -nvec.dot(&m.translation_vel);
                 let cd_factor = if self.sweep_aero[ib] { self.sweep_cd_factor(time, ib, j, markers)? } else { 1.0 };
-                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, cd_factor)?;
-                if self.states.dyn_infl || self.states.dyn_init {
-                    let rs = self.states.rotor;
-                    self.states
-                        .dynin
-                        .get_rm(ib, j, rlocal, self.r, dfn, dft, psi, self.params.wake == WakeModel::Swirl, &rs.vrotor)
-                        .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), format!("{e:?}")))?;
+                // VINDINF and GetRM share the element's mode shapes (GetRM runs whenever
+                // either flag is set, so xphi's radius check fails exactly where it did).
+                let shape = if self.states.dyn_infl || self.states.dyn_init {
+                    Some(
+                        ModeShape::new(rlocal, self.r, psi, wind_zero)
+                            .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), format!("{e:?}")))?,
+                    )
+                } else {
+                    None
+                };
+                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, cd_factor, shape.as_ref())?;
+                if let Some(shape) = &shape {
+                    self.states.dynin.get_rm(ib, j, self.r, dfn, dft, self.params.wake == WakeModel::Swirl, shape);
                 }
                 let dr = self.params.elements[j].dr;
                 let l = &mut self.outputs.loads.blade[ib][j];
@@ -593,6 +623,7 @@ impl AeroDyn {
         vnw: f64,
         vnb: f64,
         cd_factor: f64,
+        shape: Option<&ModeShape>,
     ) -> Result<(f64, f64, f64)> {
         let idx = ib * self.nelm + j;
         let reynolds_on = self.reynolds_active();
@@ -613,10 +644,8 @@ impl AeroDyn {
             st.dyn_init = true;
         } else if wake && !initial {
             if st.dyn_infl {
-                let (a, vt_new) = st
-                    .dynin
-                    .vindinf(rlocal, self.r, vnw, vnb, vt, psi, swirl, &st.rotor.vrotor)
-                    .map_err(|er| sim_err(time, what(), format!("{er:?}")))?;
+                let shape = shape.expect("mode shapes are computed whenever DYNIN is on");
+                let (a, vt_new) = st.dynin.vindinf(vnw, vnb, vt, swirl, shape);
                 st.a[idx] = a;
                 vt = vt_new;
             } else {
