@@ -141,7 +141,8 @@ impl<'a> Lines<'a> {
         for (i, name) in ["FreqBF1", "FreqBF2", "FreqBE1", "FreqBT1"].iter().enumerate() {
             freqs[i] = self.real(name)?;
             if !(freqs[i] > 0.0) {
-                return Err(InputError::invalid(path, None, name, format!("must be positive, found {}", freqs[i])));
+                let line = self.lines[self.next - 1].0;
+                return Err(InputError::invalid(path, Some(line), name, format!("must be positive, found {}", freqs[i])));
             }
         }
         let (n, t) = self.first("NFENodes")?;
