@@ -117,7 +117,7 @@ fn fsm_of_a_curvefast_deck() {
         let want = [e.FreqBF1, e.FreqBF2, e.FreqBE1];
         for (g, w) in got.iter().zip(want) {
             eprintln!("FAST-reported {g:.4} Hz vs CurveFEM {w:.4} Hz ({:+.2}%)", 100.0 * (g / w - 1.0));
-            assert!((g / w - 1.0).abs() < 0.03, "{g} vs {w}");
+            assert!((g / w - 1.0).abs() < 0.01, "{g} vs {w}");
         }
     }
 }
