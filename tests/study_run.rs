@@ -81,6 +81,17 @@ fn runs_restarts_and_summarises() {
     assert!(aep > 1e5, "AEP of a 1.5 MW turbine in kWh: {aep}");
     let del_change: f64 = rows[2][8].parse().unwrap();
     assert!(del_change.abs() > 0.01, "10% more blade mass changes the flap DEL: {del_change}%");
+    // AEP by hand from the cases' mean power (eqs. 4.7-4.9) and the tip maximum.
+    let cases = std::fs::read_to_string(out.join("cases.csv")).unwrap();
+    let base: Vec<Vec<&str>> = cases.lines().skip(1).map(|l| l.split(',').collect()).filter(|r: &Vec<&str>| r[1] == "baseline").collect();
+    assert_eq!(base.len(), 2);
+    let pts: Vec<curvefast::post::aep::PowerPoint> =
+        base.iter().map(|r| curvefast::post::aep::PowerPoint { wind_speed: r[2].parse().unwrap(), power: r[5].parse().unwrap() }).collect();
+    let want = curvefast::post::aep::annual_energy(&pts, 8.5, 1.0).total;
+    assert!((aep / want - 1.0).abs() < 1e-5, "{aep} vs {want}");
+    let tip: f64 = rows[1][9].parse().unwrap();
+    let tips: Vec<f64> = base.iter().map(|r| r[6].parse().unwrap()).collect();
+    assert_eq!(tip, tips.iter().cloned().fold(0.0, f64::max));
     for f in ["del_RootMyc1.svg", "del_RootMyc1.png", "aep.svg", "max_tip.png", "cases.csv"] {
         assert!(out.join(f).exists(), "{f}");
     }
@@ -214,4 +225,22 @@ fn torsdof_line_is_added_to_a_fast_deck() {
     assert!(lines[k + 1].starts_with("True        TorsDOF"), "{}", lines[k + 1]);
     let p = curvefast::input::fst::PrimaryFile::read(&fst).unwrap();
     assert!(p.TorsDOF);
+}
+
+#[test]
+fn one_missing_wind_file_fails_that_case_only() {
+    let dir = scratch("study_partial");
+    let text = format!(
+        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\n[set]\nADAMSPrep = 1\nTMax = 3.0\nTStart = 0.0\n[wind]\nspeeds = [12, 14]\nfiles = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Wind/WP_Baseline/84m_{{speed}}mps\"\n"
+    );
+    let file = write_study(&dir, &text);
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "-q"]).output().unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("1 of 2 cases failed") && err.contains("case 1 (") && err.contains("84m_14mps"), "{err}");
+    let csv = std::fs::read_to_string(dir.join("s-runs/summary.csv")).unwrap();
+    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(row[..7], ["baseline", "baseline", "1", "1", "2", "", ""], "an incomplete variant has no AEP");
+    let st: study::Status = serde_json::from_str(&std::fs::read_to_string(dir.join("s-runs/cases/baseline/ws12/case.json")).unwrap()).unwrap();
+    assert!(st.ok);
 }
