@@ -127,6 +127,8 @@ fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).max(1);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
+        // A run's state lives on the stack as on the main thread (8 MiB there); give workers as much.
+        .stack_size(8 << 20)
         .build()
         .map_err(|e| curvefast::Error::Unsupported(format!("cannot start {jobs} worker threads: {e}")))?;
     let bar = if args.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(pending.len() as u64) };
