@@ -148,6 +148,10 @@ fn one_case_from_the_array_index() {
     let sb = std::fs::read_to_string(dir.join("s-runs/slurm/cases.sbatch")).unwrap();
     assert!(sb.contains("#SBATCH --array=0-3") && sb.contains("--case \"$SLURM_ARRAY_TASK_ID\""), "{sb}");
     assert!(dir.join("s-runs/slurm/collect.sbatch").exists() && dir.join("s-runs/slurm/submit.sh").exists());
+    // The array script runs its task's case when the batch system sets the index.
+    let o = Command::new("bash").arg(dir.join("s-runs/slurm/cases.sbatch")).env("SLURM_ARRAY_TASK_ID", "0").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("s-runs/cases/baseline/ws8/case.json").exists());
 }
 
 fn blade_study(blade: &str, fem: &str, vary: &str) -> String {
