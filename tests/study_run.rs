@@ -248,3 +248,22 @@ fn one_missing_wind_file_fails_that_case_only() {
     let st: study::Status = serde_json::from_str(&std::fs::read_to_string(dir.join("s-runs/cases/baseline/ws12/case.json")).unwrap()).unwrap();
     assert!(st.ok);
 }
+
+#[test]
+fn swept_blade_modes_are_tracked_across_variants() {
+    // On the swept Curve1500 CurveFEM's own T1 pick for GJ x 0.8 is a higher mode (11.2 Hz
+    // against the baseline's 8.9 Hz); tracked by MAC, T1 falls with GJ as it must.
+    let dir = scratch("study_track");
+    let text = format!(
+        "base = \"{ROOT}/examples/curve1500/Curve1500.fst\"\nfem = \"{ROOT}/examples/curve1500/Curve1500_Swept.fem\"\n[wind]\nspeeds = [8]\nsteady = true\n[[vary]]\nwhat = \"gj\"\nfactors = [0.8, 1.2]\n"
+    );
+    let s = Study::read(&write_study(&dir, &text)).unwrap();
+    let plan = Plan::new(&s);
+    let mut t1 = Vec::new();
+    for c in &plan.cases {
+        study::write_case_deck(&s, &plan, c).unwrap();
+        t1.push(freq(&std::fs::read_to_string(c.dir.join("Curve1500_Swept_CurveFAST_Blade.dat")).unwrap(), "FreqBT1"));
+    }
+    assert!(t1[1] < t1[0] && t1[0] < t1[2], "T1 for GJ x 1, 0.8, 1.2: {t1:?}");
+    assert!((t1[1] / t1[0] - 1.0).abs() < 0.15 && (t1[2] / t1[0] - 1.0).abs() < 0.15, "{t1:?}");
+}

@@ -118,11 +118,12 @@ pub fn fingerprint(study: &Study, plan: &Plan, case: &Case) -> String {
     let v = &plan.variants[case.variant];
     let change = v.variation.map(|k| format!("{:?}", study.variations[k].change));
     format!(
-        "v1|base={}|blade={:?}|fem={:?}/{}|wind={:?}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
+        "v2|base={}|blade={:?}|fem={:?}/{}/{}|wind={:?}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
         study.base.display(),
         study.blade,
         study.fem,
         study.fem_polynomials,
+        study.track_modes,
         study.wind,
         study.set.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
         study.set_aerodyn.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
@@ -247,7 +248,8 @@ pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBu
             Some(fem) => {
                 let raw = dir.join(format!("edited_{name}"));
                 write_text(&raw, &text)?;
-                text = regenerate_blade(fem, &raw, &out, study.fem_polynomials)?;
+                let reference = (edited && study.track_modes).then_some(src.as_path());
+                text = regenerate_blade(fem, &raw, &out, study.fem_polynomials, reference)?;
             }
             None => {
                 let blade = crate::input::blade::BladeFile::read(src)?;
@@ -389,12 +391,21 @@ fn add_outputs(fst: &str, deck: &crate::input::deck::Deck, study: &Study) -> std
 
 /// Runs CurveFEM (input `fem`) on the blade file `edited` and returns the CurveFAST blade file
 /// text for `out`: the edited file with a fresh extension section, and with CurveFEM's fitted
-/// polynomial mode shapes when `polynomials` (straight blades only).
-pub fn regenerate_blade(fem: &Path, edited: &Path, out: &Path, polynomials: bool) -> Result<String> {
+/// polynomial mode shapes when `polynomials` (straight blades only). With a `reference` blade
+/// (the unedited one), the four CurveFAST modes are those most like the reference's
+/// ([`track_modes`]), so that every variant carries the same mode families.
+pub fn regenerate_blade(fem: &Path, edited: &Path, out: &Path, polynomials: bool, reference: Option<&Path>) -> Result<String> {
     let mut input = crate::fem::io::read_input(fem)?;
     input.BldFile = edited.to_path_buf();
     input.OutBlade = Some(out.to_path_buf());
-    let run = crate::fem::io::run(&input)?;
+    let mut run = crate::fem::io::run(&input)?;
+    if let Some(r) = reference {
+        let mut ri = input.clone();
+        ri.BldFile = r.to_path_buf();
+        ri.OutBlade = None;
+        let base = crate::fem::io::run(&ri)?;
+        track_modes(&mut run, &base);
+    }
     let mut text = crate::fem::io::out_blade_text(&run)?;
     if polynomials {
         let Some(p) = &run.polynomials else {
@@ -403,6 +414,41 @@ pub fn regenerate_blade(fem: &Path, edited: &Path, out: &Path, polynomials: bool
         text = replace_mode_shapes(&text, p).map_err(|m| Error::Unsupported(format!("{}: {m}", edited.display())))?;
     }
     Ok(text)
+}
+
+/// Modal assurance criterion of two node-shape vectors: |a·b|² / (a·a b·b), 1 for the same shape.
+pub fn mac(a: &[[f64; 6]], b: &[[f64; 6]]) -> f64 {
+    let dot = |x: &[[f64; 6]], y: &[[f64; 6]]| x.iter().zip(y).map(|(p, q)| p.iter().zip(q).map(|(u, v)| u * v).sum::<f64>()).sum::<f64>();
+    let (ab, aa, bb) = (dot(a, b), dot(a, a), dot(b, b));
+    if aa > 0.0 && bb > 0.0 {
+        ab * ab / (aa * bb)
+    } else {
+        0.0
+    }
+}
+
+/// Re-chooses the F1, F2, E1, T1 modes of `run` as the modes (each used once) with the largest
+/// MAC against the modes `reference` chose. CurveFEM picks T1 as the first mode whose torsion
+/// share passes its threshold, which on a strongly coupled swept blade jumps between modes as a
+/// variation changes the blade; tracking keeps each variant on the baseline's mode families.
+/// Nothing changes when the two models have different node counts.
+pub fn track_modes(run: &mut crate::fem::io::FemRun, reference: &crate::fem::io::FemRun) {
+    if run.model.nodes.len() != reference.model.nodes.len() {
+        return;
+    }
+    let mut used: Vec<usize> = Vec::new();
+    let mut chosen = run.selection;
+    for (slot, &k) in reference.selection.iter().enumerate() {
+        let r = &reference.selection_modes[k].shape;
+        let best = (0..run.selection_modes.len())
+            .filter(|i| !used.contains(i))
+            .max_by(|&a, &b| mac(&run.selection_modes[a].shape, r).total_cmp(&mac(&run.selection_modes[b].shape, r)));
+        if let Some(b) = best {
+            chosen[slot] = b;
+            used.push(b);
+        }
+    }
+    run.selection = chosen;
 }
 
 /// Replaces the BLADE MODE SHAPES section (heading and 15 coefficient lines) by CurveFEM's fit.

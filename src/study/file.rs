@@ -74,6 +74,8 @@ pub struct Study {
     pub fem: Option<PathBuf>,
     /// Replace the blade file's polynomial mode shapes by CurveFEM's fit (straight blades).
     pub fem_polynomials: bool,
+    /// Keep each edited blade's CurveFAST modes on the baseline blade's mode families (MAC).
+    pub track_modes: bool,
     pub speeds: Vec<f64>,
     pub wind: WindSource,
     pub channels: Vec<Channel>,
@@ -99,6 +101,7 @@ struct RawStudy {
     fem: Option<Spanned<String>>,
     #[serde(default)]
     fem_polynomials: bool,
+    track_modes: Option<bool>,
     wind: Spanned<RawWind>,
     #[serde(default)]
     channel: Vec<Spanned<RawChannel>>,
@@ -333,6 +336,7 @@ impl Study {
             blade,
             fem,
             fem_polynomials: raw.fem_polynomials,
+            track_modes: raw.track_modes.unwrap_or(true),
             speeds,
             wind,
             channels,
