@@ -3,7 +3,7 @@
 use curvefast::aero::bench::{bench_aero_step, BenchCase};
 
 fn main() {
-    for case in [BenchCase::Equil, BenchCase::DyninBeddoes] {
+    for case in [BenchCase::Equil, BenchCase::EquilSwept, BenchCase::DyninBeddoes] {
         for elements in [15, 30] {
             match bench_aero_step(case, elements, 2000) {
                 Ok(r) => println!(

@@ -1,6 +1,7 @@
 //! The aerodynamic step benchmark `curvefast bench` calls: a synthetic three-blade rotor
 //! (WindPACT-like proportions) turning in steady sheared wind, timed per blade element for
-//! EQUIL with STEADY stall and for DYNIN with BEDDOES.
+//! EQUIL with STEADY stall, for DYNIN with BEDDOES, and for EQUIL on a swept rotor with
+//! CurveFAST's drag correction.
 
 use super::params::*;
 use super::rigid::RigidRotor;
@@ -17,6 +18,10 @@ pub enum BenchCase {
     Equil,
     /// DYNIN (generalized dynamic wake), SWIRL, BEDDOES dynamic stall.
     DyninBeddoes,
+    /// [`BenchCase::Equil`] on a swept rotor with CurveFAST's drag correction (SweepAero) on
+    /// every blade: reference axes turned by the slope of an eq. 3.27 sweep (2.8 m at the tip,
+    /// quadratic from 40% span).
+    EquilSwept,
 }
 
 /// The result of [`bench_aero_step`].
@@ -97,7 +102,7 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
         })
         .collect();
     let (inflow, stall) = match case {
-        BenchCase::Equil => (InflowModel::Equil { drag_axial: false, drag_tangential: false }, StallModel::Steady),
+        BenchCase::Equil | BenchCase::EquilSwept => (InflowModel::Equil { drag_axial: false, drag_tangential: false }, StallModel::Steady),
         BenchCase::DyninBeddoes => (InflowModel::Dynin, StallModel::Beddoes),
     };
     let params = AeroParams {
@@ -132,7 +137,21 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
         rot_speed: 20.0 * PI / 30.0,
         pitch: vec![2f64.to_radians(); 3],
     };
-    let mut ad = AeroDyn::new(params, Wind::HubHeight(wind), &rotor.config())?;
+    let swept = case == BenchCase::EquilSwept;
+    let mut config = rotor.config();
+    if swept {
+        config.sweep_aero = vec![true; 3];
+    }
+    // Sine and cosine of the reference-axis slope of each element (eq. 3.27), for the swept case.
+    let slope: Vec<(f64, f64)> = els
+        .iter()
+        .map(|e| {
+            let f = (e.relm - hub) / (tip - hub);
+            let d = if swept && f > 0.4 { 2.0 * 2.8 * (f - 0.4) / (0.36 * (tip - hub)) } else { 0.0 };
+            d.atan().sin_cos()
+        })
+        .collect();
+    let mut ad = AeroDyn::new(params, Wind::HubHeight(wind), &config)?;
     let mut m = rotor.new_markers(n);
     // Warm up past DYNIN's one-second start so that every model runs in the timed loop.
     let warm = 120;
@@ -146,6 +165,18 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
         }
         let time = i as f64 * 0.01;
         rotor.fill_markers(rotor.rot_speed * time, &els, &mut m);
+        if swept {
+            for blade in m.blade.iter_mut() {
+                for (mk, &(s, c)) in blade.iter_mut().zip(&slope) {
+                    let (e1, t) = (mk.axis(1), mk.axis(2));
+                    let (e1s, ts) = (c * e1 - s * t, s * e1 + c * t);
+                    for k in 0..3 {
+                        mk.orientation[(1, k)] = e1s[k];
+                        mk.orientation[(2, k)] = ts[k];
+                    }
+                }
+            }
+        }
         let loads = ad.calculate_loads(time, &m)?;
         if i + 1 == warm + steps {
             thrust = rotor.torque_thrust(loads, &m, &els).1;
@@ -173,8 +204,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn bench_runs_both_cases() {
-        for case in [BenchCase::Equil, BenchCase::DyninBeddoes] {
+    fn bench_runs_every_case() {
+        for case in [BenchCase::Equil, BenchCase::DyninBeddoes, BenchCase::EquilSwept] {
             let r = bench_aero_step(case, 8, 20).unwrap();
             assert_eq!(r.elements_per_step, 24);
             assert!(r.final_thrust > 1.0e4 && r.final_thrust < 1.0e6, "{case:?} thrust {}", r.final_thrust);
