@@ -3,7 +3,7 @@
 //! 39.15 m radius, GJ 74% lower), and issue 6's test 5: in steady 12 m/s wind the swept rotor
 //! twists its tip toward feather and carries a lower mean root flap moment than its unswept twin.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 use std::sync::OnceLock;
 
@@ -29,20 +29,8 @@ fn example() -> PathBuf {
 /// A scratch copy of the example so that runs never write into the source tree; `edit` may
 /// rewrite the decks' text.
 fn scratch(tag: &str, edit: impl Fn(&str) -> String) -> PathBuf {
-    fn copy(from: &Path, to: &Path) {
-        std::fs::create_dir_all(to).unwrap();
-        for e in std::fs::read_dir(from).unwrap() {
-            let e = e.unwrap();
-            let dest = to.join(e.file_name());
-            if e.file_type().unwrap().is_dir() {
-                copy(&e.path(), &dest);
-            } else {
-                std::fs::copy(e.path(), dest).unwrap();
-            }
-        }
-    }
     let dir = std::env::temp_dir().join(format!("curvefast-curve1500-{tag}-{}", std::process::id()));
-    copy(&example(), &dir);
+    curvefast::input::paths::copy_tree(&example(), &dir).unwrap();
     for deck in [SWEPT, STRAIGHT] {
         let p = dir.join(deck);
         let text = std::fs::read_to_string(&p).unwrap();

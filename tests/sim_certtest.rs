@@ -14,20 +14,8 @@ fn root() -> PathBuf {
 
 /// Copies the CertTest tree to a scratch directory so that runs never write into the source tree.
 fn scratch(tag: &str) -> PathBuf {
-    fn copy(from: &Path, to: &Path) {
-        std::fs::create_dir_all(to).unwrap();
-        for e in std::fs::read_dir(from).unwrap() {
-            let e = e.unwrap();
-            let dest = to.join(e.file_name());
-            if e.file_type().unwrap().is_dir() {
-                copy(&e.path(), &dest);
-            } else {
-                std::fs::copy(e.path(), dest).unwrap();
-            }
-        }
-    }
     let dir = std::env::temp_dir().join(format!("curvefast-sim-certtest-{tag}-{}", std::process::id()));
-    copy(&root().join("legacy_inputs/fast-v7.00.01a-certtest"), &dir);
+    curvefast::input::paths::copy_tree(&root().join("legacy_inputs/fast-v7.00.01a-certtest"), &dir).unwrap();
     dir
 }
 

@@ -93,3 +93,20 @@ mod tests {
         std::fs::remove_dir_all(&dir).ok();
     }
 }
+
+/// Copies the folder `from` with everything below it into `to` (created as needed): how the
+/// scoreboard, benchmarks and tests run a deck in a scratch copy so that no run writes into
+/// the source tree.
+pub fn copy_tree(from: &Path, to: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(to)?;
+    for e in std::fs::read_dir(from)? {
+        let e = e?;
+        let dest = to.join(e.file_name());
+        if e.file_type()?.is_dir() {
+            copy_tree(&e.path(), &dest)?;
+        } else {
+            std::fs::copy(e.path(), dest)?;
+        }
+    }
+    Ok(())
+}

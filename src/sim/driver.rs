@@ -52,6 +52,40 @@ pub fn is_curvefast(deck: &crate::input::deck::Deck) -> bool {
     deck.blades.iter().any(|b| b.curve_ext.is_some())
 }
 
+/// The state a run starts from, as FAST's initialisation sets it: displacements, velocities
+/// and DOF switches (InitBlDefl, tower-top displacements, azimuth, rotor speed, ...) and the
+/// initial control inputs (blade pitch, neutral yaw).
+#[derive(Debug, Clone)]
+pub struct InitialState {
+    pub q0: [f64; crate::structure::params::MAXDOF],
+    pub qd0: [f64; crate::structure::params::MAXDOF],
+    pub dofs: crate::structure::params::Dofs,
+    pub inputs: crate::structure::rths::StructInputs,
+}
+
+impl InitialState {
+    /// From the turbine's initial conditions, for its first `num_bl` blades.
+    pub fn from_turbine(t: &crate::model::Turbine, num_bl: usize) -> Self {
+        use crate::structure::params::MAXDOF;
+        let ic = t.initial_conditions();
+        let mut s = InitialState {
+            q0: [0.0; MAXDOF],
+            qd0: [0.0; MAXDOF],
+            dofs: Default::default(),
+            inputs: crate::structure::rths::StructInputs { YawNeut: t.yaw.YawNeut, YawRateNeut: t.yaw.YawRateNeut, ..Default::default() },
+        };
+        for i in 0..ic.Q.len().min(MAXDOF) {
+            s.q0[i] = ic.Q[i];
+            s.qd0[i] = ic.QD[i];
+            s.dofs.DOF_Flag[i] = ic.DOF_FlagInit[i];
+        }
+        for (k, b) in t.cont.BlPitch.iter().enumerate().take(num_bl) {
+            s.inputs.BlPitch[k] = *b;
+        }
+        s
+    }
+}
+
 /// Runs a deck as FAST v7 does: reads and checks every file (Deck::load), builds the
 /// turbine (SetParameters, Coeff, InitBlDefl), AeroDyn and the controllers, writes the
 /// summary (`ROOT.fsm`) when SumPrint, and marches in time writing `ROOT.out`. A run that stops
@@ -64,8 +98,7 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     use crate::output::calcouts::OutputParams;
     use crate::output::fortran_fmt::FortranFormat;
     use crate::output::out_file::{OutColumn, OutHeader, OutWriter};
-    use crate::structure::params::{Dofs, StructParams, MAXDOF};
-    use crate::structure::rths::StructInputs;
+    use crate::structure::params::StructParams;
 
     let deck = Deck::load(deck_path)?;
     // FAST writes DECK.ech while it reads, so it exists even for a deck the run then refuses.
@@ -96,19 +129,7 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         BldGagNd: t.output.BldGagNd.clone(),
         TwrGagNd: t.output.TwrGagNd.clone(),
     };
-    let ic = t.initial_conditions();
-    let mut q0 = [0.0; MAXDOF];
-    let mut qd0 = [0.0; MAXDOF];
-    let mut dofs = Dofs::default();
-    for i in 0..ic.Q.len().min(MAXDOF) {
-        q0[i] = ic.Q[i];
-        qd0[i] = ic.QD[i];
-        dofs.DOF_Flag[i] = ic.DOF_FlagInit[i];
-    }
-    let mut inputs = StructInputs { YawNeut: t.yaw.YawNeut, YawRateNeut: t.yaw.YawRateNeut, ..Default::default() };
-    for (k, b) in t.cont.BlPitch.iter().enumerate().take(p.NumBl) {
-        inputs.BlPitch[k] = *b;
-    }
+    let InitialState { q0, qd0, dofs, inputs } = InitialState::from_turbine(&t, p.NumBl);
 
     let furl = if fst.Furling {
         let f = deck.furl.as_ref().ok_or_else(|| crate::Error::Unsupported("Furling = True but the deck has no furl file".into()))?;

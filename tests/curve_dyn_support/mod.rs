@@ -10,6 +10,7 @@ use curvefast::input::deck::Deck;
 use curvefast::input::fst::PrimaryFile;
 use curvefast::model::{AeroNodes, Turbine};
 use curvefast::output::calcouts::{OutputInputs, OutputParams};
+use curvefast::sim::driver::InitialState;
 use curvefast::sim::{MemorySink, RunConfig, SimForcing, Simulation};
 use curvefast::structure::params::{Dofs, StructParams, MAXDOF};
 use curvefast::structure::rths::{Forcing, Loads, NoForcing, RtHS, StructInputs};
@@ -86,21 +87,9 @@ pub fn simulation(t: &Turbine, dt: f64, tmax: f64, q_extra: &[(usize, f64)]) -> 
 
 /// [`simulation`] with the structural parameters given (e.g. edited).
 pub fn simulation_with(t: &Turbine, p: StructParams, dt: f64, tmax: f64, q_extra: &[(usize, f64)]) -> Simulation {
-    let ic = t.initial_conditions();
-    let mut q0 = [0.0; MAXDOF];
-    let mut qd0 = [0.0; MAXDOF];
-    let mut dofs = Dofs::default();
-    for i in 0..ic.Q.len().min(MAXDOF) {
-        q0[i] = ic.Q[i];
-        qd0[i] = ic.QD[i];
-        dofs.DOF_Flag[i] = ic.DOF_FlagInit[i];
-    }
+    let InitialState { mut q0, qd0, dofs, inputs } = InitialState::from_turbine(t, p.NumBl);
     for &(i, v) in q_extra {
         q0[i] += v;
-    }
-    let mut inputs = StructInputs { YawNeut: t.yaw.YawNeut, YawRateNeut: t.yaw.YawRateNeut, ..Default::default() };
-    for (k, b) in t.cont.BlPitch.iter().enumerate().take(p.NumBl) {
-        inputs.BlPitch[k] = *b;
     }
     let cfg = RunConfig { DT: dt, TMax: tmax, TStart: 0.0, DecFact: 1, SttsTime: 1e9 };
     Simulation::new(p, OutputParams::default(), dofs, &q0, &qd0, inputs, cfg).expect("simulation")

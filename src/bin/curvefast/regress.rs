@@ -79,20 +79,6 @@ fn project_root(arg: &Option<PathBuf>) -> Result<PathBuf, String> {
         .ok_or_else(|| "cannot find legacy_inputs/fast-v7.00.01a-certtest and regression/fast-v7.00.01a (use --root)".to_string())
 }
 
-fn copy_tree(from: &Path, to: &Path) -> std::io::Result<()> {
-    std::fs::create_dir_all(to)?;
-    for e in std::fs::read_dir(from)? {
-        let e = e?;
-        let dest = to.join(e.file_name());
-        if e.file_type()?.is_dir() {
-            copy_tree(&e.path(), &dest)?;
-        } else {
-            std::fs::copy(e.path(), dest)?;
-        }
-    }
-    Ok(())
-}
-
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let root = project_root(&args.root).map_err(curvefast::Error::Unsupported)?;
     let decks = root.join("legacy_inputs/fast-v7.00.01a-certtest");
@@ -111,7 +97,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         v
     };
     let scratch = std::env::temp_dir().join(format!("curvefast-regress-{}", std::process::id()));
-    copy_tree(&decks, &scratch).map_err(|e| curvefast::Error::io(&scratch, e))?;
+    curvefast::input::paths::copy_tree(&decks, &scratch).map_err(|e| curvefast::Error::io(&scratch, e))?;
 
     let mut scores = Vec::new();
     let mut failed = false;
