@@ -153,15 +153,13 @@ fn straight_twin_carries_the_first_torsion_mode() {
     assert_eq!(twist_nodes(&example("Curve1500_Straight_CurveFAST_Blade.dat")), 0);
 }
 
-/// T1 must be the first torsion mode (no node in the twist). For the swept Curve1500,
-/// CurveFEM's classifier (60% of the strain energy, src/fem/classify.rs) calls the 5.43 Hz
-/// mode "coupled" (torsion share 0.577, flap 0.318) and takes mode 7, 8.86 Hz (torsion 0.730),
-/// as T1: its twist changes sign at about 27 m, a second torsion mode. The twin's T1 is
-/// 4.65 Hz. Fix (fem::classify): T1 (and likewise F1, F2, E1) is the lowest unassigned mode
-/// whose largest strain-energy share is that family's, before the 60% rule's fallback; then
-/// regenerate the example's blade files with curvefem and the README's test-5 figures.
+/// T1 must be the first torsion mode (no node in the twist). For the swept Curve1500 the
+/// first torsion-dominated mode, 5.43 Hz (torsion share 0.577, flap 0.318), is "coupled" by
+/// the 60% rule (src/fem/classify.rs); CurveFEM once took mode 7, 8.86 Hz (torsion 0.730),
+/// whose twist changes sign at about 27 m. `fem::fit::select_four` now takes the lowest mode
+/// whose largest share is torsion (plurality) first, and the example's blade file is
+/// regenerated with it.
 #[test]
-#[ignore = "CurveFEM picks a second torsion mode as T1 for the swept Curve1500 (fix in fem::classify, then regenerate examples/curve1500)"]
 fn swept_curve1500_carries_the_first_torsion_mode() {
     assert_eq!(twist_nodes(&example("Curve1500_Swept_CurveFAST_Blade.dat")), 0);
 }

@@ -7,7 +7,7 @@ use nalgebra::DVector;
 
 use super::assembly::{assemble, block_transform, System};
 use super::elements::{elastic_parts, Vec12, Vec3};
-use super::geometry::Model;
+use super::geometry::{Frame, Model};
 use super::solve::{eigen, Eigen, Formulation};
 use crate::error::Result;
 
@@ -92,6 +92,11 @@ pub fn classify(s: &EnergyShares) -> ModeKind {
 /// Scales `q` as CurveFAST expects (module docs). Falls back to the largest translation
 /// anywhere when the tip is clamped or does not move.
 pub fn normalise(model: &Model, sys: &System, q: &DVector<f64>, kind: ModeKind) -> DVector<f64> {
+    normalise_in(model, &sys.frames, q, kind)
+}
+
+/// [`normalise`] with the element frames of the model.
+fn normalise_in(model: &Model, frames: &[Frame], q: &DVector<f64>, kind: ModeKind) -> DVector<f64> {
     let t = model.tip;
     let max_all = q.abs().max();
     if max_all == 0.0 {
@@ -104,7 +109,7 @@ pub fn normalise(model: &Model, sys: &System, q: &DVector<f64>, kind: ModeKind) 
             .elements
             .iter()
             .position(|e| e.b == t)
-            .map(|k| sys.frames[k].axis())
+            .map(|k| frames[k].axis())
             .unwrap_or(Vec3::new(0.0, 0.0, 1.0));
         let rot = Vec3::new(q[6 * t + 3], q[6 * t + 4], q[6 * t + 5]);
         Some(rot.dot(&axis))
@@ -139,6 +144,16 @@ pub fn normalise(model: &Model, sys: &System, q: &DVector<f64>, kind: ModeKind) 
         }
     };
     q / scale
+}
+
+/// `mode` scaled as CurveFAST expects of the role `kind` it plays (module docs), whatever its
+/// classification: a coupled mode chosen as T1 gets a tip twist of +1 rad. `frames` are the
+/// model's element frames ([`super::assembly::frames`]).
+pub fn normalised_as(model: &Model, frames: &[Frame], mode: &Mode, kind: ModeKind) -> Mode {
+    let q = DVector::from_iterator(6 * mode.shape.len(), mode.shape.iter().flat_map(|v| v.iter().copied()));
+    let q = normalise_in(model, frames, &q, kind);
+    let shape = (0..mode.shape.len()).map(|i| std::array::from_fn(|c| q[6 * i + c])).collect();
+    Mode { shape, ..mode.clone() }
 }
 
 /// Classifies and normalises raw eigen-solutions.

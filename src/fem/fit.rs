@@ -4,7 +4,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::classify::{Mode, ModeKind};
+use super::classify::{EnergyShares, Mode, ModeKind};
 use super::geometry::Model;
 
 /// Number of sample points along the span used by the fit.
@@ -74,19 +74,34 @@ pub fn fit_mode(model: &Model, mode: &Mode, comp: usize) -> [f64; 5] {
     fit_polynomial(&xs, &ys)
 }
 
-/// The modes CurveFAST uses, F1, F2, E1, T1: the first two flap, the first edge and the first
-/// torsion modes by classification; a family with no classified mode takes the unassigned
-/// mode with the largest share of that family's strain energy.
+/// The family whose strain-energy share is the largest in the mode (flap, edge, axial or
+/// torsion; ties go to the first in that order).
+pub fn plurality(s: &EnergyShares) -> ModeKind {
+    let list = [(s.flap, ModeKind::Flap), (s.edge, ModeKind::Edge), (s.axial, ModeKind::Axial), (s.torsion, ModeKind::Torsion)];
+    list.iter().copied().fold((f64::NEG_INFINITY, ModeKind::Coupled), |a, b| if b.0 > a.0 { b } else { a }).1
+}
+
+/// The modes CurveFAST uses, F1, F2, E1, T1, picked in that order among the modes not yet
+/// taken:
+/// 1. the lowest mode whose largest strain-energy share is the family's (plurality), so that
+///    a first torsion mode coupled with flap (torsion 0.58, flap 0.32 on a swept blade)
+///    is T1 rather than a purer second torsion mode above it;
+/// 2. else the lowest mode classified in the family (60% rule, [`super::classify::classify`]);
+/// 3. else the mode with the largest share of that family's energy.
+///
+/// A mode classified in a family also has that family's plurality, so rule 2 only acts
+/// through ties.
 pub fn select_four(modes: &[Mode]) -> [usize; 4] {
     let mut used: Vec<usize> = Vec::new();
     let pick = |kind: ModeKind, share: &dyn Fn(&Mode) -> f64, used: &mut Vec<usize>| -> usize {
-        let i = modes
-            .iter()
-            .enumerate()
-            .position(|(i, m)| m.kind == kind && !used.contains(&i))
+        let free = |i: &usize| !used.contains(i);
+        let i = (0..modes.len())
+            .filter(free)
+            .find(|&i| plurality(&modes[i].energy) == kind)
+            .or_else(|| (0..modes.len()).filter(free).find(|&i| modes[i].kind == kind))
             .unwrap_or_else(|| {
                 (0..modes.len())
-                    .filter(|i| !used.contains(i))
+                    .filter(free)
                     .max_by(|&a, &b| share(&modes[a]).total_cmp(&share(&modes[b])))
                     .unwrap_or(0)
             });
@@ -161,6 +176,37 @@ pub fn fast_coeff_frequencies(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn mode(hz: f64, flap: f64, edge: f64, torsion: f64) -> Mode {
+        let energy = EnergyShares { flap, edge, axial: 1.0 - flap - edge - torsion, torsion };
+        let kind = super::super::classify::classify(&energy);
+        Mode { frequency_hz: hz, eigenvalue: (2.0 * std::f64::consts::PI * hz).powi(2), kind, energy, shape: vec![] }
+    }
+
+    #[test]
+    fn selection_takes_the_lowest_plurality_mode() {
+        // The swept Curve1500 at 0 rpm: mode 4 is coupled (torsion 0.577) but torsion-led,
+        // mode 7 is a second torsion mode classified "torsion".
+        let list = [
+            mode(1.03, 0.874, 0.002, 0.124),
+            mode(1.66, 0.018, 0.979, 0.003),
+            mode(2.92, 0.741, 0.020, 0.238),
+            mode(5.43, 0.318, 0.104, 0.577),
+            mode(5.62, 0.050, 0.874, 0.077),
+            mode(6.70, 0.716, 0.018, 0.266),
+            mode(8.86, 0.268, 0.003, 0.730),
+        ];
+        assert_eq!(list[3].kind, ModeKind::Coupled);
+        assert_eq!(plurality(&list[3].energy), ModeKind::Torsion);
+        assert_eq!(select_four(&list), [0, 2, 1, 3]);
+        // A flap-led coupled mode below the second classified flap mode is F2; an edge-led one
+        // below the first classified edge mode is E1.
+        let list = [mode(1.0, 0.9, 0.05, 0.05), mode(2.0, 0.5, 0.1, 0.4), mode(2.5, 0.2, 0.45, 0.35), mode(3.0, 0.05, 0.9, 0.05), mode(4.0, 0.9, 0.05, 0.05), mode(5.0, 0.1, 0.1, 0.8)];
+        assert_eq!(select_four(&list), [0, 1, 2, 5]);
+        // No torsion-led mode: the largest torsion share among the modes left.
+        let list = [mode(1.0, 0.9, 0.05, 0.05), mode(2.0, 0.1, 0.8, 0.1), mode(3.0, 0.8, 0.1, 0.1), mode(4.0, 0.5, 0.1, 0.4), mode(5.0, 0.7, 0.1, 0.2)];
+        assert_eq!(select_four(&list), [0, 2, 1, 3]);
+    }
 
     #[test]
     fn fit_recovers_a_polynomial() {

@@ -13,7 +13,7 @@ use crate::input::paths::resolve;
 
 use super::assembly::assemble;
 use super::blade::{blade_model, is_straight, Stations};
-use super::classify::{finish, Mode};
+use super::classify::{finish, normalised_as, Mode};
 use super::ext::{write_curve_ext, CurveExt, FeNodeRow};
 use super::fit::{fit_mode, select_four};
 use super::geometry::{rotation_vector, Model};
@@ -150,7 +150,8 @@ pub struct FemRun {
     pub model: Model,
     pub cases: Vec<Case>,
     /// Modes of the first rotor speed from which F1, F2, E1, T1 are chosen (more than NModes
-    /// when needed to find all four families), and their indices there.
+    /// when needed to find all four families), and their indices there ([`select_four`]).
+    /// The four chosen modes are scaled for their role (tip twist +1 rad for T1).
     pub selection_modes: Vec<Mode>,
     pub selection: [usize; 4],
     /// Polynomial coefficients (x²..x⁶) of flap 1, flap 2 and edge 1, for straight blades.
@@ -200,6 +201,18 @@ pub fn run(input: &FemInput) -> Result<FemRun> {
         count = (count * 2).min(dof.min(60));
     };
     let selection = select_four(&selection_modes);
+    // A coupled mode chosen as T1 was scaled by its tip translation: give it the tip twist
+    // of +1 rad the torsion role has (and a torsion mode taken by a bending role, +1 m).
+    let mut selection_modes = selection_modes;
+    let frames = super::assembly::frames(&model)?;
+    for (role, &k) in selection.iter().enumerate() {
+        use super::classify::ModeKind::*;
+        let m = &selection_modes[k];
+        let want = [Flap, Flap, Edge, Torsion][role];
+        if (want == Torsion) != (m.kind == Torsion) {
+            selection_modes[k] = normalised_as(&model, &frames, m, want);
+        }
+    }
     let polynomials = if is_straight(&model) {
         let [f1, f2, e1, _] = selection;
         Some([
