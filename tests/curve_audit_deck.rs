@@ -57,7 +57,6 @@ fn spoiled_copy(tag: &str, edit: impl Fn(&str) -> String) -> PathBuf {
 /// "deck OK" for a blade file that `run` rejects. Fix (src/bin/curvefast/check.rs, `main`):
 /// call `curvefast::model::Turbine::from_deck(&deck)?` after `Deck::load`.
 #[test]
-#[ignore = "curvefast check does not build the turbine: CurveFAST blade-file errors pass as 'deck OK' (fix: Turbine::from_deck in check.rs)"]
 fn curvefast_check_refuses_a_spoiled_curvefast_section() {
     let deck = spoiled_copy("freq", |t| t.replacen("1.025388   FreqBF1", "   abc     FreqBF1", 1));
     let run = Turbine::from_deck(&Deck::load(&deck).unwrap()).err().expect("the model build refuses it").to_string();
@@ -71,7 +70,6 @@ fn curvefast_check_refuses_a_spoiled_curvefast_section() {
 /// `t.modes.BladeShapes.has_mode(BladeMode::Torsion1)`, which the polynomial shapes never
 /// have. Fix (both places in `summary_text`): test `t.blades.Curve.iter().any(Option::is_some)`.
 #[test]
-#[ignore = "the .fsm of a CurveFAST deck says 'of 24 DOFs' and omits the torsion DOF line (fix in output::summary)"]
 fn fsm_counts_the_torsion_dofs() {
     let sw = turbine("Curve1500.fst");
     let fsm = curvefast::output::summary::summary_text(&sw, "");

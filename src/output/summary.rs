@@ -79,8 +79,10 @@ pub fn summary_text(t: &Turbine, stamp: &str) -> String {
         3 => txt(&mut o, "            Floating offshore turbine."),
         _ => {}
     }
-    // FAST v7 has no torsion DOFs: without a torsion mode, count as FAST does
-    let ndof = if t.modes.BladeShapes.has_mode(BladeMode::Torsion1) {
+    // FAST v7 has no torsion DOFs: a turbine without a torsion mode (no CurveFAST blade) counts
+    // as FAST does; one with it counts table 3.2's DOFs.
+    let has_torsion = t.modes.BladeShapes.has_mode(BladeMode::Torsion1) || t.blades.Curve.iter().any(Option::is_some);
+    let ndof = if has_torsion {
         t.dofs.NDOF
     } else {
         t.dofs.NDOF_FAST
@@ -96,7 +98,7 @@ pub fn summary_text(t: &Turbine, stamp: &str) -> String {
     onoff(&mut o, f.FlapDOF1, "First flapwise blade mode DOF.");
     onoff(&mut o, f.FlapDOF2, "Second flapwise blade mode DOF.");
     onoff(&mut o, f.EdgeDOF, "Edgewise blade mode DOF.");
-    if t.modes.BladeShapes.has_mode(BladeMode::Torsion1) {
+    if has_torsion {
         onoff(&mut o, f.TorsDOF, "Torsional blade mode DOF.");
     }
     onoff(&mut o, f.TeetDOF, "Rotor-teeter DOF.");

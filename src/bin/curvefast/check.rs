@@ -61,6 +61,9 @@ fn wind_kind_name(k: &WindFileKind) -> &'static str {
 
 /// The summary lines printed for a good deck.
 pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
+    // Building the turbine runs the checks that span files (CurveFAST FE nodes against
+    // AeroDyn's, TorsDOF against the blade files), which a run would otherwise refuse later.
+    curvefast::model::Turbine::from_deck(d)?;
     let p = &d.primary;
     let dof = dofs(d);
     let mut out = vec![
