@@ -8,6 +8,7 @@
 #![allow(non_snake_case)]
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::output::channels::Channel;
 use crate::structure::coords::V3;
@@ -58,7 +59,29 @@ pub struct AllOuts {
     pub time: f64,
     /// Indexed by [`Channel::index`]; `values[0]` is the time.
     pub values: Vec<f64>,
-    index: HashMap<&'static str, usize>,
+    index: HashMap<&'static str, usize, BuildHasherDefault<Fnv1a>>,
+}
+
+/// FNV-1a: CalcOuts looks a few hundred short channel names up per output step, for which
+/// the default SipHash costs more than the channel arithmetic (the keys are our own names,
+/// so DoS resistance is not needed).
+#[derive(Default)]
+struct Fnv1a(u64);
+
+impl Hasher for Fnv1a {
+    #[inline]
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 { 0xcbf2_9ce4_8422_2325 } else { self.0 };
+        for &b in bytes {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+    #[inline]
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 impl Default for AllOuts {

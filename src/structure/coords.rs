@@ -154,6 +154,8 @@ pub struct CoordSys {
     pub p3: V3,
     /// Whether a small-angle rotation was large in the last evaluation (FAST warns once).
     pub large_rotation: Option<&'static str>,
+    /// Cosine and sine of each blade's azimuth offset 2 pi k / NumBl (constant).
+    grot: [(f64, f64); MAXBL],
 }
 
 impl CoordSys {
@@ -207,6 +209,10 @@ impl CoordSys {
             p2: z,
             p3: z,
             large_rotation: None,
+            grot: std::array::from_fn(|k| {
+                let a = p.TwoPiNB * k as f64;
+                (a.cos(), a.sin())
+            }),
         }
     }
 
@@ -291,8 +297,7 @@ impl CoordSys {
 
         for k in 0..p.NumBl {
             let bp = &p.blades[k];
-            let grot = p.TwoPiNB * k as f64;
-            let (cg, sg) = (grot.cos(), grot.sin());
+            let (cg, sg) = self.grot[k];
             let g1p = g1;
             let g2p = g2 * cg + g3 * sg;
             let g3p = -g2 * sg + g3 * cg;

@@ -469,6 +469,9 @@ pub struct RtHS {
     pub TwrAccel: f64,
     /// Set once a small-angle violation has been reported.
     pub warned_large_rotation: bool,
+    /// The DOF flags `sets` was built from (SetEnabledDOFIndexArrays reruns only when a
+    /// controller switches a DOF).
+    sets_flags: Option<[bool; MAXDOF]>,
     /// The gearbox ratio (FixHSSBrTq needs it with the AugMat it modifies).
     pub GBRatio: f64,
     /// Wall time spent in each stage of the evaluations so far.
@@ -496,13 +499,19 @@ fn cross(a: &V3, b: &V3) -> V3 {
 pub fn gauss(a: &mut [[f64; MAXDOF + 1]; MAXDOF], n: usize) {
     let naug = n + 1;
     for l in 0..n {
+        // Row by row rather than column by column: every element sees the same operations
+        // in the same order as FAST's loop (column l is not touched while l is eliminated),
+        // and the inner loop runs along a contiguous row.
         let piv = a[l][l];
         for i in (l + 1)..naug {
             a[l][i] /= piv;
-            let ali = a[l][i];
-            for j in 0..n {
-                if j != l {
-                    a[j][i] -= a[j][l] * ali;
+        }
+        let rl = a[l];
+        for (j, row) in a[..n].iter_mut().enumerate() {
+            if j != l {
+                let ajl = row[l];
+                for (x, &r) in row[(l + 1)..naug].iter_mut().zip(&rl[(l + 1)..naug]) {
+                    *x -= ajl * r;
                 }
             }
         }
@@ -657,6 +666,7 @@ impl RtHS {
             SgnPrvLSTQ: 1.0,
             GBoxEffFac: 1.0,
             warned_large_rotation: false,
+            sets_flags: None,
             GBRatio: p.GBRatio,
             TwrAccel: 0.0,
             timing: RtHSTiming::default(),
@@ -682,7 +692,10 @@ impl RtHS {
             self.inputs = inputs;
         }
         let t1 = Instant::now();
-        self.sets.set(p, &self.di, dofs);
+        if self.sets_flags != Some(dofs.DOF_Flag) {
+            self.sets.set(p, &self.di, dofs);
+            self.sets_flags = Some(dofs.DOF_Flag);
+        }
         self.kinematics(p, QT, QDT);
         if let Some(what) = self.cs.large_rotation {
             if !self.warned_large_rotation {
@@ -936,6 +949,25 @@ impl RtHS {
         PA[..8].copy_from_slice(&PN);
         PA[8] = DOF_TFrl;
 
+        // The live part of each list: a DOF that is off and not moving (QDT exactly 0) adds
+        // only exact zeros to the velocities and accelerations, and nothing reads its partials
+        // (the assembly, the solve and CalcOuts use the enabled lists), so it is skipped.
+        let mut on = [false; MAXDOF];
+        for &i in self.sets.SrtPS.as_slice() {
+            on[i] = true;
+        }
+        let live = |list: &[usize]| {
+            let mut l = DofList::default();
+            for &i in list {
+                if on[i] || QDT[i] != 0.0 {
+                    l.push(i);
+                }
+            }
+            l
+        };
+        let (lPX, lPN, lPR, lPH, lPA) = (live(&PX), live(&PN), live(&PR), live(PH), live(&PA));
+        let (PXl, PNl, PRl, PHl, PAl) = (lPX.as_slice(), lPN.as_slice(), lPR.as_slice(), lPH.as_slice(), lPA.as_slice());
+
         // Blade element angular partials.
         for k in 0..p.NumBl {
             let bp = &p.blades[k];
@@ -991,7 +1023,7 @@ impl RtHS {
 
         let mut pY = pZ;
         self.LinAccEYt = Z3;
-        for &i in &PX {
+        for &i in PXl {
             pY[i][0] = cross(&pX[i][0], &self.rZY) + pY[i][0];
             pY[i][1] = cross(&pX[i][0], &EwXXrZY) + pY[i][1];
             self.LinAccEYt += pY[i][1] * QDT[i];
@@ -1014,7 +1046,7 @@ impl RtHS {
             self.LinAccEOt += pO[i][1] * QDT[i];
         }
         let w = EwXXrZO + self.LinVelXO;
-        for &i in &PX {
+        for &i in PXl {
             pO[i][0] = cross(&pX[i][0], &self.rZO) + pO[i][0];
             pO[i][1] = cross(&pX[i][0], &w) + pO[i][1];
             self.LinAccEOt += pO[i][1] * QDT[i];
@@ -1037,34 +1069,16 @@ impl RtHS {
             }
         }
 
-        let mut acc = Z3;
-        let mut tmp = ZP;
-        carry(&pO, &pN, &PN, &self.rOU, &EwNXrOU, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEU = tmp;
-        self.LinAccEUt = acc;
-        carry(&pO, &pN, &PN, &self.rOV, &EwNXrOV, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEV = tmp;
-        self.LinAccEVt = acc;
-        let pV = self.PLinVelEV;
-        carry(&pV, &pR, &PR, &self.rVD, &EwRXrVD, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelED = tmp;
-        self.LinAccEDt = acc;
+        carry(&pO, &pN, PNl, &self.rOU, &EwNXrOU, QDT, &mut self.PLinVelEU, &mut self.LinAccEUt, None);
+        carry(&pO, &pN, PNl, &self.rOV, &EwNXrOV, QDT, &mut self.PLinVelEV, &mut self.LinAccEVt, None);
+        carry(&self.PLinVelEV, &pR, PRl, &self.rVD, &EwRXrVD, QDT, &mut self.PLinVelED, &mut self.LinAccEDt, None);
         let mut v = self.LinVelEZ;
-        carry(&pV, &pR, &PR, &self.rVIMU, &EwRXrVIMU, QDT, &mut tmp, &mut acc, Some(&mut v));
-        self.PLinVelEIMU = tmp;
+        carry(&self.PLinVelEV, &pR, PRl, &self.rVIMU, &EwRXrVIMU, QDT, &mut self.PLinVelEIMU, &mut self.LinAccEIMUt, Some(&mut v));
         self.LinVelEIMU = v;
-        self.LinAccEIMUt = acc;
-        carry(&pV, &pR, &PR, &self.rVP, &EwRXrVP, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEP = tmp;
-        self.LinAccEPt = acc;
-        let pP = self.PLinVelEP;
-        carry(&pP, &pH, PH, &self.rPQ, &EwHXrPQ, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEQ = tmp;
-        self.LinAccEQt = acc;
-        let pQ = self.PLinVelEQ;
-        carry(&pQ, &pH, PH, &self.rQC, &EwHXrQC, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEC = tmp;
-        self.LinAccECt = acc;
+        carry(&self.PLinVelEV, &pR, PRl, &self.rVP, &EwRXrVP, QDT, &mut self.PLinVelEP, &mut self.LinAccEPt, None);
+        carry(&self.PLinVelEP, &pH, PHl, &self.rPQ, &EwHXrPQ, QDT, &mut self.PLinVelEQ, &mut self.LinAccEQt, None);
+        carry(&self.PLinVelEQ, &pH, PHl, &self.rQC, &EwHXrQC, QDT, &mut self.PLinVelEC, &mut self.LinAccECt, None);
+        let pQ = &self.PLinVelEQ;
 
         // FAST's LinVelEIMU sums only the rotor-furl-body terms on top of the platform
         // velocity (as FAST v7 does; the tower-top contributions are in the partials).
@@ -1091,7 +1105,7 @@ impl RtHS {
                     ps[DOF_Sg] = pQ[DOF_Sg];
                     ps[DOF_Sw] = pQ[DOF_Sw];
                     ps[DOF_Hv] = pQ[DOF_Hv];
-                    for &i in PH {
+                    for &i in PHl {
                         ps[i] = pQ[i];
                     }
                     // eqs. 3.14-3.21: partial velocities of the modes with the axial-reduction terms
@@ -1115,7 +1129,7 @@ impl RtHS {
                     }
                     let mut vel = LinVelHS + self.LinVelEZ;
                     let w = EwHXrQS + LinVelHS;
-                    for &i in PH {
+                    for &i in PHl {
                         ps[i][0] += cross(&pH[i][0], &rQS);
                         ps[i][1] += cross(&pH[i][0], &w) + cross(&pH[i][1], &rQS);
                         vel += ps[i][0] * QDT[i];
@@ -1140,7 +1154,7 @@ impl RtHS {
                 ps[DOF_Sg] = pQ[DOF_Sg];
                 ps[DOF_Sw] = pQ[DOF_Sw];
                 ps[DOF_Hv] = pQ[DOF_Hv];
-                for &i in PH {
+                for &i in PHl {
                     ps[i] = pQ[i];
                 }
                 ps[f1][0] = j1 * sf[0][0][0] + j2 * sf[1][0][0] - j3 * (ax[0][0] * qf1 + ax[0][1] * qf2 + ax[0][2] * qe1);
@@ -1153,7 +1167,7 @@ impl RtHS {
                 let mut acc = ps[f1][1] * vf1 + ps[e1][1] * ve1 + ps[f2][1] * vf2;
                 let mut vel = LinVelHS + self.LinVelEZ;
                 let w = EwHXrQS + LinVelHS;
-                for &i in PH {
+                for &i in PHl {
                     ps[i][0] += cross(&pH[i][0], &rQS);
                     ps[i][1] += cross(&pH[i][0], &w) + cross(&pH[i][1], &rQS);
                     vel += ps[i][0] * QDT[i];
@@ -1168,21 +1182,12 @@ impl RtHS {
         }
 
         // Tail.
-        carry(&pO, &pN, &PN, &self.rOW, &EwNXrOW, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEW = tmp;
-        self.LinAccEWt = acc;
-        let pW = self.PLinVelEW;
-        carry(&pW, &pA, &PA, &self.rWI, &EwAXrWI, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEI = tmp;
-        self.LinAccEIt = acc;
-        carry(&pW, &pA, &PA, &self.rWJ, &EwAXrWJ, QDT, &mut tmp, &mut acc, None);
-        self.PLinVelEJ = tmp;
-        self.LinAccEJt = acc;
+        carry(&pO, &pN, PNl, &self.rOW, &EwNXrOW, QDT, &mut self.PLinVelEW, &mut self.LinAccEWt, None);
+        carry(&self.PLinVelEW, &pA, PAl, &self.rWI, &EwAXrWI, QDT, &mut self.PLinVelEI, &mut self.LinAccEIt, None);
+        carry(&self.PLinVelEW, &pA, PAl, &self.rWJ, &EwAXrWJ, QDT, &mut self.PLinVelEJ, &mut self.LinAccEJt, None);
         let mut v = self.LinVelEZ;
-        carry(&pW, &pA, &PA, &self.rWK, &EwAXrWK, QDT, &mut tmp, &mut acc, Some(&mut v));
-        self.PLinVelEK = tmp;
+        carry(&self.PLinVelEW, &pA, PAl, &self.rWK, &EwAXrWK, QDT, &mut self.PLinVelEK, &mut self.LinAccEKt, Some(&mut v));
         self.LinVelEK = v;
-        self.LinAccEKt = acc;
 
         // Tower nodes.
         for j in 0..p.TwrNodes {
@@ -1203,7 +1208,12 @@ impl RtHS {
                 + a3 * (sss[0][0] * QT[DOF_TSS1] + sss[1][0] * QT[DOF_TSS2]);
             t.rZT = self.rZT0 + t.rT0T;
             t.rT = self.rZ + t.rZT;
-            let mut pf = pX;
+            // Only the platform and tower entries of a tower node's partials are ever nonzero
+            // (the rest stay as RtHS::new left them), so only those are written.
+            let pf = &mut t.PAngVelEF;
+            for &i in &PX {
+                pf[i] = pX[i];
+            }
             pf[DOF_TFA1][0] = a3 * (-sfa[0][1]);
             pf[DOF_TSS1][0] = a1 * sss[0][1];
             pf[DOF_TFA2][0] = a3 * (-sfa[1][1]);
@@ -1217,9 +1227,11 @@ impl RtHS {
                 t.AngPosEF += pf[i][0] * QT[i];
                 t.AngAccEFt += pf[i][1] * QDT[i];
             }
-            t.PAngVelEF = pf;
             let EwXXrZT = cross(&self.AngVelEX, &t.rZT);
-            let mut pt = pZ;
+            let pt = &mut t.PLinVelET;
+            for i in [DOF_Sg, DOF_Sw, DOF_Hv, DOF_R, DOF_P, DOF_Y] {
+                pt[i] = pZ[i];
+            }
             pt[DOF_TFA1][0] = a1 * sfa[0][0] - a2 * (fa[0][0] * QT[DOF_TFA1] + fa[0][1] * QT[DOF_TFA2]);
             pt[DOF_TSS1][0] = a3 * sss[0][0] - a2 * (ss[0][0] * QT[DOF_TSS1] + ss[0][1] * QT[DOF_TSS2]);
             pt[DOF_TFA2][0] = a1 * sfa[1][0] - a2 * (fa[1][1] * QT[DOF_TFA2] + fa[0][1] * QT[DOF_TFA1]);
@@ -1236,13 +1248,12 @@ impl RtHS {
             }
             let mut vel = LinVelXT + self.LinVelEZ;
             let w = EwXXrZT + LinVelXT;
-            for &i in &PX {
+            for &i in PXl {
                 pt[i][0] += cross(&pX[i][0], &t.rZT);
                 pt[i][1] += cross(&pX[i][0], &w);
                 vel += pt[i][0] * QDT[i];
                 acc += pt[i][1] * QDT[i];
             }
-            t.PLinVelET = pt;
             t.LinVelET = vel;
             t.LinAccETt = acc;
         }
@@ -1261,9 +1272,12 @@ impl RtHS {
         let loads = &self.loads;
         let naug = MAXDOF; // the force column
         let am = &mut self.AugMat;
-        for r in am.iter_mut() {
-            *r = [0.0; MAXDOF + 1];
+        // Only the enabled rows are filled and read (the generator-azimuth row also takes the
+        // gearbox-friction terms below), so only those are cleared.
+        for &i in sets.SrtPS.as_slice() {
+            am[i] = [0.0; MAXDOF + 1];
         }
+        am[DOF_GeAz] = [0.0; MAXDOF + 1];
 
         // Hub.
         let mut PFrcPRot = ZD;
@@ -1751,5 +1765,83 @@ impl Loads {
             TFrlMom: 0.0,
             GBoxTrq: 0.0,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// FAST's Gauss loop order (column by column), the reference for [`gauss`].
+    fn gauss_fast_order(a: &mut [[f64; MAXDOF + 1]; MAXDOF], n: usize) {
+        let naug = n + 1;
+        for l in 0..n {
+            let piv = a[l][l];
+            for i in (l + 1)..naug {
+                a[l][i] /= piv;
+                let ali = a[l][i];
+                for j in 0..n {
+                    if j != l {
+                        a[j][i] -= a[j][l] * ali;
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn gauss_row_order_is_bitwise_fast_order_and_solves() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for n in [1usize, 2, 5, 13, MAXDOF] {
+            let mut a = [[0.0; MAXDOF + 1]; MAXDOF];
+            for r in 0..n {
+                for c in 0..n {
+                    a[r][c] = rnd();
+                }
+                a[r][r] += n as f64;
+                a[r][n] = rnd() * 10.0;
+            }
+            let orig = a;
+            let mut b = a;
+            gauss(&mut a, n);
+            gauss_fast_order(&mut b, n);
+            for r in 0..n {
+                assert_eq!(a[r][n].to_bits(), b[r][n].to_bits(), "n = {n}, row {r}");
+            }
+            for r in 0..n {
+                let lhs: f64 = (0..n).map(|c| orig[r][c] * a[c][n]).sum();
+                assert!((lhs - orig[r][n]).abs() < 1e-10, "n = {n}: residual {}", lhs - orig[r][n]);
+            }
+        }
+    }
+
+    /// A DOF that is off but turning at a set rate (a fixed-speed rotor) still moves the
+    /// blades, while one that is off and still contributes nothing.
+    #[test]
+    fn disabled_dof_moving_at_a_set_rate_still_moves_the_blades() {
+        let mut p = StructParams::blank(3, 2, 2);
+        p.BldFlexL = 30.0;
+        p.RNodes = vec![10.0, 20.0];
+        p.HubRad = 1.5;
+        p.RefTwrHt = 80.0;
+        let mut r = RtHS::new(&p);
+        let q = [0.0; MAXDOF];
+        let mut qd = [0.0; MAXDOF];
+        r.kinematics(&p, &q, &qd);
+        assert_eq!(r.blade[0][p.BldNodes].LinVelES.norm(), 0.0);
+        qd[DOF_GeAz] = 2.0;
+        r.kinematics(&p, &q, &qd);
+        let tip = &r.blade[0][p.BldNodes];
+        let speed = tip.LinVelES.norm();
+        assert!((speed - 2.0 * (p.BldFlexL + p.HubRad)).abs() < 1e-9, "tip speed {speed}");
+        // centripetal acceleration toward the shaft
+        let acc = tip.LinAccESt.norm();
+        assert!((acc - 4.0 * (p.BldFlexL + p.HubRad)).abs() < 1e-9, "tip acceleration {acc}");
     }
 }
