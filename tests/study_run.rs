@@ -81,6 +81,17 @@ fn runs_restarts_and_summarises() {
     assert!(aep > 1e5, "AEP of a 1.5 MW turbine in kWh: {aep}");
     let del_change: f64 = rows[2][8].parse().unwrap();
     assert!(del_change.abs() > 0.01, "10% more blade mass changes the flap DEL: {del_change}%");
+    // AEP by hand from the cases' mean power (eqs. 4.7-4.9) and the tip maximum.
+    let cases = std::fs::read_to_string(out.join("cases.csv")).unwrap();
+    let base: Vec<Vec<&str>> = cases.lines().skip(1).map(|l| l.split(',').collect()).filter(|r: &Vec<&str>| r[1] == "baseline").collect();
+    assert_eq!(base.len(), 2);
+    let pts: Vec<curvefast::post::aep::PowerPoint> =
+        base.iter().map(|r| curvefast::post::aep::PowerPoint { wind_speed: r[2].parse().unwrap(), power: r[5].parse().unwrap() }).collect();
+    let want = curvefast::post::aep::annual_energy(&pts, 8.5, 1.0).total;
+    assert!((aep / want - 1.0).abs() < 1e-5, "{aep} vs {want}");
+    let tip: f64 = rows[1][9].parse().unwrap();
+    let tips: Vec<f64> = base.iter().map(|r| r[6].parse().unwrap()).collect();
+    assert_eq!(tip, tips.iter().cloned().fold(0.0, f64::max));
     for f in ["del_RootMyc1.svg", "del_RootMyc1.png", "aep.svg", "max_tip.png", "cases.csv"] {
         assert!(out.join(f).exists(), "{f}");
     }
@@ -137,6 +148,10 @@ fn one_case_from_the_array_index() {
     let sb = std::fs::read_to_string(dir.join("s-runs/slurm/cases.sbatch")).unwrap();
     assert!(sb.contains("#SBATCH --array=0-3") && sb.contains("--case \"$SLURM_ARRAY_TASK_ID\""), "{sb}");
     assert!(dir.join("s-runs/slurm/collect.sbatch").exists() && dir.join("s-runs/slurm/submit.sh").exists());
+    // The array script runs its task's case when the batch system sets the index.
+    let o = Command::new("bash").arg(dir.join("s-runs/slurm/cases.sbatch")).env("SLURM_ARRAY_TASK_ID", "0").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("s-runs/cases/baseline/ws8/case.json").exists());
 }
 
 fn blade_study(blade: &str, fem: &str, vary: &str) -> String {
@@ -200,4 +215,55 @@ fn sweep_variants_reshape_preswpref() {
     let plan = Plan::new(&s);
     let e = study::write_case_deck(&s, &plan, &plan.cases[1]).unwrap_err().to_string();
     assert!(e.contains("s.toml:7: vary") && e.contains("no tip sweep"), "{e}");
+}
+
+#[test]
+fn torsdof_line_is_added_to_a_fast_deck() {
+    let dir = scratch("study_tors");
+    let s = Study::read(&write_study(&dir, &study_text("TorsDOF = true"))).unwrap();
+    let plan = Plan::new(&s);
+    let fst = study::write_case_deck(&s, &plan, &plan.cases[0]).unwrap();
+    let text = std::fs::read_to_string(&fst).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let k = lines.iter().position(|l| l.contains("EdgeDOF")).unwrap();
+    assert!(lines[k + 1].starts_with("True        TorsDOF"), "{}", lines[k + 1]);
+    let p = curvefast::input::fst::PrimaryFile::read(&fst).unwrap();
+    assert!(p.TorsDOF);
+}
+
+#[test]
+fn one_missing_wind_file_fails_that_case_only() {
+    let dir = scratch("study_partial");
+    let text = format!(
+        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\n[set]\nADAMSPrep = 1\nTMax = 3.0\nTStart = 0.0\n[wind]\nspeeds = [12, 14]\nfiles = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Wind/WP_Baseline/84m_{{speed}}mps\"\n"
+    );
+    let file = write_study(&dir, &text);
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "-q"]).output().unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("1 of 2 cases failed") && err.contains("case 1 (") && err.contains("84m_14mps"), "{err}");
+    let csv = std::fs::read_to_string(dir.join("s-runs/summary.csv")).unwrap();
+    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(row[..7], ["baseline", "baseline", "1", "1", "2", "", ""], "an incomplete variant has no AEP");
+    let st: study::Status = serde_json::from_str(&std::fs::read_to_string(dir.join("s-runs/cases/baseline/ws12/case.json")).unwrap()).unwrap();
+    assert!(st.ok);
+}
+
+#[test]
+fn swept_blade_modes_are_tracked_across_variants() {
+    // On the swept Curve1500 CurveFEM's own T1 pick for GJ x 0.8 is a higher mode (11.2 Hz
+    // against the baseline's 8.9 Hz); tracked by MAC, T1 falls with GJ as it must.
+    let dir = scratch("study_track");
+    let text = format!(
+        "base = \"{ROOT}/examples/curve1500/Curve1500.fst\"\nfem = \"{ROOT}/examples/curve1500/Curve1500_Swept.fem\"\n[wind]\nspeeds = [8]\nsteady = true\n[[vary]]\nwhat = \"gj\"\nfactors = [0.8, 1.2]\n"
+    );
+    let s = Study::read(&write_study(&dir, &text)).unwrap();
+    let plan = Plan::new(&s);
+    let mut t1 = Vec::new();
+    for c in &plan.cases {
+        study::write_case_deck(&s, &plan, c).unwrap();
+        t1.push(freq(&std::fs::read_to_string(c.dir.join("Curve1500_Swept_CurveFAST_Blade.dat")).unwrap(), "FreqBT1"));
+    }
+    assert!(t1[1] < t1[0] && t1[0] < t1[2], "T1 for GJ x 1, 0.8, 1.2: {t1:?}");
+    assert!((t1[1] / t1[0] - 1.0).abs() < 0.15 && (t1[2] / t1[0] - 1.0).abs() < 0.15, "{t1:?}");
 }
