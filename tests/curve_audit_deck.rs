@@ -161,3 +161,28 @@ fn straight_twin_carries_the_first_torsion_mode() {
 fn swept_curve1500_carries_the_first_torsion_mode() {
     assert_eq!(twist_nodes(&example("Curve1500_Swept_CurveFAST_Blade.dat")), 0);
 }
+
+/// CurveFEM's own choice on the swept Curve1500: T1 is mode 4 (5.43 Hz), "coupled" by the 60%
+/// rule but torsion-led, scaled to a tip twist of +1 rad about the tip element's axis, and
+/// the file written carries that mode.
+#[test]
+fn swept_curve1500_t1_is_the_torsion_led_coupled_mode_with_unit_tip_twist() {
+    use curvefast::fem::{assembly::frames, classify::ModeKind, fit::plurality, io};
+    let input = io::read_input(&example("Curve1500_Swept.fem")).unwrap();
+    let run = io::run(&input).unwrap();
+    let t1 = &run.selection_modes[run.selection[3]];
+    assert_eq!(run.selection[3], 3, "mode 4 of the first RotSpeed");
+    assert_eq!((t1.kind, plurality(&t1.energy)), (ModeKind::Coupled, ModeKind::Torsion));
+    assert!((t1.frequency_hz - 5.428).abs() < 0.01, "{}", t1.frequency_hz);
+    // Every classified torsion mode lies above it (the 8.86 Hz second torsion mode).
+    assert!(run.selection_modes.iter().filter(|m| m.kind == ModeKind::Torsion).all(|m| m.frequency_hz > 8.0));
+    let f = frames(&run.model).unwrap();
+    let tip = run.model.tip;
+    let k = run.model.elements.iter().position(|e| e.b == tip).unwrap();
+    let s = &t1.shape[tip];
+    let twist = f[k].axis().dot(&nalgebra::Vector3::new(s[3], s[4], s[5]));
+    assert!((twist - 1.0).abs() < 1e-12, "tip twist {twist}");
+    let ext = io::curve_ext(&run);
+    assert_eq!(ext.FreqBT1, t1.frequency_hz);
+    assert_eq!(ext.nodes.last().unwrap().modes[3], *s);
+}
