@@ -251,8 +251,8 @@ fn one_missing_wind_file_fails_that_case_only() {
 
 #[test]
 fn swept_blade_modes_are_tracked_across_variants() {
-    // On the swept Curve1500 CurveFEM's own T1 pick for GJ x 0.8 is a higher mode (11.2 Hz
-    // against the baseline's 8.9 Hz); tracked by MAC, T1 falls with GJ as it must.
+    // Tracked by MAC against the baseline blade's modes, the swept Curve1500's T1 (5.43 Hz)
+    // must fall and rise with GJ, by about the square root of the factor.
     let dir = scratch("study_track");
     let text = format!(
         "base = \"{ROOT}/examples/curve1500/Curve1500.fst\"\nfem = \"{ROOT}/examples/curve1500/Curve1500_Swept.fem\"\n[wind]\nspeeds = [8]\nsteady = true\n[[vary]]\nwhat = \"gj\"\nfactors = [0.8, 1.2]\n"
