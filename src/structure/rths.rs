@@ -1091,28 +1091,30 @@ impl RtHS {
             let (f1, f2, e1) = (di.DOF_BF[k][0], di.DOF_BF[k][1], di.DOF_BE[k]);
             let (qf1, qf2, qe1) = (QT[f1], QT[f2], QT[e1]);
             let (vf1, vf2, ve1) = (QDT[f1], QDT[f2], QDT[e1]);
-            if bp.curve {
-                let AngAccEHt = self.AngAccEHt;
-                let dof4 = [f1, f2, e1, di.DOF_BT[k]];
-                let q4 = [qf1, qf2, qe1, QT[dof4[3]]];
-                let v4 = [vf1, vf2, ve1, QDT[dof4[3]]];
-                for j in 0..=p.BldNodes {
-                    let (ph, ax) = (&bp.Phi[j], &bp.AxRed4[j]);
-                    let n = &mut self.blade[k][j];
-                    let rQS = n.rQS;
-                    let EwHXrQS = cross(&AngVelEH, &rQS);
-                    let ps = &mut n.PLinVelES;
-                    ps[DOF_Sg] = pQ[DOF_Sg];
-                    ps[DOF_Sw] = pQ[DOF_Sw];
-                    ps[DOF_Hv] = pQ[DOF_Hv];
-                    for &i in PHl {
-                        ps[i] = pQ[i];
-                    }
+            // CurveFAST's four modes (unused on the FAST path, whose blades have no torsion mode)
+            let dof4 = [f1, f2, e1, di.DOF_BT[k]];
+            let q4 = [qf1, qf2, qe1, QT[dof4[3]]];
+            let v4 = [vf1, vf2, ve1, QDT[dof4[3]]];
+            for j in 0..=p.BldNodes {
+                let n = &mut self.blade[k][j];
+                let rQS = n.rQS;
+                let EwHXrQS = cross(&AngVelEH, &rQS);
+                let ps = &mut n.PLinVelES;
+                ps[DOF_Sg] = pQ[DOF_Sg];
+                ps[DOF_Sw] = pQ[DOF_Sw];
+                ps[DOF_Hv] = pQ[DOF_Hv];
+                for &i in PHl {
+                    ps[i] = pQ[i];
+                }
+                // the blade modes' partial velocities, their velocity relative to the hub and the
+                // QD2T-independent acceleration they contribute
+                let (LinVelHS, mut acc) = if bp.curve {
                     // eqs. 3.14-3.21: partial velocities of the modes with the axial-reduction terms
+                    let (ph, ax) = (&bp.Phi[j], &bp.AxRed4[j]);
                     let mut LinVelHS = Z3;
                     let mut acc = Z3;
                     let mut wM = AngVelEH;
-                    let mut aM = AngAccEHt;
+                    let mut aM = self.AngAccEHt;
                     for m in 0..4 {
                         let (mut sq, mut sv) = (0.0, 0.0);
                         for l in 0..4 {
@@ -1127,44 +1129,20 @@ impl RtHS {
                         wM += n.PAngVelEM[m] * v4[m];
                         aM += cross(&AngVelEH, &n.PAngVelEM[m]) * v4[m];
                     }
-                    let mut vel = LinVelHS + self.LinVelEZ;
-                    let w = EwHXrQS + LinVelHS;
-                    for &i in PHl {
-                        ps[i][0] += cross(&pH[i][0], &rQS);
-                        ps[i][1] += cross(&pH[i][0], &w) + cross(&pH[i][1], &rQS);
-                        vel += ps[i][0] * QDT[i];
-                        acc += ps[i][1] * QDT[i];
-                    }
-                    n.LinVelES = vel;
-                    n.LinAccESt = acc;
                     n.AngVelEM = wM;
                     n.AngAccEMt = aM;
-                }
-                let tip_vel = self.blade[k][p.BldNodes].LinVelES;
-                self.LinVelESm2[k] = tip_vel.dot(&self.cs.nodes[k][p.BldNodes - 1].m2);
-                continue;
-            }
-            for j in 0..=p.BldNodes {
-                let sf = &bp.TwistedSF[j];
-                let ax = &bp.AxRedBld[j];
-                let n = &mut self.blade[k][j];
-                let rQS = n.rQS;
-                let EwHXrQS = cross(&AngVelEH, &rQS);
-                let ps = &mut n.PLinVelES;
-                ps[DOF_Sg] = pQ[DOF_Sg];
-                ps[DOF_Sw] = pQ[DOF_Sw];
-                ps[DOF_Hv] = pQ[DOF_Hv];
-                for &i in PHl {
-                    ps[i] = pQ[i];
-                }
-                ps[f1][0] = j1 * sf[0][0][0] + j2 * sf[1][0][0] - j3 * (ax[0][0] * qf1 + ax[0][1] * qf2 + ax[0][2] * qe1);
-                ps[e1][0] = j1 * sf[0][2][0] + j2 * sf[1][2][0] - j3 * (ax[2][2] * qe1 + ax[1][2] * qf2 + ax[0][2] * qf1);
-                ps[f2][0] = j1 * sf[0][1][0] + j2 * sf[1][1][0] - j3 * (ax[1][1] * qf2 + ax[0][1] * qf1 + ax[1][2] * qe1);
-                ps[f1][1] = cross(&AngVelEH, &ps[f1][0]) - j3 * (ax[0][0] * vf1 + ax[0][1] * vf2 + ax[0][2] * ve1);
-                ps[e1][1] = cross(&AngVelEH, &ps[e1][0]) - j3 * (ax[2][2] * ve1 + ax[1][2] * vf2 + ax[0][2] * vf1);
-                ps[f2][1] = cross(&AngVelEH, &ps[f2][0]) - j3 * (ax[1][1] * vf2 + ax[0][1] * vf1 + ax[1][2] * ve1);
-                let LinVelHS = ps[f1][0] * vf1 + ps[e1][0] * ve1 + ps[f2][0] * vf2;
-                let mut acc = ps[f1][1] * vf1 + ps[e1][1] * ve1 + ps[f2][1] * vf2;
+                    (LinVelHS, acc)
+                } else {
+                    let sf = &bp.TwistedSF[j];
+                    let ax = &bp.AxRedBld[j];
+                    ps[f1][0] = j1 * sf[0][0][0] + j2 * sf[1][0][0] - j3 * (ax[0][0] * qf1 + ax[0][1] * qf2 + ax[0][2] * qe1);
+                    ps[e1][0] = j1 * sf[0][2][0] + j2 * sf[1][2][0] - j3 * (ax[2][2] * qe1 + ax[1][2] * qf2 + ax[0][2] * qf1);
+                    ps[f2][0] = j1 * sf[0][1][0] + j2 * sf[1][1][0] - j3 * (ax[1][1] * qf2 + ax[0][1] * qf1 + ax[1][2] * qe1);
+                    ps[f1][1] = cross(&AngVelEH, &ps[f1][0]) - j3 * (ax[0][0] * vf1 + ax[0][1] * vf2 + ax[0][2] * ve1);
+                    ps[e1][1] = cross(&AngVelEH, &ps[e1][0]) - j3 * (ax[2][2] * ve1 + ax[1][2] * vf2 + ax[0][2] * vf1);
+                    ps[f2][1] = cross(&AngVelEH, &ps[f2][0]) - j3 * (ax[1][1] * vf2 + ax[0][1] * vf1 + ax[1][2] * ve1);
+                    (ps[f1][0] * vf1 + ps[e1][0] * ve1 + ps[f2][0] * vf2, ps[f1][1] * vf1 + ps[e1][1] * ve1 + ps[f2][1] * vf2)
+                };
                 let mut vel = LinVelHS + self.LinVelEZ;
                 let w = EwHXrQS + LinVelHS;
                 for &i in PHl {
