@@ -428,9 +428,9 @@ pub fn mac(a: &[[f64; 6]], b: &[[f64; 6]]) -> f64 {
 }
 
 /// Re-chooses the F1, F2, E1, T1 modes of `run` as the modes (each used once) with the largest
-/// MAC against the modes `reference` chose. CurveFEM picks T1 as the first mode whose torsion
-/// share passes its threshold, which on a strongly coupled swept blade jumps between modes as a
-/// variation changes the blade; tracking keeps each variant on the baseline's mode families.
+/// MAC against the modes `reference` chose. CurveFEM picks each mode by its strain-energy shares
+/// alone, so on a strongly coupled swept blade a variation can reorder nearly equal modes;
+/// tracking keeps each variant on the baseline's mode families.
 /// Nothing changes when the two models have different node counts.
 pub fn track_modes(run: &mut crate::fem::io::FemRun, reference: &crate::fem::io::FemRun) {
     if run.model.nodes.len() != reference.model.nodes.len() {
