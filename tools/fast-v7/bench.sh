@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Times FAST v7 (built by build.sh) and curvefast on the same CertTest decks, alternating runs so
+# Times FAST v7 (an executable you built) and curvefast on the same CertTest decks, alternating runs so
 # that both see the same machine load; prints each run's CPU time and the medians.
 #   usage: bench.sh FAST_V7_BINARY CURVEFAST_BINARY [RUNS] [TESTS...]   (default 5 runs, 13 15)
 # Run from the project root. FAST v7 on Linux needs the decks' back-slash paths and the
