@@ -6,13 +6,14 @@
 //!
 //! | module | responsibility |
 //! |---|---|
+//! | [`channels`] | FAST's output-channel catalogue and OutList resolution (a leaf: readers and writers share it) |
 //! | [`input`] | one reader per legacy file kind, on the shared FAST line grammar; knows nothing of simulation |
 //! | [`model`] | the validated turbine built from the decks (FAST's SetParameters / Coeff) |
 //! | [`inflow`] | wind: hub-height files, full-field Bladed and TurbSim fields |
 //! | [`aero`] | AeroDyn: BEM, dynamic inflow, Beddoes-Leishman, tower shadow, tip brakes |
 //! | [`structure`] | coordinate systems, kinematics, RtHS, mode shapes, the integrator |
 //! | [`control`] | pitch, yaw, generator and torque controllers, brakes |
-//! | [`output`] | channel catalogue, CalcOuts, `.out` / `.fsm` writers and readers, Fortran formats |
+//! | [`output`] | CalcOuts, `.out` / `.fsm` writers and readers, Fortran formats |
 //! | [`sim`] | the glue that owns time stepping and calls the others in order |
 //! | [`fem`] | CurveFEM: rotating, tapered, twisted, curved beam elements and their modes |
 //! | [`post`] | compare, statistics, rainflow/DEL, AEP, plots |
@@ -22,6 +23,7 @@
 //! loads the other. No module below the binaries parses command lines or prints to stdout.
 
 pub mod error;
+pub mod channels;
 pub mod input;
 pub mod model;
 pub mod inflow;

@@ -8,7 +8,7 @@ use std::process::Command;
 
 use curvefast::input::deck::Deck;
 use curvefast::model::Turbine;
-use curvefast::output::channels::{resolve, OutChannelSpec};
+use curvefast::channels::{resolve, OutChannelSpec};
 
 fn example(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("examples/curve1500").join(name)

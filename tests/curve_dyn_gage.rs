@@ -8,7 +8,7 @@ mod curve_dyn_support;
 use curve_dyn_support::*;
 
 use curvefast::output::calcouts::OutputParams;
-use curvefast::output::channels::{resolve, OutChannelSpec};
+use curvefast::channels::{resolve, OutChannelSpec};
 use curvefast::sim::{MemorySink, RunConfig, Simulation};
 use curvefast::structure::params::{Dofs, StructParams, MAXDOF};
 use curvefast::structure::rths::StructInputs;

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 
 use curvefast::input::fst::PrimaryFile;
 use curvefast::input::grammar::SourceFile;
-use curvefast::output::channels::{resolve, resolve_primary, Channel, OutChannelSpec};
+use curvefast::channels::{resolve, Channel, OutChannelSpec};
+use curvefast::input::deck::resolve_primary;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

@@ -27,7 +27,7 @@ use crate::input::linear::{LinContext, LinearFile};
 use crate::input::paths;
 use crate::input::platform::{PlatformFile, PtfmContext};
 use crate::input::tower::TowerFile;
-use crate::output::channels::{self, OutChannelSpec, OutParam};
+use crate::channels::{self, OutChannelSpec, OutParam};
 
 /// The resolved paths of every file the deck names and this program reads (or checks).
 #[derive(Debug, Clone, PartialEq)]
@@ -205,15 +205,7 @@ impl Deck {
             ),
             None => (false, 0, 0),
         };
-        OutChannelSpec {
-            NumBl: p.NumBl,
-            NBlGages: p.NBlGages,
-            NTwGages: p.NTwGages,
-            CompAero: p.CompAero,
-            CompHydro: hydro,
-            NWaveKin: nwk,
-            NumLines: nlines,
-        }
+        OutChannelSpec { CompHydro: hydro, NWaveKin: nwk, NumLines: nlines, ..OutChannelSpec::from_primary(p) }
     }
 
     /// The output list resolved against FAST's channel catalogue (ChckOutLst).
@@ -380,6 +372,29 @@ impl Deck {
     pub fn echo_path(&self) -> PathBuf {
         self.fst_path.with_extension("ech")
     }
+}
+
+
+impl OutChannelSpec {
+    /// What the primary file tells: NumBl, NBlGages, NTwGages and CompAero. FAST turns on
+    /// CompHydro only through undocumented tower/platform-file features (a `TOWER (CONT)`
+    /// section, `PtfmLdMod = 9999`); a caller that models those sets CompHydro, NWaveKin and
+    /// NumLines itself.
+    pub fn from_primary(p: &crate::input::fst::PrimaryFile) -> Self {
+        OutChannelSpec {
+            NumBl: p.NumBl,
+            NBlGages: p.NBlGages,
+            NTwGages: p.NTwGages,
+            CompAero: p.CompAero,
+            ..OutChannelSpec::default()
+        }
+    }
+}
+
+/// The deck's OutList resolved against the deck's configuration (see [`resolve`]).
+pub fn resolve_primary(p: &crate::input::fst::PrimaryFile) -> Result<Vec<OutParam>, InputError> {
+    let names: Vec<(String, usize)> = p.OutList.iter().map(|c| (c.name.clone(), c.line)).collect();
+    channels::resolve(&names, &OutChannelSpec::from_primary(p), &p.path)
 }
 
 #[cfg(test)]

@@ -2,15 +2,13 @@
 //!
 //! Values go into [`AllOuts`], one slot per FAST output parameter, indexed as FAST's `AllOuts`
 //! array by [`Channel::index`] (slot 0 is the time), so that an OutList resolved by
-//! [`crate::output::channels::resolve`] reads its values with `OutParam::value`.
+//! [`crate::channels::resolve`] reads its values with `OutParam::value`.
 //! Units follow FAST: loads in kN and kN m, angles in degrees, speeds in rpm.
 
 #![allow(non_snake_case)]
 
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
-
-use crate::output::channels::Channel;
+use crate::channels::groups as g;
+use crate::channels::{Ch, Channel};
 use crate::structure::coords::V3;
 use crate::structure::params::*;
 use crate::structure::rths::RtHS;
@@ -53,35 +51,13 @@ pub struct OutputInputs {
     pub ElecPwr: f64,
 }
 
-/// The values of every channel at one time (FAST's `AllOuts(0:533)`).
+/// The values of every channel at one time (FAST's `AllOuts(0:533)` and CurveFAST's torsion
+/// channels), indexed by [`Channel`]: `outs[Ch::YawBrRAyp] = ...`.
 #[derive(Debug, Clone)]
 pub struct AllOuts {
     pub time: f64,
     /// Indexed by [`Channel::index`]; `values[0]` is the time.
-    pub values: Vec<f64>,
-    index: HashMap<&'static str, usize, BuildHasherDefault<Fnv1a>>,
-}
-
-/// FNV-1a: CalcOuts looks a few hundred short channel names up per output step, for which
-/// the default SipHash costs more than the channel arithmetic (the keys are our own names,
-/// so DoS resistance is not needed).
-#[derive(Default)]
-struct Fnv1a(u64);
-
-impl Hasher for Fnv1a {
-    #[inline]
-    fn write(&mut self, bytes: &[u8]) {
-        let mut h = if self.0 == 0 { 0xcbf2_9ce4_8422_2325 } else { self.0 };
-        for &b in bytes {
-            h ^= b as u64;
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-        self.0 = h;
-    }
-    #[inline]
-    fn finish(&self) -> u64 {
-        self.0
-    }
+    pub values: [f64; Channel::COUNT],
 }
 
 impl Default for AllOuts {
@@ -92,55 +68,32 @@ impl Default for AllOuts {
 
 impl AllOuts {
     pub fn new() -> Self {
-        let index = Channel::all().map(|c| (c.name(), c.index())).collect();
-        AllOuts { time: 0.0, values: vec![0.0; Channel::COUNT], index }
+        AllOuts { time: 0.0, values: [0.0; Channel::COUNT] }
     }
 
-    /// The current value of a channel by its primary name ("Time" gives the time).
+    /// The current value of a channel by any name FAST accepts for it ("Time" gives the
+    /// time): for readers of a finished step; CalcOuts itself writes through the typed index.
     pub fn get(&self, name: &str) -> Option<f64> {
         if name.eq_ignore_ascii_case("time") {
             return Some(self.time);
         }
-        Channel::lookup(name).map(|c| self.values[c.index()])
-    }
-
-    #[inline]
-    fn set(&mut self, name: &'static str, v: f64) {
-        // Every name set here must be a FAST channel (checked by the unit tests in debug
-        // builds); at run time a miss is ignored rather than panicking.
-        if let Some(&i) = self.index.get(name) {
-            self.values[i] = v;
-        } else {
-            debug_assert!(false, "CalcOuts sets unknown channel {name}");
-        }
-    }
-
-    #[inline]
-    fn val(&self, name: &'static str) -> f64 {
-        self.index.get(name).map(|&i| self.values[i]).unwrap_or(0.0)
+        Channel::lookup(name).map(|c| self[c])
     }
 }
 
-macro_rules! bl {
-    ($base:literal, $k:expr) => {
-        [concat!($base, "1"), concat!($base, "2"), concat!($base, "3")][$k]
-    };
+impl std::ops::Index<Channel> for AllOuts {
+    type Output = f64;
+    #[inline]
+    fn index(&self, c: Channel) -> &f64 {
+        &self.values[c as usize]
+    }
 }
 
-macro_rules! gage {
-    ($pre:literal, $post:literal, $g:expr) => {
-        [
-            concat!($pre, "1", $post),
-            concat!($pre, "2", $post),
-            concat!($pre, "3", $post),
-            concat!($pre, "4", $post),
-            concat!($pre, "5", $post),
-            concat!($pre, "6", $post),
-            concat!($pre, "7", $post),
-            concat!($pre, "8", $post),
-            concat!($pre, "9", $post),
-        ][$g]
-    };
+impl std::ops::IndexMut<Channel> for AllOuts {
+    #[inline]
+    fn index_mut(&mut self, c: Channel) -> &mut f64 {
+        &mut self.values[c as usize]
+    }
 }
 
 /// FAST's CalcOuts: fills `out` from the RtHS workspace `r` (its last evaluation, at the
@@ -157,11 +110,9 @@ pub fn calc_outs(
     QDT: &[f64; MAXDOF],
     oi: &OutputInputs,
 ) {
-    for v in out.values.iter_mut() {
-        *v = 0.0;
-    }
+    out.values.fill(0.0);
     out.time = time;
-    out.values[0] = time;
+    out[Ch::Time] = time;
     let di = &r.di;
     let cs = &r.cs;
     let QD2T = &r.QD2T;
@@ -275,20 +226,20 @@ pub fn calc_outs(
 
     // Wind and tail fin.
     if let Some(w) = oi.HHWndVec {
-        out.set("WindVxi", w[0]);
-        out.set("WindVyi", w[1]);
-        out.set("WindVzi", w[2]);
-        out.set("TotWindV", (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt());
+        out[Ch::WindVxi] = w[0];
+        out[Ch::WindVyi] = w[1];
+        out[Ch::WindVzi] = w[2];
+        out[Ch::TotWindV] = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
         let hor = (w[0] * w[0] + w[1] * w[1]).sqrt();
-        out.set("HorWindV", hor);
-        out.set("HorWndDir", w[1].atan2(w[0]) * R2D);
-        out.set("VerWndDir", w[2].atan2(hor) * R2D);
-        out.set("TFinAlpha", oi.TFinAOA * R2D);
-        out.set("TFinCLift", oi.TFinCL);
-        out.set("TFinCDrag", oi.TFinCD);
-        out.set("TFinDnPrs", oi.TFinQ);
-        out.set("TFinCPFx", oi.TFinKFx * 0.001);
-        out.set("TFinCPFy", oi.TFinKFy * 0.001);
+        out[Ch::HorWindV] = hor;
+        out[Ch::HorWndDir] = w[1].atan2(w[0]) * R2D;
+        out[Ch::VerWndDir] = w[2].atan2(hor) * R2D;
+        out[Ch::TFinAlpha] = oi.TFinAOA * R2D;
+        out[Ch::TFinCLift] = oi.TFinCL;
+        out[Ch::TFinCDrag] = oi.TFinCD;
+        out[Ch::TFinDnPrs] = oi.TFinQ;
+        out[Ch::TFinCPFx] = oi.TFinKFx * 0.001;
+        out[Ch::TFinCPFy] = oi.TFinKFy * 0.001;
     }
 
     // Blade motions.
@@ -307,165 +258,165 @@ pub fn calc_outs(
         let xn = rOSTip.dot(&d1);
         let yn = -rOSTip.dot(&d3);
         let zn = rOSTip.dot(&d2);
-        out.set(bl!("TipDxc", k), rSTipPSTip.dot(&i1));
-        out.set(bl!("TipDyc", k), rSTipPSTip.dot(&i2));
-        out.set(bl!("TipDzc", k), rSTipPSTip.dot(&i3));
-        out.set(bl!("TipDxb", k), rSTipPSTip.dot(&j1));
-        out.set(bl!("TipDyb", k), rSTipPSTip.dot(&j2));
+        out[g::TipDxc[k]] = rSTipPSTip.dot(&i1);
+        out[g::TipDyc[k]] = rSTipPSTip.dot(&i2);
+        out[g::TipDzc[k]] = rSTipPSTip.dot(&i3);
+        out[g::TipDxb[k]] = rSTipPSTip.dot(&j1);
+        out[g::TipDyb[k]] = rSTipPSTip.dot(&j2);
         let nl = &cs.nodes[k][tip - 1];
-        out.set(bl!("TipALxb", k), LinAccES[k][tip].dot(&nl.n1));
-        out.set(bl!("TipALyb", k), LinAccES[k][tip].dot(&nl.n2));
-        out.set(bl!("TipALzb", k), LinAccES[k][tip].dot(&nl.n3));
-        out.set(bl!("TipRDxb", k), bk[tip].AngPosHM.dot(&j1) * R2D);
-        out.set(bl!("TipRDyb", k), bk[tip].AngPosHM.dot(&j2) * R2D);
+        out[g::TipALxb[k]] = LinAccES[k][tip].dot(&nl.n1);
+        out[g::TipALyb[k]] = LinAccES[k][tip].dot(&nl.n2);
+        out[g::TipALzb[k]] = LinAccES[k][tip].dot(&nl.n3);
+        out[g::TipRDxb[k]] = bk[tip].AngPosHM.dot(&j1) * R2D;
+        out[g::TipRDyb[k]] = bk[tip].AngPosHM.dot(&j2) * R2D;
         if bp.curve {
             // TwstDefl: the tip's rotation about its undeflected axis (j3 for a straight
             // blade), from the torsion DOF and the bending-twist coupling of the modes
             let t = bp.RefRot[tip] * nalgebra::Vector3::z();
             let axis = j1 * t.x + j2 * t.y + j3 * t.z;
-            out.set(bl!("TipRDzc", k), bk[tip].AngPosHM.dot(&axis) * R2D);
+            out[g::TipRDzc[k]] = bk[tip].AngPosHM.dot(&axis) * R2D;
         }
         let bt = di.DOF_BT[k];
-        out.set(bl!("Q_BT", k), QT[bt]);
-        out.set(bl!("QD_BT", k), QDT[bt]);
-        out.set(bl!("QD2_BT", k), QD2T[bt]);
+        out[g::Q_BT[k]] = QT[bt];
+        out[g::QD_BT[k]] = QDT[bt];
+        out[g::QD2_BT[k]] = QD2T[bt];
         let clr = if zn > 0.0 { (xn * xn + yn * yn + zn * zn).sqrt() } else { (xn * xn + yn * yn).sqrt() };
-        out.set(bl!("TipClrnc", k), clr);
+        out[g::TipClrnc[k]] = clr;
         for (gi, &gn) in op.BldGagNd.iter().enumerate().take(9) {
             let n = &cs.nodes[k][gn];
             let a = LinAccES[k][gn];
             match k {
                 0 => {
-                    out.set(gage!("Spn", "ALxb1", gi), a.dot(&n.n1));
-                    out.set(gage!("Spn", "ALyb1", gi), a.dot(&n.n2));
-                    out.set(gage!("Spn", "ALzb1", gi), a.dot(&n.n3));
+                    out[g::SpnALxb[0][gi]] = a.dot(&n.n1);
+                    out[g::SpnALyb[0][gi]] = a.dot(&n.n2);
+                    out[g::SpnALzb[0][gi]] = a.dot(&n.n3);
                 }
                 1 => {
-                    out.set(gage!("Spn", "ALxb2", gi), a.dot(&n.n1));
-                    out.set(gage!("Spn", "ALyb2", gi), a.dot(&n.n2));
-                    out.set(gage!("Spn", "ALzb2", gi), a.dot(&n.n3));
+                    out[g::SpnALxb[1][gi]] = a.dot(&n.n1);
+                    out[g::SpnALyb[1][gi]] = a.dot(&n.n2);
+                    out[g::SpnALzb[1][gi]] = a.dot(&n.n3);
                 }
                 _ => {
-                    out.set(gage!("Spn", "ALxb3", gi), a.dot(&n.n1));
-                    out.set(gage!("Spn", "ALyb3", gi), a.dot(&n.n2));
-                    out.set(gage!("Spn", "ALzb3", gi), a.dot(&n.n3));
+                    out[g::SpnALxb[2][gi]] = a.dot(&n.n1);
+                    out[g::SpnALyb[2][gi]] = a.dot(&n.n2);
+                    out[g::SpnALzb[2][gi]] = a.dot(&n.n3);
                 }
             }
         }
-        out.set(bl!("PtchPMzc", k), r.inputs.BlPitch[k] * R2D);
+        out[g::PtchPMzc[k]] = r.inputs.BlPitch[k] * R2D;
     }
     if nb == 2 {
-        out.set("TeetPya", QT[di.DOF_Teet] * R2D);
-        out.set("TeetVya", QDT[di.DOF_Teet] * R2D);
-        out.set("TeetAya", QD2T[di.DOF_Teet] * R2D);
+        out[Ch::TeetPya] = QT[di.DOF_Teet] * R2D;
+        out[Ch::TeetVya] = QDT[di.DOF_Teet] * R2D;
+        out[Ch::TeetAya] = QD2T[di.DOF_Teet] * R2D;
     }
 
     // Shaft motions.
     let fmod = |x: f64| x - 360.0 * (x / 360.0).trunc();
-    out.set("LSSTipPxa", fmod((QT[DOF_GeAz] + QT[DOF_DrTr]) * R2D + op.AzimB1Up + 90.0));
-    out.set("LSSGagPxa", fmod(QT[DOF_GeAz] * R2D + op.AzimB1Up + 90.0));
-    out.set("LSSTipVxa", (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * RPS2RPM);
-    out.set("LSSTipAxa", (QD2T[DOF_GeAz] + QD2T[DOF_DrTr]) * R2D);
-    out.set("LSSGagVxa", QDT[DOF_GeAz] * RPS2RPM);
-    out.set("LSSGagAxa", QD2T[DOF_GeAz] * R2D);
-    out.set("HSShftV", p.GBRatio * out.val("LSSGagVxa"));
-    out.set("HSShftA", p.GBRatio * out.val("LSSGagAxa"));
-    let wvx = out.val("WindVxi");
+    out[Ch::LSSTipPxa] = fmod((QT[DOF_GeAz] + QT[DOF_DrTr]) * R2D + op.AzimB1Up + 90.0);
+    out[Ch::LSSGagPxa] = fmod(QT[DOF_GeAz] * R2D + op.AzimB1Up + 90.0);
+    out[Ch::LSSTipVxa] = (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * RPS2RPM;
+    out[Ch::LSSTipAxa] = (QD2T[DOF_GeAz] + QD2T[DOF_DrTr]) * R2D;
+    out[Ch::LSSGagVxa] = QDT[DOF_GeAz] * RPS2RPM;
+    out[Ch::LSSGagAxa] = QD2T[DOF_GeAz] * R2D;
+    out[Ch::HSShftV] = p.GBRatio * out[Ch::LSSGagVxa];
+    out[Ch::HSShftA] = p.GBRatio * out[Ch::LSSGagAxa];
+    let wvx = out[Ch::WindVxi];
     if wvx != 0.0 {
-        out.set("TipSpdRat", (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * op.AvgNrmTpRd / wvx);
+        out[Ch::TipSpdRat] = (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * op.AvgNrmTpRd / wvx;
     }
 
     // Nacelle IMU.
-    out.set("NcIMUTVxs", r.LinVelEIMU.dot(&c1));
-    out.set("NcIMUTVys", -r.LinVelEIMU.dot(&c3));
-    out.set("NcIMUTVzs", r.LinVelEIMU.dot(&c2));
-    out.set("NcIMUTAxs", LinAccEIMU.dot(&c1));
-    out.set("NcIMUTAys", -LinAccEIMU.dot(&c3));
-    out.set("NcIMUTAzs", LinAccEIMU.dot(&c2));
-    out.set("NcIMURVxs", r.AngVelER.dot(&c1) * R2D);
-    out.set("NcIMURVys", -r.AngVelER.dot(&c3) * R2D);
-    out.set("NcIMURVzs", r.AngVelER.dot(&c2) * R2D);
-    out.set("NcIMURAxs", AngAccER.dot(&c1) * R2D);
-    out.set("NcIMURAys", -AngAccER.dot(&c3) * R2D);
-    out.set("NcIMURAzs", AngAccER.dot(&c2) * R2D);
+    out[Ch::NcIMUTVxs] = r.LinVelEIMU.dot(&c1);
+    out[Ch::NcIMUTVys] = -r.LinVelEIMU.dot(&c3);
+    out[Ch::NcIMUTVzs] = r.LinVelEIMU.dot(&c2);
+    out[Ch::NcIMUTAxs] = LinAccEIMU.dot(&c1);
+    out[Ch::NcIMUTAys] = -LinAccEIMU.dot(&c3);
+    out[Ch::NcIMUTAzs] = LinAccEIMU.dot(&c2);
+    out[Ch::NcIMURVxs] = r.AngVelER.dot(&c1) * R2D;
+    out[Ch::NcIMURVys] = -r.AngVelER.dot(&c3) * R2D;
+    out[Ch::NcIMURVzs] = r.AngVelER.dot(&c2) * R2D;
+    out[Ch::NcIMURAxs] = AngAccER.dot(&c1) * R2D;
+    out[Ch::NcIMURAys] = -AngAccER.dot(&c3) * R2D;
+    out[Ch::NcIMURAzs] = AngAccER.dot(&c2) * R2D;
 
     // Furl and yaw.
-    out.set("RotFurlP", QT[DOF_RFrl] * R2D);
-    out.set("RotFurlV", QDT[DOF_RFrl] * R2D);
-    out.set("RotFurlA", QD2T[DOF_RFrl] * R2D);
-    out.set("TailFurlP", QT[DOF_TFrl] * R2D);
-    out.set("TailFurlV", QDT[DOF_TFrl] * R2D);
-    out.set("TailFurlA", QD2T[DOF_TFrl] * R2D);
-    out.set("YawPzn", QT[DOF_Yaw] * R2D);
-    out.set("YawVzn", QDT[DOF_Yaw] * R2D);
-    out.set("YawAzn", QD2T[DOF_Yaw] * R2D);
+    out[Ch::RotFurlP] = QT[DOF_RFrl] * R2D;
+    out[Ch::RotFurlV] = QDT[DOF_RFrl] * R2D;
+    out[Ch::RotFurlA] = QD2T[DOF_RFrl] * R2D;
+    out[Ch::TailFurlP] = QT[DOF_TFrl] * R2D;
+    out[Ch::TailFurlV] = QDT[DOF_TFrl] * R2D;
+    out[Ch::TailFurlA] = QD2T[DOF_TFrl] * R2D;
+    out[Ch::YawPzn] = QT[DOF_Yaw] * R2D;
+    out[Ch::YawVzn] = QDT[DOF_Yaw] * R2D;
+    out[Ch::YawAzn] = QD2T[DOF_Yaw] * R2D;
 
     // Tower top.
     let rOPO = r.rT0O - a2 * op.TwrFlexL;
-    out.set("YawBrTDxp", rOPO.dot(&b1));
-    out.set("YawBrTDyp", -rOPO.dot(&b3));
-    out.set("YawBrTDzp", rOPO.dot(&b2));
-    out.set("YawBrTDxt", rOPO.dot(&a1));
-    out.set("YawBrTDyt", -rOPO.dot(&a3));
-    out.set("YawBrTDzt", rOPO.dot(&a2));
-    out.set("YawBrTAxp", LinAccEO.dot(&b1));
-    out.set("YawBrTAyp", -LinAccEO.dot(&b3));
-    out.set("YawBrTAzp", LinAccEO.dot(&b2));
-    out.set("YawBrRDxt", r.AngPosXB.dot(&a1) * R2D);
-    out.set("YawBrRDyt", -r.AngPosXB.dot(&a3) * R2D);
-    out.set("YawBrRDzt", r.AngPosXB.dot(&a2) * R2D);
-    out.set("YawBrRVxp", r.AngVelEB.dot(&b1) * R2D);
-    out.set("YawBrRVyp", -r.AngVelEB.dot(&b3) * R2D);
-    out.set("YawBrRVzp", r.AngVelEB.dot(&b2) * R2D);
-    out.set("YawBrRAxp", AngAccEB.dot(&b1) * R2D);
-    out.set("YawBrRAyp", -AngAccEB.dot(&b3) * R2D);
-    out.set("YawBrRAzp", AngAccEB.dot(&b2) * R2D);
+    out[Ch::YawBrTDxp] = rOPO.dot(&b1);
+    out[Ch::YawBrTDyp] = -rOPO.dot(&b3);
+    out[Ch::YawBrTDzp] = rOPO.dot(&b2);
+    out[Ch::YawBrTDxt] = rOPO.dot(&a1);
+    out[Ch::YawBrTDyt] = -rOPO.dot(&a3);
+    out[Ch::YawBrTDzt] = rOPO.dot(&a2);
+    out[Ch::YawBrTAxp] = LinAccEO.dot(&b1);
+    out[Ch::YawBrTAyp] = -LinAccEO.dot(&b3);
+    out[Ch::YawBrTAzp] = LinAccEO.dot(&b2);
+    out[Ch::YawBrRDxt] = r.AngPosXB.dot(&a1) * R2D;
+    out[Ch::YawBrRDyt] = -r.AngPosXB.dot(&a3) * R2D;
+    out[Ch::YawBrRDzt] = r.AngPosXB.dot(&a2) * R2D;
+    out[Ch::YawBrRVxp] = r.AngVelEB.dot(&b1) * R2D;
+    out[Ch::YawBrRVyp] = -r.AngVelEB.dot(&b3) * R2D;
+    out[Ch::YawBrRVzp] = r.AngVelEB.dot(&b2) * R2D;
+    out[Ch::YawBrRAxp] = AngAccEB.dot(&b1) * R2D;
+    out[Ch::YawBrRAyp] = -AngAccEB.dot(&b3) * R2D;
+    out[Ch::YawBrRAzp] = AngAccEB.dot(&b2) * R2D;
 
     // Tower gages.
     for (gi, &gn) in op.TwrGagNd.iter().enumerate().take(9) {
         let a = LinAccET[gn];
-        out.set(gage!("TwHt", "ALxt", gi), a.dot(&cs.t1[gn]));
-        out.set(gage!("TwHt", "ALyt", gi), -a.dot(&cs.t3[gn]));
-        out.set(gage!("TwHt", "ALzt", gi), a.dot(&cs.t2[gn]));
+        out[g::TwHtALxt[gi]] = a.dot(&cs.t1[gn]);
+        out[g::TwHtALyt[gi]] = -a.dot(&cs.t3[gn]);
+        out[g::TwHtALzt[gi]] = a.dot(&cs.t2[gn]);
     }
 
     // Platform motions.
-    out.set("PtfmTDxt", r.rZ.dot(&a1));
-    out.set("PtfmTDyt", -r.rZ.dot(&a3));
-    out.set("PtfmTDzt", r.rZ.dot(&a2));
-    out.set("PtfmTDxi", QT[DOF_Sg]);
-    out.set("PtfmTDyi", QT[DOF_Sw]);
-    out.set("PtfmTDzi", QT[DOF_Hv]);
-    out.set("PtfmTVxt", r.LinVelEZ.dot(&a1));
-    out.set("PtfmTVyt", -r.LinVelEZ.dot(&a3));
-    out.set("PtfmTVzt", r.LinVelEZ.dot(&a2));
-    out.set("PtfmTVxi", QDT[DOF_Sg]);
-    out.set("PtfmTVyi", QDT[DOF_Sw]);
-    out.set("PtfmTVzi", QDT[DOF_Hv]);
-    out.set("PtfmTAxt", LinAccEZ.dot(&a1));
-    out.set("PtfmTAyt", -LinAccEZ.dot(&a3));
-    out.set("PtfmTAzt", LinAccEZ.dot(&a2));
-    out.set("PtfmTAxi", QD2T[DOF_Sg]);
-    out.set("PtfmTAyi", QD2T[DOF_Sw]);
-    out.set("PtfmTAzi", QD2T[DOF_Hv]);
-    out.set("PtfmRDxi", QT[DOF_R] * R2D);
-    out.set("PtfmRDyi", QT[DOF_P] * R2D);
-    out.set("PtfmRDzi", QT[DOF_Y] * R2D);
-    out.set("PtfmRVxt", r.AngVelEX.dot(&a1) * R2D);
-    out.set("PtfmRVyt", -r.AngVelEX.dot(&a3) * R2D);
-    out.set("PtfmRVzt", r.AngVelEX.dot(&a2) * R2D);
-    out.set("PtfmRVxi", QDT[DOF_R] * R2D);
-    out.set("PtfmRVyi", QDT[DOF_P] * R2D);
-    out.set("PtfmRVzi", QDT[DOF_Y] * R2D);
-    out.set("PtfmRAxt", AngAccEX.dot(&a1) * R2D);
-    out.set("PtfmRAyt", -AngAccEX.dot(&a3) * R2D);
-    out.set("PtfmRAzt", AngAccEX.dot(&a2) * R2D);
-    out.set("PtfmRAxi", QD2T[DOF_R] * R2D);
-    out.set("PtfmRAyi", QD2T[DOF_P] * R2D);
-    out.set("PtfmRAzi", QD2T[DOF_Y] * R2D);
+    out[Ch::PtfmTDxt] = r.rZ.dot(&a1);
+    out[Ch::PtfmTDyt] = -r.rZ.dot(&a3);
+    out[Ch::PtfmTDzt] = r.rZ.dot(&a2);
+    out[Ch::PtfmTDxi] = QT[DOF_Sg];
+    out[Ch::PtfmTDyi] = QT[DOF_Sw];
+    out[Ch::PtfmTDzi] = QT[DOF_Hv];
+    out[Ch::PtfmTVxt] = r.LinVelEZ.dot(&a1);
+    out[Ch::PtfmTVyt] = -r.LinVelEZ.dot(&a3);
+    out[Ch::PtfmTVzt] = r.LinVelEZ.dot(&a2);
+    out[Ch::PtfmTVxi] = QDT[DOF_Sg];
+    out[Ch::PtfmTVyi] = QDT[DOF_Sw];
+    out[Ch::PtfmTVzi] = QDT[DOF_Hv];
+    out[Ch::PtfmTAxt] = LinAccEZ.dot(&a1);
+    out[Ch::PtfmTAyt] = -LinAccEZ.dot(&a3);
+    out[Ch::PtfmTAzt] = LinAccEZ.dot(&a2);
+    out[Ch::PtfmTAxi] = QD2T[DOF_Sg];
+    out[Ch::PtfmTAyi] = QD2T[DOF_Sw];
+    out[Ch::PtfmTAzi] = QD2T[DOF_Hv];
+    out[Ch::PtfmRDxi] = QT[DOF_R] * R2D;
+    out[Ch::PtfmRDyi] = QT[DOF_P] * R2D;
+    out[Ch::PtfmRDzi] = QT[DOF_Y] * R2D;
+    out[Ch::PtfmRVxt] = r.AngVelEX.dot(&a1) * R2D;
+    out[Ch::PtfmRVyt] = -r.AngVelEX.dot(&a3) * R2D;
+    out[Ch::PtfmRVzt] = r.AngVelEX.dot(&a2) * R2D;
+    out[Ch::PtfmRVxi] = QDT[DOF_R] * R2D;
+    out[Ch::PtfmRVyi] = QDT[DOF_P] * R2D;
+    out[Ch::PtfmRVzi] = QDT[DOF_Y] * R2D;
+    out[Ch::PtfmRAxt] = AngAccEX.dot(&a1) * R2D;
+    out[Ch::PtfmRAyt] = -AngAccEX.dot(&a3) * R2D;
+    out[Ch::PtfmRAzt] = AngAccEX.dot(&a2) * R2D;
+    out[Ch::PtfmRAxi] = QD2T[DOF_R] * R2D;
+    out[Ch::PtfmRAyi] = QD2T[DOF_P] * R2D;
+    out[Ch::PtfmRAzi] = QD2T[DOF_Y] * R2D;
     if oi.HHWndVec.is_some() {
-        let e = out.val("HorWndDir") - out.val("YawPzn") - out.val("YawBrRDzt") - out.val("PtfmRDzi");
-        out.set("NacYawErr", e);
+        let e = out[Ch::HorWndDir] - out[Ch::YawPzn] - out[Ch::YawBrRDzt] - out[Ch::PtfmRDzi];
+        out[Ch::NacYawErr] = e;
     }
 
     // Blade root and span loads.
@@ -473,16 +424,16 @@ pub fn calc_outs(
         let bp = &p.blades[k];
         let (i1, i2, i3) = (cs.i1[k], cs.i2[k], cs.i3[k]);
         let (j1, j2, j3) = (cs.j1[k], cs.j2[k], cs.j3[k]);
-        out.set(bl!("RootFxc", k), FrcS0B[k].dot(&i1));
-        out.set(bl!("RootFyc", k), FrcS0B[k].dot(&i2));
-        out.set(bl!("RootFzc", k), FrcS0B[k].dot(&i3));
-        out.set(bl!("RootFxb", k), FrcS0B[k].dot(&j1));
-        out.set(bl!("RootFyb", k), FrcS0B[k].dot(&j2));
-        out.set(bl!("RootMxc", k), MomH0B[k].dot(&i1));
-        out.set(bl!("RootMyc", k), MomH0B[k].dot(&i2));
-        out.set(bl!("RootMzc", k), MomH0B[k].dot(&i3));
-        out.set(bl!("RootMxb", k), MomH0B[k].dot(&j1));
-        out.set(bl!("RootMyb", k), MomH0B[k].dot(&j2));
+        out[g::RootFxc[k]] = FrcS0B[k].dot(&i1);
+        out[g::RootFyc[k]] = FrcS0B[k].dot(&i2);
+        out[g::RootFzc[k]] = FrcS0B[k].dot(&i3);
+        out[g::RootFxb[k]] = FrcS0B[k].dot(&j1);
+        out[g::RootFyb[k]] = FrcS0B[k].dot(&j2);
+        out[g::RootMxc[k]] = MomH0B[k].dot(&i1);
+        out[g::RootMyc[k]] = MomH0B[k].dot(&i2);
+        out[g::RootMzc[k]] = MomH0B[k].dot(&i3);
+        out[g::RootMxb[k]] = MomH0B[k].dot(&j1);
+        out[g::RootMyb[k]] = MomH0B[k].dot(&j2);
         let bk = &r.blade[k];
         for (gi, &gn) in op.BldGagNd.iter().enumerate().take(9) {
             let r0 = bk[gn].rS0S;
@@ -515,19 +466,19 @@ pub fn calc_outs(
             let (x, y, z) = (m.dot(&n.n1), m.dot(&n.n2), m.dot(&n.n3));
             match k {
                 0 => {
-                    out.set(gage!("Spn", "MLxb1", gi), x);
-                    out.set(gage!("Spn", "MLyb1", gi), y);
-                    out.set(gage!("Spn", "MLzb1", gi), z);
+                    out[g::SpnMLxb[0][gi]] = x;
+                    out[g::SpnMLyb[0][gi]] = y;
+                    out[g::SpnMLzb[0][gi]] = z;
                 }
                 1 => {
-                    out.set(gage!("Spn", "MLxb2", gi), x);
-                    out.set(gage!("Spn", "MLyb2", gi), y);
-                    out.set(gage!("Spn", "MLzb2", gi), z);
+                    out[g::SpnMLxb[1][gi]] = x;
+                    out[g::SpnMLyb[1][gi]] = y;
+                    out[g::SpnMLzb[1][gi]] = z;
                 }
                 _ => {
-                    out.set(gage!("Spn", "MLxb3", gi), x);
-                    out.set(gage!("Spn", "MLyb3", gi), y);
-                    out.set(gage!("Spn", "MLzb3", gi), z);
+                    out[g::SpnMLxb[2][gi]] = x;
+                    out[g::SpnMLyb[2][gi]] = y;
+                    out[g::SpnMLzb[2][gi]] = z;
                 }
             }
         }
@@ -535,65 +486,65 @@ pub fn calc_outs(
 
     // Shaft loads and rotor performance.
     let com_denom = 0.5 * p.AirDens * op.ProjArea * wvx * wvx;
-    out.set("LSShftFxa", FrcPRot.dot(&e1));
-    out.set("LSShftFya", FrcPRot.dot(&e2));
-    out.set("LSShftFza", FrcPRot.dot(&e3));
-    out.set("LSShftFys", -FrcPRot.dot(&c3));
-    out.set("LSShftFzs", FrcPRot.dot(&c2));
-    out.set("LSShftMxa", MomLPRot.dot(&e1));
-    out.set("LSSTipMya", MomLPRot.dot(&e2));
-    out.set("LSSTipMza", MomLPRot.dot(&e3));
-    out.set("LSSTipMys", -MomLPRot.dot(&c3));
-    out.set("LSSTipMzs", MomLPRot.dot(&c2));
-    let fxa = out.val("LSShftFxa");
+    out[Ch::LSShftFxa] = FrcPRot.dot(&e1);
+    out[Ch::LSShftFya] = FrcPRot.dot(&e2);
+    out[Ch::LSShftFza] = FrcPRot.dot(&e3);
+    out[Ch::LSShftFys] = -FrcPRot.dot(&c3);
+    out[Ch::LSShftFzs] = FrcPRot.dot(&c2);
+    out[Ch::LSShftMxa] = MomLPRot.dot(&e1);
+    out[Ch::LSSTipMya] = MomLPRot.dot(&e2);
+    out[Ch::LSSTipMza] = MomLPRot.dot(&e3);
+    out[Ch::LSSTipMys] = -MomLPRot.dot(&c3);
+    out[Ch::LSSTipMzs] = MomLPRot.dot(&c2);
+    let fxa = out[Ch::LSShftFxa];
     if fxa != 0.0 {
-        let ys = -out.val("LSSTipMzs") / fxa;
-        let zs = out.val("LSSTipMys") / fxa;
-        out.set("CThrstAzm", fmod((-zs).atan2(-ys) * R2D + 360.0 + op.AzimB1Up + 90.0));
-        out.set("CThrstRad", ((ys * ys + zs * zs).sqrt() / op.AvgNrmTpRd).min(1.0));
+        let ys = -out[Ch::LSSTipMzs] / fxa;
+        let zs = out[Ch::LSSTipMys] / fxa;
+        out[Ch::CThrstAzm] = fmod((-zs).atan2(-ys) * R2D + 360.0 + op.AzimB1Up + 90.0);
+        out[Ch::CThrstRad] = ((ys * ys + zs * zs).sqrt() / op.AvgNrmTpRd).min(1.0);
     }
-    let mxa = out.val("LSShftMxa");
-    out.set("RotPwr", (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * mxa);
+    let mxa = out[Ch::LSShftMxa];
+    out[Ch::RotPwr] = (QDT[DOF_GeAz] + QDT[DOF_DrTr]) * mxa;
     if com_denom != 0.0 {
-        out.set("RotCq", 1000.0 * mxa / (com_denom * op.TipRad));
-        out.set("RotCp", 1000.0 * out.val("RotPwr") / (com_denom * wvx));
-        out.set("RotCt", 1000.0 * fxa / com_denom);
+        out[Ch::RotCq] = 1000.0 * mxa / (com_denom * op.TipRad);
+        out[Ch::RotCp] = 1000.0 * out[Ch::RotPwr] / (com_denom * wvx);
+        out[Ch::RotCt] = 1000.0 * fxa / com_denom;
     }
-    out.set("LSSGagMya", out.val("LSSTipMya") + op.ShftGagL * out.val("LSShftFza"));
-    out.set("LSSGagMza", out.val("LSSTipMza") - op.ShftGagL * out.val("LSShftFya"));
-    out.set("LSSGagMys", out.val("LSSTipMys") + op.ShftGagL * out.val("LSShftFzs"));
-    out.set("LSSGagMzs", out.val("LSSTipMzs") - op.ShftGagL * out.val("LSShftFys"));
-    out.set("HSShftTq", mxa * r.GBoxEffFac / p.GBRatio);
-    out.set("HSShftPwr", out.val("HSShftTq") * p.GBRatio * QDT[DOF_GeAz]);
-    out.set("HSSBrTq", 0.001 * oi.HSSBrTrq);
-    out.set("GenTq", 0.001 * oi.GenTrq);
-    out.set("GenPwr", 0.001 * oi.ElecPwr);
+    out[Ch::LSSGagMya] = out[Ch::LSSTipMya] + op.ShftGagL * out[Ch::LSShftFza];
+    out[Ch::LSSGagMza] = out[Ch::LSSTipMza] - op.ShftGagL * out[Ch::LSShftFya];
+    out[Ch::LSSGagMys] = out[Ch::LSSTipMys] + op.ShftGagL * out[Ch::LSShftFzs];
+    out[Ch::LSSGagMzs] = out[Ch::LSSTipMzs] - op.ShftGagL * out[Ch::LSShftFys];
+    out[Ch::HSShftTq] = mxa * r.GBoxEffFac / p.GBRatio;
+    out[Ch::HSShftPwr] = out[Ch::HSShftTq] * p.GBRatio * QDT[DOF_GeAz];
+    out[Ch::HSSBrTq] = 0.001 * oi.HSSBrTrq;
+    out[Ch::GenTq] = 0.001 * oi.GenTrq;
+    out[Ch::GenPwr] = 0.001 * oi.ElecPwr;
     if com_denom != 0.0 {
-        out.set("HSShftCq", 1000.0 * out.val("HSShftTq") / (com_denom * op.TipRad));
-        out.set("HSShftCp", 1000.0 * out.val("HSShftPwr") / (com_denom * wvx));
-        out.set("GenCq", 1000.0 * out.val("GenTq") / (com_denom * op.TipRad));
-        out.set("GenCp", 1000.0 * out.val("GenPwr") / (com_denom * wvx));
+        out[Ch::HSShftCq] = 1000.0 * out[Ch::HSShftTq] / (com_denom * op.TipRad);
+        out[Ch::HSShftCp] = 1000.0 * out[Ch::HSShftPwr] / (com_denom * wvx);
+        out[Ch::GenCq] = 1000.0 * out[Ch::GenTq] / (com_denom * op.TipRad);
+        out[Ch::GenCp] = 1000.0 * out[Ch::GenPwr] / (com_denom * wvx);
     }
-    out.set("RFrlBrM", MomNGnRt.dot(&cs.rfa));
-    out.set("TFrlBrM", MomNTail.dot(&cs.tfa));
+    out[Ch::RFrlBrM] = MomNGnRt.dot(&cs.rfa);
+    out[Ch::TFrlBrM] = MomNTail.dot(&cs.tfa);
 
     // Yaw bearing and tower base.
-    out.set("YawBrFxn", FrcONcRt.dot(&d1));
-    out.set("YawBrFyn", -FrcONcRt.dot(&d3));
-    out.set("YawBrFzn", FrcONcRt.dot(&d2));
-    out.set("YawBrFxp", FrcONcRt.dot(&b1));
-    out.set("YawBrFyp", -FrcONcRt.dot(&b3));
-    out.set("YawBrMxn", MomBNcRt.dot(&d1));
-    out.set("YawBrMyn", -MomBNcRt.dot(&d3));
-    out.set("YawBrMzn", MomBNcRt.dot(&d2));
-    out.set("YawBrMxp", MomBNcRt.dot(&b1));
-    out.set("YawBrMyp", -MomBNcRt.dot(&b3));
-    out.set("TwrBsFxt", FrcT0Trb.dot(&a1));
-    out.set("TwrBsFyt", -FrcT0Trb.dot(&a3));
-    out.set("TwrBsFzt", FrcT0Trb.dot(&a2));
-    out.set("TwrBsMxt", MomX0Trb.dot(&a1));
-    out.set("TwrBsMyt", -MomX0Trb.dot(&a3));
-    out.set("TwrBsMzt", MomX0Trb.dot(&a2));
+    out[Ch::YawBrFxn] = FrcONcRt.dot(&d1);
+    out[Ch::YawBrFyn] = -FrcONcRt.dot(&d3);
+    out[Ch::YawBrFzn] = FrcONcRt.dot(&d2);
+    out[Ch::YawBrFxp] = FrcONcRt.dot(&b1);
+    out[Ch::YawBrFyp] = -FrcONcRt.dot(&b3);
+    out[Ch::YawBrMxn] = MomBNcRt.dot(&d1);
+    out[Ch::YawBrMyn] = -MomBNcRt.dot(&d3);
+    out[Ch::YawBrMzn] = MomBNcRt.dot(&d2);
+    out[Ch::YawBrMxp] = MomBNcRt.dot(&b1);
+    out[Ch::YawBrMyp] = -MomBNcRt.dot(&b3);
+    out[Ch::TwrBsFxt] = FrcT0Trb.dot(&a1);
+    out[Ch::TwrBsFyt] = -FrcT0Trb.dot(&a3);
+    out[Ch::TwrBsFzt] = FrcT0Trb.dot(&a2);
+    out[Ch::TwrBsMxt] = MomX0Trb.dot(&a1);
+    out[Ch::TwrBsMyt] = -MomX0Trb.dot(&a3);
+    out[Ch::TwrBsMzt] = MomX0Trb.dot(&a2);
 
     // Tower gage loads (tower aerodynamic and hydrodynamic loads are zero in FAST v7 on land).
     let FrcONcRtN = FrcONcRt * 1000.0;
@@ -608,9 +559,9 @@ pub fn calc_outs(
         let t = (a2 * (0.25 * p.DHNodes[gn])).cross(&(-(z2 * g + LinAccET[gn]) * p.MassT[gn]));
         m += t * (0.5 * p.DHNodes[gn]);
         m *= 0.001;
-        out.set(gage!("TwHt", "MLxt", gi), m.dot(&cs.t1[gn]));
-        out.set(gage!("TwHt", "MLyt", gi), -m.dot(&cs.t3[gn]));
-        out.set(gage!("TwHt", "MLzt", gi), m.dot(&cs.t2[gn]));
+        out[g::TwHtMLxt[gi]] = m.dot(&cs.t1[gn]);
+        out[g::TwHtMLyt[gi]] = -m.dot(&cs.t3[gn]);
+        out[g::TwHtMLzt[gi]] = m.dot(&cs.t2[gn]);
     }
     // Platform loads (PtfmFxt ...) stay zero: no platform loading without PtfmModel 2/3.
     let _ = (z1, z3);
@@ -623,9 +574,11 @@ mod tests {
     #[test]
     fn slots_follow_fast_allouts_indices() {
         let outs = AllOuts::new();
+        let mut outs = outs;
         assert_eq!(outs.values.len(), Channel::COUNT);
-        assert_eq!(outs.index["RootMyc1"], Channel::RootMyc1.index());
-        assert_eq!(outs.index.len(), Channel::COUNT, "primary names are unique");
+        outs[Ch::RootMyc1] = 7.0;
+        assert_eq!(outs.values[Channel::RootMyc1.index()], 7.0);
+        assert_eq!(outs.get("RootMOoP1"), Some(7.0), "read back by an alias");
     }
 
     fn loaded_turbine(nb: usize) -> StructParams {

@@ -25,7 +25,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Error, InputError};
 use crate::input::grammar::{parse_real, SourceFile};
-use crate::output::channels::OutParam;
+use crate::channels::OutParam;
 use crate::output::fortran_fmt::FortranFormat;
 
 /// The AeroDyn name and version FAST writes in the header's second line.

@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 
 use crate::error::SimError;
 use crate::output::calcouts::{calc_outs, AllOuts, OutputInputs, OutputParams};
-use crate::output::channels::OutParam;
+use crate::channels::OutParam;
 use crate::structure::params::*;
 use crate::structure::rths::{Forcing, RtHS, StructInputs};
 use crate::structure::solver::Integrator;
@@ -449,7 +449,7 @@ pub fn initial_states(ic: &InitialConditions, di: &DofIndex) -> InitialStates {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::output::channels::{resolve, OutChannelSpec};
+    use crate::channels::{resolve, OutChannelSpec};
     use crate::structure::rths::{Loads, NoForcing};
 
     struct Quiet;

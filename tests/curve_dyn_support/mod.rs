@@ -123,7 +123,7 @@ pub fn zero_crossing_frequency(t: &[f64], x: &[f64]) -> f64 {
 
 /// Runs `sim` to `tmax` and keeps the output channels `names` at every step.
 pub fn outputs(sim: &mut Simulation, tmax: f64, names: &[&str]) -> (Vec<f64>, Vec<Vec<f64>>) {
-    use curvefast::output::channels::{resolve, OutChannelSpec};
+    use curvefast::channels::{resolve, OutChannelSpec};
     let mut sink = MemorySink::default();
     let list: Vec<(String, usize)> = names.iter().map(|n| (n.to_string(), 1)).collect();
     let spec = OutChannelSpec { NumBl: sim.p.NumBl, ..Default::default() };
