@@ -244,10 +244,12 @@ fn date_line_is_the_only_line_ignored() {
 
 /// Rewrites the fingerprint file from the current build (only with `CURVEFAST_GUARD_BLESS=1`).
 #[test]
-#[ignore = "regenerates regression/curvefast-fingerprints.txt: CURVEFAST_GUARD_BLESS=1 ... regenerate -- --ignored"]
+#[ignore = "with CURVEFAST_GUARD_BLESS=1: rewrites regression/curvefast-fingerprints.txt"]
 fn regenerate() {
     if std::env::var("CURVEFAST_GUARD_BLESS").as_deref() != Ok("1") {
-        panic!("set CURVEFAST_GUARD_BLESS=1 to rewrite {FINGERPRINTS}");
+        // `--include-ignored` (as .ci/run runs the slow decks) comes here too: nothing to do.
+        eprintln!("regenerate: set CURVEFAST_GUARD_BLESS=1 to rewrite {FINGERPRINTS}; left unchanged");
+        return;
     }
     let keep = std::env::var_os("CURVEFAST_GUARD_KEEP").map(PathBuf::from);
     let mut text = String::from(
