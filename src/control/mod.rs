@@ -74,6 +74,7 @@
 //!   in are [`crate::Error::Unsupported`], naming the input.
 #![allow(non_snake_case)]
 
+pub mod bladed;
 pub mod fix_hss;
 pub mod models;
 pub mod params;
@@ -190,6 +191,9 @@ pub struct ServoDyn {
     pub user: UserRoutines,
     /// FAST's DirRoot, handed to user routines.
     pub DirRoot: PathBuf,
+    /// The Bladed-style controller library serving some of the user slots, if any; the time
+    /// loop hands it the outputs of every step ([`bladed::BladedInterface::measure`]).
+    pub bladed: Option<bladed::SharedBladed>,
 }
 
 fn unsupported(msg: String) -> Error {
@@ -293,13 +297,16 @@ impl ServoDyn {
             TTpBrFl,
             tfin: TFinOutput::default(),
         };
-        Ok(ServoDyn { p, x, user, DirRoot })
+        Ok(ServoDyn { p, x, user, DirRoot, bladed: None })
     }
 
     /// Builds the module with the user routines of the distributed FAST v7 executable:
     /// PitchCntrl_ACH for PCMode = 1 (reading `pitch.ipt`), UserVSCont_KP for VSContrl = 2
     /// or GenModel = 3 (reading `spd_trq.dat`), both found next to the deck.
     pub fn for_deck(p: ServoParams, files: &ControllerFiles) -> Result<Self> {
+        if let Some(spec) = &files.library {
+            return Self::with_library(p, files, spec);
+        }
         let mut user = UserRoutines::default();
         if p.pitch.PCMode == 1 {
             user.pitch_cntrl = Some(Box::new(pitch_ach::AchPitchCntrl::from_deck_dir(&files.deck, files.PCMode_line)?));
@@ -315,11 +322,41 @@ impl ServoDyn {
         Self::new(p, user, root)
     }
 
+    /// Builds the module with a Bladed-style controller library in the user slots the deck
+    /// selects (PCMode = 1, VSContrl = 2, HSSBrMode = 2, YCMode = 1), as FAST v7.02 linked with
+    /// BladedDLLInterface.f90 runs; a library that would serve none of them is refused.
+    pub fn with_library(p: ServoParams, files: &ControllerFiles, spec: &bladed::ControllerSpec) -> Result<Self> {
+        let root = files.deck.with_extension("");
+        let b = bladed::BladedInterface::load(spec, bladed::BladedParams::default(), p.NumBl, p.DT, &root)?;
+        let shared = std::rc::Rc::new(std::cell::RefCell::new(b));
+        let mut user = UserRoutines::default();
+        if bladed::install(&shared, &mut user, &p) == 0 {
+            return Err(unsupported(format!(
+                "{}: the controller library {} would never be called: the deck selects none of PCMode = 1, VSContrl = 2, HSSBrMode = 2, YCMode = 1",
+                spec.origin,
+                spec.library.display()
+            )));
+        }
+        let mut s = Self::new(p, user, root)?;
+        s.bladed = Some(shared);
+        Ok(s)
+    }
+
     /// Builds the module for a primary file (and its furl-file inputs) with the FAST v7
     /// user routines, reading the controllers' files next to the deck.
     pub fn from_primary(pf: &crate::input::fst::PrimaryFile, furl: Option<params::DeckFurl>) -> Result<Self> {
+        Self::from_primary_with(pf, furl, None)
+    }
+
+    /// As [`Self::from_primary`], with a controller library that replaces the deck's
+    /// `DLL_FileName` / `DLL_InFile` lines (the command line's `--controller`).
+    pub fn from_primary_with(pf: &crate::input::fst::PrimaryFile, furl: Option<params::DeckFurl>, controller: Option<&bladed::ControllerSpec>) -> Result<Self> {
         let p = ServoParams::from_primary(pf, furl)?;
-        Self::for_deck(p, &ControllerFiles::from_primary(pf))
+        let mut files = ControllerFiles::from_primary(pf);
+        if let Some(c) = controller {
+            files.library = Some(c.clone());
+        }
+        Self::for_deck(p, &files)
     }
 
     /// Builds the module for a loaded deck (primary file and furl file) with the FAST v7 user

@@ -163,6 +163,9 @@ pub struct ControllerFiles {
     pub PCMode_line: usize,
     pub VSContrl_line: usize,
     pub GenModel_line: usize,
+    /// A Bladed-style controller library (deck lines `DLL_FileName` / `DLL_InFile`, or the
+    /// command line), which then serves the user slots instead of the routines above.
+    pub library: Option<super::bladed::ControllerSpec>,
 }
 
 impl ControllerFiles {
@@ -173,6 +176,7 @@ impl ControllerFiles {
             PCMode_line: pf.line_of("PCMode").unwrap_or(0),
             VSContrl_line: pf.line_of("VSContrl").unwrap_or(0),
             GenModel_line: pf.line_of("GenModel").unwrap_or(0),
+            library: super::bladed::ControllerSpec::from_primary(pf),
         }
     }
 }

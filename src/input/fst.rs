@@ -122,6 +122,11 @@ pub struct PrimaryFile {
     /// Final pitch of each blade's pitch maneuver (rad; file: degrees).
     pub BlPitchF: Vec<f64>,
 
+    /// Controller-library extension: the Bladed-style library (optional `DLL_FileName` line
+    /// after `BlPitchF`), as the deck spells it; `None` when the line is absent.
+    pub DLL_FileName: Option<String>,
+    /// Its input file (optional `DLL_InFile` line right after `DLL_FileName`).
+    pub DLL_InFile: Option<String>,
     // ---------------- environmental conditions ----------------
     /// Gravitational acceleration (m/s²).
     pub Gravity: f64,
@@ -539,6 +544,9 @@ impl PrimaryFile {
             Chk { t: &t }.angle180(*v, &format!("BlPitch({})", k + 1))?;
         }
         let blpitchf = blade_reals(&mut t, "BlPitchF", NumBl)?;
+        // Optional controller-library lines (names as OpenFAST's ServoDyn), which FAST v7 lacks.
+        let DLL_FileName = if t.cur.peek_label().is_some_and(|l| l.eq_ignore_ascii_case("DLL_FileName")) { Some(t.string("DLL_FileName")?) } else { None };
+        let DLL_InFile = if DLL_FileName.is_some() && t.cur.peek_label().is_some_and(|l| l.eq_ignore_ascii_case("DLL_InFile")) { Some(t.string("DLL_InFile")?) } else { None };
 
         // Environmental conditions.
         t.com("environmental conditions")?;
@@ -970,6 +978,8 @@ impl PrimaryFile {
             TPitManE,
             BlPitch: deg(&blpitch),
             BlPitchF: deg(&blpitchf),
+            DLL_FileName,
+            DLL_InFile,
             Gravity,
             FlapDOF1,
             FlapDOF2,

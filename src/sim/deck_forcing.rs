@@ -223,6 +223,16 @@ impl Forcing for DeckForcing {
 }
 
 impl SimForcing for DeckForcing {
+    fn measures_every_step(&self) -> bool {
+        self.servo.bladed.is_some()
+    }
+
+    fn measured(&mut self, outs: &crate::output::calcouts::AllOuts) {
+        if let Some(b) = &self.servo.bladed {
+            b.borrow_mut().measure(outs);
+        }
+    }
+
     fn after_output(&mut self, _time: f64) -> crate::Result<()> {
         if let (Some((path, w)), Some(ad)) = (self.elm.as_mut(), self.aero.as_ref()) {
             // Rows go out before AeroDyn's next calculation, so they carry its last time, as FAST's do.

@@ -18,6 +18,8 @@ pub struct RunOptions {
     pub perturbation: Perturbation,
     /// Also keep the output channels in memory at full f64 precision ([`RunOutcome::series`]).
     pub keep_series: bool,
+    /// A Bladed-style controller library replacing the deck's `DLL_FileName` / `DLL_InFile`.
+    pub controller: Option<crate::control::bladed::ControllerSpec>,
 }
 
 /// What a finished run produced.
@@ -207,7 +209,7 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     } else {
         None
     };
-    let servo = ServoDyn::from_primary(fst, furl)?;
+    let servo = ServoDyn::from_primary_with(fst, furl, opts.controller.as_ref())?;
     let aero = if fst.CompAero {
         let mut cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
         cfg.sweep_aero = sweep_aero_flags(&deck)?;

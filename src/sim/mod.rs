@@ -37,6 +37,14 @@ pub trait SimForcing: Forcing {
     fn after_output(&mut self, _time: f64) -> crate::Result<()> {
         Ok(())
     }
+    /// True when a model reads the outputs of every step (a Bladed-style controller reads
+    /// FAST's AllOuts, which CalcOuts fills at every step): then they are computed at every
+    /// step and handed to [`Self::measured`], whether or not the row is written.
+    fn measures_every_step(&self) -> bool {
+        false
+    }
+    /// The outputs of the step just taken (only when [`Self::measures_every_step`]).
+    fn measured(&mut self, _outs: &AllOuts) {}
 }
 
 /// Where written output rows go (the `.out` writer, a buffer in tests).
@@ -213,14 +221,21 @@ impl Simulation {
         self.check_bounds(time)?;
         self.integrate_time += t0.elapsed().saturating_sub(rths_dt);
 
-        if time >= self.cfg.TStart && self.integ.Step % self.cfg.DecFact == 0 {
+        let write = time >= self.cfg.TStart && self.integ.Step % self.cfg.DecFact == 0;
+        let every = forcing.measures_every_step();
+        if write || every {
             let t1 = Instant::now();
             let oi = forcing.output_inputs(time, &self.rths);
             let (q, qd) = (*self.integ.q(), *self.integ.qd());
             calc_outs(&mut self.outs, time, &self.p, &self.op, &self.rths, &q, &qd, &oi);
-            sink.row(time, &self.outs)?;
-            forcing.after_output(time)?;
-            self.rows += 1;
+            if every {
+                forcing.measured(&self.outs);
+            }
+            if write {
+                sink.row(time, &self.outs)?;
+                forcing.after_output(time)?;
+                self.rows += 1;
+            }
             self.output_time += t1.elapsed();
         }
         Ok(time)

@@ -12,6 +12,9 @@ use curvefast::input::ff_wind::WindFileKind;
 pub struct Args {
     /// The FAST primary input file (.fst).
     pub deck: PathBuf,
+    /// Also load this controller library (as `curvefast DECK --controller`).
+    #[arg(long, value_name = "LIB[:INFILE]")]
+    pub controller: Option<String>,
 }
 
 /// The enabled degrees of freedom, by their FAST flag names.
@@ -110,8 +113,30 @@ pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let deck = Deck::load(&args.deck)?;
-    for l in summary(&deck)? {
+    let mut lines = summary(&deck)?;
+    lines.extend(controller_line(&deck, args.controller.as_deref())?);
+    for l in lines {
         println!("{l}");
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// With a controller library (deck lines or `--controller`): loads it as a run would, so that
+/// a missing library, entry point or input file is reported here.
+fn controller_line(d: &Deck, arg: Option<&str>) -> curvefast::Result<Option<String>> {
+    use curvefast::control::bladed::ControllerSpec;
+    let spec = arg.map(ControllerSpec::from_arg).or_else(|| ControllerSpec::from_primary(&d.primary));
+    let Some(spec) = spec else { return Ok(None) };
+    let furl = d.furl.as_ref().filter(|_| d.primary.Furling).map(curvefast::control::params::DeckFurl::from_furl_file);
+    let servo = curvefast::control::ServoDyn::from_primary_with(&d.primary, furl, Some(&spec))?;
+    let b = servo.bladed.as_ref().expect("a library was given").borrow();
+    Ok(Some(format!(
+        "  controller: {} ({}){}",
+        b.library().display(),
+        match b.convention() {
+            curvefast::control::bladed::Convention::C => "DISCON, C binding",
+            curvefast::control::bladed::Convention::Gfortran => "discon_, gfortran",
+        },
+        if spec.in_file.is_empty() { String::new() } else { format!(", input file {}", spec.in_file) }
+    )))
 }
