@@ -1,0 +1,131 @@
+//! The NREL 5 MW deck (old-NWTC/FAST 06d00dac, CertTest/5MWTestCases/NRELOffshrBsline5MW_Onshore)
+//! driven by real Bladed-style controllers: its own DISCON.f90 compiled here with gfortran, and
+//! ROSCO's libdiscon.so from the PyPI package `rosco` with ROSCO's NREL-5MW DISCON.IN.
+//!
+//! Neither the deck nor DISCON.f90 nor ROSCO's DISCON.IN may live in this repository (fetched
+//! files); they are looked up under shared/ (CI: ../shared beside the clone; locally
+//! /work/shared, or `CURVEFAST_SHARED`):
+//!   shared/nrel5mw/                 the Onshore folder as published (the .fst, .dat, .ipt,
+//!                                   AeroData/, DISCON.f90)
+//!   shared/rosco/NREL-5MW/          DISCON.IN and Cp_Ct_Cq.NREL5MW.txt of NREL/ROSCO's
+//!                                   Examples/Test_Cases/NREL-5MW
+//! Where they are absent the tests say so loudly and check nothing else.
+//!
+//! The deck is run unchanged but for its wind file (it names an unpublished file on an L:
+//! drive): a steady hub-height wind written here, and TMax = 60 s.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use curvefast::control::bladed::ControllerSpec;
+use curvefast::output::out_file::OutFile;
+use curvefast::sim::driver::{run_deck, RunOptions};
+
+const DECK: &str = "NRELOffshrBsline5MW_Onshore.fst";
+const AD: &str = "NRELOffshrBsline5MW_AeroDyn.ipt";
+
+fn shared() -> Vec<PathBuf> {
+    let mut v = Vec::new();
+    if let Ok(s) = std::env::var("CURVEFAST_SHARED") {
+        v.push(PathBuf::from(s));
+    }
+    v.push(Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared"));
+    v.push(PathBuf::from("/work/shared"));
+    v
+}
+
+fn find(rel: &str) -> Option<PathBuf> {
+    let hit = shared().into_iter().map(|d| d.join(rel)).find(|p| p.exists());
+    if hit.is_none() {
+        eprintln!("\n*** shared/{rel} NOT FOUND (looked in {:?}): this NREL 5 MW controller check is SKIPPED ***\n", shared());
+    }
+    hit
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        if e.path().is_dir() {
+            copy_dir(&e.path(), &to.join(e.file_name()));
+        } else {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+/// The deck in a scratch folder with a steady `wind` m/s hub-height wind and TMax = 60 s.
+fn deck(src: &Path, name: &str, wind: f64) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("control_nrel5mw").join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    copy_dir(src, &d);
+    std::fs::write(d.join("wind.hh"), format!("! steady wind\n! t V dir vz hsh vsh lvsh gust\n0.0 {wind} 0 0 0 0 0 0\n9999.9 {wind} 0 0 0 0 0 0\n")).unwrap();
+    let ad = std::fs::read_to_string(d.join(AD)).unwrap();
+    let ad: Vec<String> = ad.lines().map(|l| if l.contains("WindFile") { "\"wind.hh\"   WindFile - steady wind".to_string() } else { l.to_string() }).collect();
+    std::fs::write(d.join(AD), ad.join("\r\n") + "\r\n").unwrap();
+    let fst = std::fs::read_to_string(d.join(DECK)).unwrap();
+    let fst: Vec<String> = fst.lines().map(|l| if l.split_whitespace().nth(1) == Some("TMax") { "  60.0      TMax        - Total run time (s)".to_string() } else { l.to_string() }).collect();
+    std::fs::write(d.join(DECK), fst.join("\r\n") + "\r\n").unwrap();
+    d.join(DECK)
+}
+
+fn run(deck: &Path, spec: ControllerSpec) -> OutFile {
+    let o = run_deck(deck, &RunOptions { keep_series: true, controller: Some(spec), ..Default::default() }).unwrap_or_else(|e| panic!("{}: {e}", deck.display()));
+    o.series.unwrap()
+}
+
+/// Mean of a channel over the last 20 s.
+fn tail_mean(o: &OutFile, ch: &str) -> f64 {
+    let i = o.names.iter().position(|n| n.eq_ignore_ascii_case(ch)).unwrap_or_else(|| panic!("no {ch}"));
+    let (t, v) = (&o.columns[0], &o.columns[i]);
+    let xs: Vec<f64> = t.iter().zip(v).filter(|(t, _)| **t >= 40.0).map(|(_, v)| *v).collect();
+    xs.iter().sum::<f64>() / xs.len() as f64
+}
+
+fn discon_lib(deck_dir: &Path) -> Option<PathBuf> {
+    let src = deck_dir.join("DISCON.f90");
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("control_nrel5mw");
+    std::fs::create_dir_all(&out).unwrap();
+    let lib = out.join("libdiscon_nrel5mw.so");
+    match Command::new("gfortran").args(["-shared", "-fPIC", "-O2", "-ffree-line-length-none", "-o"]).arg(&lib).arg(&src).status() {
+        Ok(s) if s.success() => Some(lib),
+        Ok(s) => panic!("gfortran failed on {}: {s}", src.display()),
+        Err(e) => {
+            eprintln!("\n*** gfortran NOT FOUND ({e}): the NREL 5 MW DISCON check is SKIPPED ***\n");
+            None
+        }
+    }
+}
+
+#[test]
+fn nrel5mw_with_its_discon_reaches_rated_power_at_12_and_stays_below_at_8() {
+    let Some(src) = find("nrel5mw") else { return };
+    let Some(lib) = discon_lib(&src) else { return };
+    let spec = ControllerSpec::from_arg(&lib.to_string_lossy());
+    let o = run(&deck(&src, "discon12", 12.0), spec.clone());
+    let (p, pitch) = (tail_mean(&o, "GenPwr"), tail_mean(&o, "BldPitch1"));
+    assert!((p - 5000.0).abs() < 50.0, "12 m/s: GenPwr {p} kW, rated 5000");
+    assert!(pitch > 2.0, "12 m/s: pitched to regulate ({pitch} deg)");
+    let o = run(&deck(&src, "discon8", 8.0), spec);
+    let (p, pitch) = (tail_mean(&o, "GenPwr"), tail_mean(&o, "BldPitch1"));
+    assert!(p > 1000.0 && p < 3000.0, "8 m/s: GenPwr {p} kW");
+    assert!(pitch.abs() < 0.1, "8 m/s: below rated the pitch stays at 0 ({pitch} deg)");
+}
+
+#[test]
+fn nrel5mw_with_rosco_from_pypi_reaches_rated_power_at_12() {
+    let Some(src) = find("nrel5mw") else { return };
+    let Some(infile) = find("rosco/NREL-5MW/DISCON.IN") else { return };
+    let lib = std::env::var("ROSCO_LIB").ok().map(PathBuf::from).or_else(|| {
+        let o = Command::new("python3").args(["-c", "import rosco, os; print(os.path.join(os.path.dirname(rosco.__file__), 'lib', 'libdiscon.so'))"]).output().ok()?;
+        o.status.success().then(|| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()))
+    });
+    let Some(lib) = lib.filter(|l| l.is_file()) else {
+        eprintln!("\n*** ROSCO's libdiscon.so NOT FOUND (pip install rosco, or set ROSCO_LIB): the ROSCO check is SKIPPED ***\n");
+        return;
+    };
+    let spec = ControllerSpec::from_arg(&format!("{}:{}", lib.display(), infile.display()));
+    let o = run(&deck(&src, "rosco12", 12.0), spec);
+    let p = tail_mean(&o, "GenPwr");
+    assert!(p > 0.97 * 5000.0 && p < 1.02 * 5000.0, "ROSCO 12 m/s: GenPwr {p} kW, rated 5000");
+}
