@@ -287,10 +287,10 @@ fn a_library_the_deck_never_calls_or_cannot_load_is_refused_before_the_run() {
     assert!(e.contains("would never be called") && e.contains("PCMode = 1"), "{e}");
     let deck = self::deck(&dir, &base_settings(), "", Some(("no_such_lib.so", "")));
     let e = run(&deck, None, &dir).unwrap_err().to_string();
-    assert!(e.contains("Test13.fst:") && e.contains("no_such_lib.so"), "{e}");
+    assert!(e.contains("Test13.fst:52: DLL_FileName") && e.contains("no_such_lib.so"), "{e}");
     // An input file that does not exist.
     let e = run(&deck, Some(ControllerSpec::from_arg(&format!("{}:{}", lib.display(), dir.join("nope.in").display()))), &dir).unwrap_err().to_string();
-    assert!(e.contains("nope.in") && e.contains("does not exist"), "{e}");
+    assert!(e.contains("--controller: INFILE names") && e.contains("nope.in") && e.contains("does not exist"), "{e}");
 }
 
 #[test]

@@ -110,8 +110,31 @@ pub struct ControllerSpec {
     pub library: PathBuf,
     /// Handed to the controller as `accINFILE` (empty when none is given).
     pub in_file: String,
-    /// `--controller`, or the deck file and line.
-    pub origin: String,
+    /// Where the choice came from, for messages.
+    pub origin: SpecOrigin,
+}
+
+/// The command line, or the deck's lines.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SpecOrigin {
+    CommandLine,
+    Deck { file: PathBuf, lib_line: usize, in_line: usize },
+}
+
+impl ControllerSpec {
+    /// An error about the library (`in_file` false) or its input file, naming the deck line or
+    /// the command-line option it came from.
+    pub fn error(&self, in_file: bool, message: impl Into<String>) -> crate::Error {
+        use crate::error::InputError;
+        let e = match &self.origin {
+            SpecOrigin::CommandLine => InputError::invalid(Path::new("--controller"), None, if in_file { "INFILE" } else { "LIB" }, message),
+            SpecOrigin::Deck { file, lib_line, in_line } => {
+                let (line, var) = if in_file { (*in_line, "DLL_InFile") } else { (*lib_line, "DLL_FileName") };
+                InputError::invalid(file, Some(line).filter(|&l| l > 0), var, message)
+            }
+        };
+        e.into()
+    }
 }
 
 impl ControllerSpec {
@@ -122,7 +145,7 @@ impl ControllerSpec {
             Some((l, i)) if !l.is_empty() && !i.is_empty() => (l, i),
             _ => (arg, ""),
         };
-        ControllerSpec { library: PathBuf::from(lib), in_file: inf.to_string(), origin: "--controller".into() }
+        ControllerSpec { library: PathBuf::from(lib), in_file: inf.to_string(), origin: SpecOrigin::CommandLine }
     }
 
     /// From the deck's optional `DLL_FileName` / `DLL_InFile` lines, relative to the deck's
@@ -141,7 +164,11 @@ impl ControllerSpec {
         Some(ControllerSpec {
             library: PathBuf::from(rel(lib)),
             in_file: pf.DLL_InFile.as_deref().map(rel).unwrap_or_default(),
-            origin: format!("{}:{}", pf.path.display(), pf.line_of("DLL_FileName").unwrap_or(0)),
+            origin: SpecOrigin::Deck {
+                file: pf.path.clone(),
+                lib_line: pf.line_of("DLL_FileName").unwrap_or(0),
+                in_line: pf.line_of("DLL_InFile").unwrap_or(0),
+            },
         })
     }
 }
@@ -186,22 +213,22 @@ mod ffi {
     impl Library {
         /// Loads `path` and a private copy of it and finds `DISCON` or `discon_` in the copy.
         pub fn load(path: &Path) -> Result<Self, String> {
-            let bytes = std::fs::read(path).map_err(|e| format!("cannot read the controller library {}: {e}", path.display()))?;
+            let bytes = std::fs::read(path).map_err(|e| format!("names the controller library {}, which cannot be read: {e}", path.display()))?;
             // SAFETY: loading runs the library's initialisers; a controller library is code the
             // user chose to run, as FAST's LoadLibrary did.
             let original = unsafe { libloading::Library::new(path) }
-                .map_err(|e| format!("the controller library {} could not be loaded: {e}", path.display()))?;
+                .map_err(|e| format!("names the controller library {}, which could not be loaded: {e}", path.display()))?;
             let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("so");
             let mut tmp = tempfile::Builder::new()
                 .prefix("curvefast-controller-")
                 .suffix(&format!(".{ext}"))
                 .tempfile()
-                .map_err(|e| format!("cannot make a private copy of {}: {e}", path.display()))?;
-            std::io::Write::write_all(&mut tmp, &bytes).map_err(|e| format!("cannot make a private copy of {}: {e}", path.display()))?;
+                .map_err(|e| format!("names the controller library {}, of which no private copy could be made: {e}", path.display()))?;
+            std::io::Write::write_all(&mut tmp, &bytes).map_err(|e| format!("names the controller library {}, of which no private copy could be made: {e}", path.display()))?;
             let copy_file = tmp.into_temp_path();
             // SAFETY: as above, for the same code.
             let copy = unsafe { libloading::Library::new(copy_file.as_os_str()) }
-                .map_err(|e| format!("the private copy of the controller library {} could not be loaded: {e}", path.display()))?;
+                .map_err(|e| format!("names the controller library {}, whose private copy could not be loaded: {e}", path.display()))?;
             // SAFETY: the symbol types are the Bladed interface's signatures (module doc); the
             // function pointers are used only while `copy` is loaded (same struct).
             let entry = unsafe {
@@ -210,7 +237,7 @@ mod ffi {
                 } else if let Ok(s) = copy.get::<FDiscon>(b"discon_\0") {
                     Entry::F(*s)
                 } else {
-                    return Err(format!("the controller library {} exports neither DISCON nor discon_", path.display()));
+                    return Err(format!("names the controller library {}, which exports neither DISCON nor discon_", path.display()));
                 }
             };
             Ok(Library { entry, _copy: copy, _copy_file: copy_file, _original: original, path: path.to_path_buf() })
@@ -309,12 +336,9 @@ impl BladedInterface {
             return Err(crate::Error::Unsupported(format!("a torque-speed table of {} points does not fit the swap array", p.TLU.len())));
         }
         if !spec.in_file.is_empty() && !Path::new(&spec.in_file).is_file() {
-            return Err(crate::Error::Unsupported(format!(
-                "{}: the controller input file {} does not exist",
-                spec.origin, spec.in_file
-            )));
+            return Err(spec.error(true, format!("names {}, which does not exist", spec.in_file)));
         }
-        let lib = ffi::Library::load(&spec.library).map_err(|m| crate::Error::Unsupported(format!("{}: {m}", spec.origin)))?;
+        let lib = ffi::Library::load(&spec.library).map_err(|m| spec.error(false, m))?;
         let nul = |s: &[u8]| {
             let mut v = s.to_vec();
             v.push(0);
@@ -627,7 +651,7 @@ mod tests {
 
     #[test]
     fn a_missing_library_is_named() {
-        let spec = ControllerSpec { library: "/nonexistent/libx.so".into(), in_file: String::new(), origin: "--controller".into() };
+        let spec = ControllerSpec { library: "/nonexistent/libx.so".into(), in_file: String::new(), origin: SpecOrigin::CommandLine };
         let e = BladedInterface::load(&spec, BladedParams::default(), 3, 0.01, Path::new("root")).unwrap_err().to_string();
         assert!(e.contains("--controller") && e.contains("/nonexistent/libx.so"), "{e}");
     }

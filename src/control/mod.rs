@@ -331,11 +331,13 @@ impl ServoDyn {
         let shared = std::rc::Rc::new(std::cell::RefCell::new(b));
         let mut user = UserRoutines::default();
         if bladed::install(&shared, &mut user, &p) == 0 {
-            return Err(unsupported(format!(
-                "{}: the controller library {} would never be called: the deck selects none of PCMode = 1, VSContrl = 2, HSSBrMode = 2, YCMode = 1",
-                spec.origin,
-                spec.library.display()
-            )));
+            return Err(spec.error(
+                false,
+                format!(
+                    "names the controller library {}, which would never be called: the deck selects none of PCMode = 1, VSContrl = 2, HSSBrMode = 2, YCMode = 1",
+                    spec.library.display()
+                ),
+            ));
         }
         let mut s = Self::new(p, user, root)?;
         s.bladed = Some(shared);
