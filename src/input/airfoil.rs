@@ -251,8 +251,39 @@ impl AirfoilFile {
                     }
                 }
             }
+            let coeffs: Vec<f64> = v[1..].to_vec();
             if let Some(&prev) = al.last() {
-                if aoa * D2R <= prev {
+                // A repeated row (same angle, same coefficients): FAST runs it unchanged, since
+                // LocateBin never lands in the zero-width bin it makes (it returns the last row
+                // with AL <= alpha), so every interpolation is the same as without it. Dropped.
+                let last_coeffs: Vec<f64> = (0..n)
+                    .flat_map(|t| {
+                        let (l, d, m) = (cl[t][al.len() - 1], cd[t][al.len() - 1], cm[t][al.len() - 1]);
+                        if opts.use_cm { vec![l, d, m] } else { vec![l, d] }
+                    })
+                    .collect();
+                if aoa * D2R == prev && coeffs == last_coeffs {
+                    log::warn!(
+                        "{}:{ln}: AL row {aoa} deg repeats the row of line {} exactly; dropped (AeroDyn's \
+                         table look-up gives the same results with or without it)",
+                        path.display(),
+                        row_lines.last().copied().unwrap_or(0)
+                    );
+                    continue;
+                }
+                if aoa * D2R == prev {
+                    return Err(InputError::invalid(
+                        path,
+                        Some(ln),
+                        "AL",
+                        format!(
+                            "angle of attack {aoa} deg appears twice (line {}) with different coefficients: \
+                             AeroDyn would jump between the two rows there; remove one",
+                            row_lines.last().copied().unwrap_or(0)
+                        ),
+                    ));
+                }
+                if aoa * D2R < prev {
                     return Err(InputError::invalid(
                         path,
                         Some(ln),
@@ -264,7 +295,6 @@ impl AirfoilFile {
                     ));
                 }
             }
-            let coeffs: Vec<f64> = v[1..].to_vec();
             if aoa == 180.0 {
                 pos_pi = Some((ln, coeffs.clone()));
             } else if aoa == -180.0 {
@@ -443,6 +473,20 @@ mod tests {
         assert!(e.starts_with("foil.dat: Title"), "{e}");
         let e = parse(&header("1", "0", "1"), false, false).unwrap_err().to_string();
         assert!(e.starts_with("foil.dat:15: AL, CL, CD table rows expected"), "{e}");
+    }
+
+    #[test]
+    fn repeated_row_is_dropped_differing_one_refused() {
+        let mut t = header("1", "0", "1");
+        t.push_str("-180 0.1 0.02 0.0\n-13 0.5 0.03 0.01\n-13 0.5 0.03 0.01\n0 0.4 0.01 0.0\n180 0.1 0.02 0.0\n");
+        let f = parse(&t, true, false).unwrap();
+        assert_eq!(f.NLIFT(), 4);
+        assert_eq!(f.row_lines, vec![15, 16, 18, 19]);
+        // NO_CM reads no CM column, so rows equal in AL, CL, CD repeat.
+        let t2 = t.replace("-13 0.5 0.03 0.01\n-13 0.5 0.03 0.01", "-13 0.5 0.03 0.01\n-13 0.5 0.03 0.02");
+        assert_eq!(parse(&t2, false, false).unwrap().NLIFT(), 4);
+        let e = parse(&t2, true, false).unwrap_err().to_string();
+        assert!(e.starts_with("foil.dat:17: AL angle of attack -13 deg appears twice (line 16) with different"), "{e}");
     }
 
     #[test]

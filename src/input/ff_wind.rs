@@ -83,6 +83,10 @@ pub fn wind_kind(path: &Path) -> Result<WindFileKind, InputError> {
 pub fn wind_kind_named(referrer: &Path, line: usize, variable: &str, name: &str) -> Result<WindFileKind, InputError> {
     let joined = paths::joined(referrer, name);
     classify(&joined).map_err(|m| {
+        let m = match paths::windows_drive(name) {
+            Some(d) if m.contains("does not exist") => paths::drive_message(d),
+            _ => m,
+        };
         InputError::invalid(referrer, Some(line), variable, format!("\"{name}\": {m}"))
     })
 }

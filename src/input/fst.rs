@@ -13,6 +13,13 @@
 //!
 //! CurveFAST extension: an optional line `True  TorsDOF - ...` right after `EdgeDOF` enables the
 //! first torsional blade mode (absent means false).
+//!
+//! Revisions ([`DeckRevision`]), told from the layout: FAST v7.02 added one line, `OutFileFmt`
+//! (an integer 1-3), between `SumPrint` and `TabDelim`, and dropped the 9999.999 s limit of
+//! `TMax` unless text output is written. v7.01 read v7.00's layout unchanged (its new output
+//! channels set it apart, see [`crate::input::deck`]). Every revision resolves file names
+//! relative to the folder of the file that names them, the rule v7.01 introduced (v7.00 used
+//! the working directory, which is the same folder when FAST is run there).
 #![allow(non_snake_case)]
 
 use std::path::{Path, PathBuf};
@@ -34,6 +41,78 @@ pub struct OutChannel {
     pub name: String,
     /// 1-based line of the primary file.
     pub line: usize,
+}
+
+/// The FAST v7 primary-file revision whose layout a deck follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum DeckRevision {
+    /// v7.00.x: no `OutFileFmt` line, only v7.00's output channels.
+    V700,
+    /// v7.01.x: v7.00's layout, with an output channel that v7.01 added.
+    V701,
+    /// v7.02.x: the `OutFileFmt` line after `SumPrint`.
+    V702,
+}
+
+impl DeckRevision {
+    /// How `check` names the revision.
+    pub fn describe(self) -> &'static str {
+        match self {
+            DeckRevision::V700 => "FAST v7.00 layout (no OutFileFmt line; read alike by v7.01)",
+            DeckRevision::V701 => "FAST v7.01 layout (no OutFileFmt line; output channels added in v7.01)",
+            DeckRevision::V702 => "FAST v7.02 layout (OutFileFmt line after SumPrint)",
+        }
+    }
+}
+
+/// Whether `name` (sign prefix allowed) is one of the 453 output channels FAST v7.01 added
+/// (FAST_Mods.f90 of v7.01/v7.02 against v7.00): `Spn<1-9>{FL,TD,RD}<x,y,z>b<1-3>`,
+/// `TwHt<1-9>{FL,TD,RD}<x,y,z>t`, `TwHt<1-9>{TP,RP}<x,y,z>i` and `Q_`/`QD_`/`QD2_` of FAST's DOFs.
+pub fn is_v701_channel(name: &str) -> bool {
+    let u = name.to_ascii_uppercase();
+    let b = u.as_bytes();
+    let digit = |c: u8| (b'1'..=b'9').contains(&c);
+    let xyz = |c: u8| matches!(c, b'X' | b'Y' | b'Z');
+    let spn_twht = |u: &str, b: &[u8]| {
+        if u.len() == 9 && u.starts_with("SPN") {
+            digit(b[3]) && matches!(&u[4..6], "FL" | "TD" | "RD") && xyz(b[6]) && b[7] == b'B' && (b'1'..=b'3').contains(&b[8])
+        } else if u.len() == 9 && u.starts_with("TWHT") {
+            digit(b[4])
+                && xyz(b[7])
+                && ((matches!(&u[5..7], "FL" | "TD" | "RD") && b[8] == b'T') || (matches!(&u[5..7], "TP" | "RP") && b[8] == b'I'))
+        } else {
+            false
+        }
+    };
+    let dof = |d: &str| {
+        matches!(d, "TEET" | "DRTR" | "GEAZ" | "RFRL" | "TFRL" | "YAW" | "TFA1" | "TSS1" | "TFA2" | "TSS2" | "SG" | "SW" | "HV" | "R" | "P" | "Y")
+            || (d.len() == 4 && d.starts_with('B') && (b'1'..=b'3').contains(&d.as_bytes()[1]) && matches!(&d[2..], "E1" | "F1" | "F2"))
+    };
+    let q = |u: &str| ["QD2_", "QD_", "Q_"].iter().any(|p| u.strip_prefix(p).is_some_and(dof));
+    let bare = |u: &str| spn_twht(u, u.as_bytes()) || q(u);
+    bare(&u) || (matches!(b.first(), Some(b'-' | b'_' | b'M')) && bare(&u[1..]))
+}
+
+/// FAST v7.02's `OutFileFmt`: which tabular output files are written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutFileFmt {
+    /// 1: text `<RootName>.out` (also every deck without the line).
+    Text,
+    /// 2: binary `<RootName>.outb`.
+    Binary,
+    /// 3: both.
+    Both,
+}
+
+impl OutFileFmt {
+    /// Whether the text `.out` is written.
+    pub fn text(self) -> bool {
+        matches!(self, OutFileFmt::Text | OutFileFmt::Both)
+    }
+    /// Whether the binary `.outb` is written.
+    pub fn binary(self) -> bool {
+        matches!(self, OutFileFmt::Binary | OutFileFmt::Both)
+    }
 }
 
 /// The FAST v7 primary input file.
@@ -340,6 +419,8 @@ pub struct PrimaryFile {
     // ---------------- output ----------------
     /// Print summary data to `<RootName>.fsm` (flag).
     pub SumPrint: bool,
+    /// Tabular output format (v7.02's line; `Text` where the deck has none).
+    pub OutFileFmt: OutFileFmt,
     /// Tab-delimited tabular output (flag).
     pub TabDelim: bool,
     /// Fortran format of the tabular output except time (text, e.g. `ES10.3E2`).
@@ -368,6 +449,9 @@ pub struct PrimaryFile {
     pub BldGagNd: Vec<i64>,
     /// The output channels requested, in order, with their lines.
     pub OutList: Vec<OutChannel>,
+    /// The revision told from the layout: `V702` with the OutFileFmt line, else `V700`
+    /// (the deck reader raises it to `V701` when the OutList names a v7.01 channel).
+    pub revision: DeckRevision,
 }
 
 /// Range and sign checks in the words FAST uses.
@@ -434,7 +518,8 @@ impl PrimaryFile {
         Chk { t: &t }.ok((2..=3).contains(&nb), "NumBl", "must be either 2 or 3", nb)?;
         let NumBl = nb as usize;
         let TMax = t.real("TMax")?;
-        Chk { t: &t }.ok((0.0..=9999.999).contains(&TMax), "TMax", "must be between 0.0 and 9999.999 (inclusive)", TMax)?;
+        // v7.00's range; v7.02 (told further down) allows more without text output.
+        Chk { t: &t }.ok(TMax >= 0.0, "TMax", "must be between 0.0 and 9999.999 (inclusive)", TMax)?;
         let DT = t.real("DT")?;
         Chk { t: &t }.ok(DT > 0.0, "DT", "must be greater than 0", DT)?;
         // FAST tests DT against TMax*EPSILON of its 4-byte reals.
@@ -864,6 +949,31 @@ impl PrimaryFile {
         // Output.
         t.com("output parameters")?;
         let SumPrint = t.logical("SumPrint")?;
+        // v7.02's OutFileFmt: an integer where v7.00 has the TabDelim logical.
+        let v702 = t.cur.peek_line().and_then(|l| crate::input::grammar::items(l).into_iter().next())
+            .is_some_and(|i| !i.quoted && crate::input::grammar::parse_int(i.text).is_some());
+        let (revision, OutFileFmt) = if v702 {
+            let f = t.int("OutFileFmt")?;
+            let fmt = match f {
+                1 => OutFileFmt::Text,
+                2 => OutFileFmt::Binary,
+                3 => OutFileFmt::Both,
+                _ => return Err(t.invalid("OutFileFmt", format!("must be 1, 2, or 3, found {f}"))),
+            };
+            (DeckRevision::V702, fmt)
+        } else {
+            (DeckRevision::V700, OutFileFmt::Text)
+        };
+        if revision == DeckRevision::V700 || OutFileFmt.text() {
+            let (name, msg) = if revision == DeckRevision::V700 {
+                ("TMax", "must be between 0.0 and 9999.999 (inclusive)")
+            } else {
+                ("TMax", "must not exceed 9999.999 seconds with text tabular output files (OutFileFmt 1 or 3)")
+            };
+            if TMax > 9999.999 {
+                return Err(InputError::invalid(&src.path, t.lines.get(name), name, format!("{msg}, found {TMax}")));
+            }
+        }
         let TabDelim = t.logical("TabDelim")?;
         let OutFmt = t.string("OutFmt")?;
         Chk { t: &t }.ok(!OutFmt.trim().is_empty(), "OutFmt", "must not be an empty string", "\"\"")?;
@@ -918,6 +1028,11 @@ impl PrimaryFile {
                 format!("the maximum number of output channels allowed is {MAX_OUT_PTS}, found {}", OutList.len()),
             ));
         }
+        let revision = if revision == DeckRevision::V700 && OutList.iter().any(|c| is_v701_channel(&c.name)) {
+            DeckRevision::V701
+        } else {
+            revision
+        };
         if OutList.is_empty() && AnalMode == 1 {
             return Err(InputError::invalid(
                 &src.path,
@@ -1063,6 +1178,7 @@ impl PrimaryFile {
             ADAMSFile,
             LinFile,
             SumPrint,
+            OutFileFmt,
             TabDelim,
             OutFmt,
             TStart,
@@ -1077,6 +1193,7 @@ impl PrimaryFile {
             NBlGages,
             BldGagNd,
             OutList,
+            revision,
         })
     }
 
@@ -1182,6 +1299,57 @@ mod tests {
         let p = PrimaryFile::parse(&src).unwrap();
         assert!(p.TorsDOF);
         assert_eq!(p.OutList.len(), PrimaryFile::read(&certtest(13)).unwrap().OutList.len());
+    }
+
+    /// Test01 in v7.02's layout: the OutFileFmt line inserted after SumPrint.
+    fn v702_text(fmt: &str) -> String {
+        let text = std::fs::read_to_string(certtest(1)).unwrap();
+        let i = text.find("SumPrint").unwrap();
+        let eol = i + text[i..].find('\n').unwrap() + 1;
+        format!("{}{fmt}           OutFileFmt  - Format for tabular output (switch)\r\n{}", &text[..eol], &text[eol..])
+    }
+
+    #[test]
+    fn outfilefmt_line_tells_v702() {
+        let old = PrimaryFile::read(&certtest(1)).unwrap();
+        assert_eq!(old.revision, DeckRevision::V700);
+        assert_eq!(old.OutFileFmt, OutFileFmt::Text);
+        for (v, fmt) in [("1", OutFileFmt::Text), ("2", OutFileFmt::Binary), ("3", OutFileFmt::Both)] {
+            let p = PrimaryFile::parse(&SourceFile::from_str(&certtest(1), &v702_text(v))).unwrap();
+            assert_eq!(p.revision, DeckRevision::V702);
+            assert_eq!(p.OutFileFmt, fmt);
+            assert_eq!(p.TabDelim, old.TabDelim);
+            assert_eq!(p.OutFmt, old.OutFmt);
+            assert_eq!(p.OutList.iter().map(|c| &c.name).collect::<Vec<_>>(), old.OutList.iter().map(|c| &c.name).collect::<Vec<_>>());
+            assert_eq!(p.line_of("OutFileFmt"), Some(old.line_of("SumPrint").unwrap() + 1));
+            assert_eq!(p.line_of("TabDelim"), Some(old.line_of("TabDelim").unwrap() + 1));
+        }
+        let e = PrimaryFile::parse(&SourceFile::from_str(&certtest(1), &v702_text("4"))).unwrap_err().to_string();
+        assert!(e.contains("Test01.fst:") && e.contains("OutFileFmt must be 1, 2, or 3, found 4"), "{e}");
+    }
+
+    #[test]
+    fn tmax_limit_follows_the_revision() {
+        let big = |t: String| t.replacen("  20.0      TMax", "20000.0   TMax", 1);
+        let t = v702_text("2");
+        assert!(big(t.clone()) != t, "TMax line not found");
+        // Binary output only: v7.02 has no 9999.999 s limit.
+        assert_eq!(PrimaryFile::parse(&SourceFile::from_str(&certtest(1), &big(v702_text("2")))).unwrap().TMax, 20000.0);
+        let e = PrimaryFile::parse(&SourceFile::from_str(&certtest(1), &big(v702_text("3")))).unwrap_err().to_string();
+        assert!(e.contains("TMax must not exceed 9999.999 seconds with text tabular output"), "{e}");
+        let old = std::fs::read_to_string(certtest(1)).unwrap();
+        let e = PrimaryFile::parse(&SourceFile::from_str(&certtest(1), &big(old))).unwrap_err().to_string();
+        assert!(e.contains("TMax must be between 0.0 and 9999.999"), "{e}");
+    }
+
+    #[test]
+    fn v701_channel_names() {
+        for n in ["Spn1FLxb1", "spn9rdzb3", "-Spn4TDyb2", "TwHt1FLxt", "TwHt9TPzi", "TwHt3RPyi", "Q_B1E1", "QD_GeAz", "QD2_Y", "Q_TSS2", "mQD_DrTr"] {
+            assert!(is_v701_channel(n), "{n}");
+        }
+        for n in ["Spn1MLxb1", "TwHt1MLxt", "TwHt1TPxt", "Spn0FLxb1", "Spn1FLxb4", "Q_BT1", "QD_BT1", "Q2_Yaw", "RootMzc1", "TwHt1FLxi"] {
+            assert!(!is_v701_channel(n), "{n}");
+        }
     }
 
     #[test]

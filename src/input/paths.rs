@@ -52,6 +52,22 @@ pub fn find_existing(path: &Path) -> Option<PathBuf> {
     cur.exists().then_some(cur)
 }
 
+/// The drive letter of an absolute Windows name such as `L:\\Projects\\wind.wnd`, if it is one.
+pub fn windows_drive(name: &str) -> Option<char> {
+    let b = name.trim().as_bytes();
+    (b.len() >= 3 && b[0].is_ascii_alphabetic() && b[1] == b':' && (b[2] == b'\\' || b[2] == b'/')).then(|| b[0] as char)
+}
+
+/// What to say of a name on a Windows drive that is not here (decks written on Windows often
+/// name files on the author's drives, e.g. the NREL 5 MW deck's WindFile on drive L:).
+pub fn drive_message(drive: char) -> String {
+    format!(
+        "names a file on drive {drive}: (an absolute Windows path from the machine the deck was written on), \
+         which is not on this machine; write the path of a wind file you have on this line \
+         (a relative name is taken from this file's folder)"
+    )
+}
+
 /// Resolves a file name read from `referrer` at `line` for `variable`. A file that exists
 /// under no spelling is an error naming it and the line that named it.
 pub fn resolve(referrer: &Path, line: usize, variable: &str, name: &str) -> Result<PathBuf, InputError> {
@@ -71,13 +87,24 @@ pub fn resolve(referrer: &Path, line: usize, variable: &str, name: &str) -> Resu
             referrer,
             Some(line),
             variable,
-            format!("names file \"{name}\", which does not exist (looked for {})", wanted.display()),
+            match windows_drive(name) {
+                Some(d) => format!("\"{name}\" {}", drive_message(d)),
+                None => format!("names file \"{name}\", which does not exist (looked for {})", wanted.display()),
+            },
         )),
     }
 }
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn windows_drive_names() {
+        assert_eq!(super::windows_drive(r"L:\Projects T-V\AR3_s3.wnd"), Some('L'));
+        assert_eq!(super::windows_drive("c:/wind/x.hh"), Some('c'));
+        assert_eq!(super::windows_drive(r"Wind\x.hh"), None);
+        assert_eq!(super::windows_drive("L:x"), None);
+    }
+
     use super::*;
 
     #[test]

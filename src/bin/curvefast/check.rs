@@ -69,6 +69,7 @@ pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
     let mut out = vec![
         format!("{}: deck OK", d.fst_path.display()),
         format!("  title:      {}", p.FTitle),
+        format!("  revision:   {}", p.revision.describe()),
         format!("  rotor:      NumBl {}, TipRad {} m, HubHt {:.4} m", p.NumBl, p.TipRad, p.hub_height()),
         format!(
             "  DOFs:       {} enabled{}{}",
