@@ -17,6 +17,7 @@
 //! | [`fem`] | CurveFEM: rotating, tapered, twisted, curved beam elements and their modes |
 //! | [`post`] | compare, statistics, rainflow/DEL, AEP, plots |
 //! | [`study`] | parametric design studies: study files, case decks, runs, summaries, Slurm scripts |
+//! | [`design`] | the scaled swept rotor of section 4.3.1 (Betz planform), steady Cp/Ct/Cq surfaces, controller constants |
 //!
 //! Structure and aero never call each other: the glue in [`sim`] passes kinematics one way and
 //! loads the other. No module below the binaries parses command lines or prints to stdout.
@@ -33,6 +34,7 @@ pub mod sim;
 pub mod fem;
 pub mod post;
 pub mod study;
+pub mod design;
 
 pub use error::{Error, InputError, Result, SimError};
 

@@ -17,6 +17,8 @@ pub struct Variant {
     /// Index into `Study::variations`; None for the baseline.
     pub variation: Option<usize>,
     pub factor: f64,
+    /// Index into `Study::decks` for a whole-deck variant (then `variation` is None).
+    pub deck: Option<usize>,
 }
 
 /// One run: a variant at a wind speed with one wind file (seed).
@@ -59,11 +61,12 @@ pub fn label(v: f64) -> String {
 impl Plan {
     /// Expands a study. A factor of exactly 1 is the baseline itself, run once.
     pub fn new(study: &Study) -> Plan {
-        let mut variants = vec![Variant { id: "baseline".into(), variation: None, factor: 1.0 }];
+        let mut variants = vec![Variant { id: "baseline".into(), variation: None, factor: 1.0, deck: None }];
+        variants.extend(super::decks::variants(study));
         for (k, v) in study.variations.iter().enumerate() {
             for &f in &v.factors {
                 if f != 1.0 {
-                    variants.push(Variant { id: format!("v{}_{}_x{}", k + 1, slug(&v.name), label(f)), variation: Some(k), factor: f });
+                    variants.push(Variant { id: format!("v{}_{}_x{}", k + 1, slug(&v.name), label(f)), variation: Some(k), factor: f, deck: None });
                 }
             }
         }
@@ -117,7 +120,8 @@ pub const STATUS_FILE: &str = "case.json";
 pub fn fingerprint(study: &Study, plan: &Plan, case: &Case) -> String {
     let v = &plan.variants[case.variant];
     let change = v.variation.map(|k| format!("{:?}", study.variations[k].change));
-    format!(
+    let deck = v.deck.map(|k| format!("|deck={}:{:?}", study.decks[k].fst(study).display(), study.decks[k].source)).unwrap_or_default();
+    deck + &format!(
         "v2|base={}|blade={:?}|fem={:?}/{}/{}|wind={:?}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
         study.base.display(),
         study.blade,
@@ -205,13 +209,18 @@ fn target_of(study: &Study, line: usize, file: &str, blades: &[PathBuf], tower: 
 pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBuf> {
     let dir = &case.dir;
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    let deck = crate::input::deck::Deck::load(&study.base)?;
-    let base = &study.base;
     let variant = &plan.variants[case.variant];
+    // A whole-deck variant runs its own deck, blades as they are (no CurveFEM pass, no edits).
+    let (base_owned, blade_override, fem) = match variant.deck {
+        Some(k) => (study.decks[k].fst(study), None, None),
+        None => (study.base.clone(), study.blade.clone(), study.fem.clone()),
+    };
+    let base = &base_owned;
+    let deck = crate::input::deck::Deck::load(base)?;
     let variation = variant.variation.map(|k| &study.variations[k]);
     let ad_path = deck.paths.aerodyn.clone();
     let tower_path = deck.paths.tower.clone();
-    let blade_paths: Vec<PathBuf> = match &study.blade {
+    let blade_paths: Vec<PathBuf> = match &blade_override {
         Some(b) => vec![b.clone(); deck.paths.blades.len()],
         None => deck.paths.blades.clone(),
     };
@@ -244,7 +253,7 @@ pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBu
             edited = true;
         }
         let out = dir.join(&name);
-        match &study.fem {
+        match &fem {
             Some(fem) => {
                 let raw = dir.join(format!("edited_{name}"));
                 write_text(&raw, &text)?;

@@ -89,6 +89,8 @@ pub struct Study {
     pub set: Vec<Setting>,
     pub set_aerodyn: Vec<Setting>,
     pub variations: Vec<Variation>,
+    /// Whole decks compared with the base deck (`[[deck]]`, see [`super::decks`]).
+    pub decks: Vec<super::decks::DeckEntry>,
 }
 
 #[derive(Deserialize)]
@@ -117,6 +119,8 @@ struct RawStudy {
     set_aerodyn: toml::Table,
     #[serde(default)]
     vary: Vec<Spanned<RawVary>>,
+    #[serde(default)]
+    deck: Vec<Spanned<super::decks::RawDeck>>,
 }
 
 #[derive(Deserialize)]
@@ -349,6 +353,7 @@ impl Study {
             set,
             set_aerodyn,
             variations,
+            decks: super::decks::parse_decks(path, text, &raw.deck)?,
         })
     }
 }

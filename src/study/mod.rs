@@ -9,10 +9,12 @@
 //! | [`file`] | the study file (TOML) and its errors (file:line: key) |
 //! | [`edit`] | text edits of FAST files: set a value, multiply a column, absolute file names, sweep curve |
 //! | [`case`] | variants × speeds × seeds, each case's deck, the run and its status file |
+//! | [`decks`] | whole decks compared with the base deck: named files, or derived by the scaling recipe |
 //! | [`summary`] | per-variant metrics, CSV and charts |
 //! | [`slurm`] | Slurm job-array scripts; array index from Slurm or AWS Batch |
 
 pub mod case;
+pub mod decks;
 pub mod edit;
 pub mod file;
 pub mod slurm;

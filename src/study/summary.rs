@@ -144,7 +144,10 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
         } else {
             (None, vec![None; study.channels.len()], None)
         };
-        let parameter = v.variation.map(|k| study.variations[k].name.clone()).unwrap_or_else(|| "baseline".into());
+        let parameter = match v.deck {
+            Some(k) => format!("deck {}", study.decks[k].name),
+            None => v.variation.map(|k| study.variations[k].name.clone()).unwrap_or_else(|| "baseline".into()),
+        };
         rows.push(VariantRow { id: v.id.clone(), parameter, factor: v.factor, cases_ok: ok.len(), cases: cases.len(), aep, del, max_tip });
     }
     Summary { channels: study.channels.iter().map(|c| c.name.clone()).collect(), wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, results }

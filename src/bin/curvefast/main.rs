@@ -10,6 +10,7 @@ mod bench;
 mod check;
 mod compare;
 mod crunch;
+mod design;
 mod plot;
 mod regress;
 mod run;
@@ -42,11 +43,15 @@ enum Command {
     Study(study::Args),
     /// Plot time series of `.out` files to SVG/PNG.
     Plot(plot::Args),
+    /// Derive the scaled swept rotor of Larwood (2009), section 4.3.1, from a baseline deck.
+    DeriveScaled(design::DeriveArgs),
+    /// Steady Cp/Ct/Cq surfaces over tip-speed ratio and pitch (WT_Perf step), ROSCO layout.
+    Perf(design::PerfArgs),
 }
 
 /// Subcommand names, so that `curvefast DECK.fst` can be told from `curvefast check ...`.
 const SUBCOMMANDS: &[&str] =
-    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "help"];
+    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "help"];
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
@@ -70,6 +75,8 @@ fn main() -> ExitCode {
         Command::Aep(a) => aep::main(a),
         Command::Study(a) => study::main(a),
         Command::Plot(a) => plot::main(a),
+        Command::DeriveScaled(a) => design::derive(a),
+        Command::Perf(a) => design::perf(a),
     };
     match result {
         Ok(code) => code,

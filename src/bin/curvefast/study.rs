@@ -44,6 +44,8 @@ pub struct Args {
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let s = Study::read(&args.file)?;
     let plan = Plan::new(&s);
+    // Derived decks are written before any case needs them (array tasks find them written).
+    let derivations = if args.collect { study::decks::reports(&s) } else if args.case.is_none() { study::decks::prepare(&s)? } else { Vec::new() };
     if args.list {
         for c in &plan.cases {
             let done = if study::is_finished(&s, &plan, c) { "done" } else { "" };
@@ -91,6 +93,13 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let summary = study::collect(&s, &plan);
     let files = summary.write(&s, &plan)?;
     print!("{}", summary.table());
+    if !derivations.is_empty() {
+        let text = study::decks::derivations_text(&derivations);
+        let p = s.out_dir.join("derivations.txt");
+        std::fs::write(&p, &text).map_err(|e| curvefast::Error::io(&p, e))?;
+        print!("{text}");
+        println!("wrote {}", p.display());
+    }
     for f in &files {
         println!("wrote {}", f.display());
     }
