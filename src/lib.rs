@@ -23,6 +23,7 @@
 //! loads the other. No module below the binaries parses command lines or prints to stdout.
 
 pub mod error;
+pub mod consts;
 pub mod channels;
 pub mod input;
 pub mod model;

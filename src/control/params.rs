@@ -7,14 +7,7 @@
 
 use std::f64::consts::PI;
 
-/// rpm to rad/s.
-pub const RPM2RPS: f64 = PI / 30.0;
-/// rad/s to rpm.
-pub const RPS2RPM: f64 = 30.0 / PI;
-/// Degrees to radians.
-pub const D2R: f64 = PI / 180.0;
-/// Radians to degrees.
-pub const R2D: f64 = 180.0 / PI;
+pub use crate::consts::{D2R, R2D, RPM2RPS, RPS2RPM};
 
 /// Yaw control and the override yaw maneuver (primary file, TURBINE CONTROL and NACELLE-YAW).
 #[derive(Debug, Clone, PartialEq)]

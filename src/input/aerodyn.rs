@@ -12,7 +12,6 @@
 
 #![allow(non_snake_case)]
 
-use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use crate::error::InputError;
@@ -21,7 +20,7 @@ use crate::input::ff_wind::{wind_kind_named, WindFileKind};
 use crate::input::grammar::{items, parse_int, parse_real, parse_reals, Cursor, LineMap, SourceFile};
 use crate::input::paths;
 
-const D2R: f64 = PI / 180.0;
+use crate::consts::D2R;
 
 /// `StallMod`: AeroDyn's `DStall` switch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

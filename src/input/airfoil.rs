@@ -30,7 +30,7 @@ use std::path::{Path, PathBuf};
 use crate::error::InputError;
 use crate::input::grammar::{items, parse_real, parse_reals, SourceFile};
 
-const D2R: f64 = PI / 180.0;
+use crate::consts::D2R;
 
 /// Number of header lines before the first table row (READFL reads exactly these).
 const HEADER_LINES: usize = 14;

@@ -20,10 +20,7 @@ use std::path::{Path, PathBuf};
 use crate::error::InputError;
 use crate::input::grammar::{LineMap, SourceFile, Tracked};
 
-/// Degrees to radians, as FAST's `D2R`.
-pub const D2R: f64 = std::f64::consts::PI / 180.0;
-/// rpm to rad/s, as FAST's `RPM2RPS`.
-pub const RPM2RPS: f64 = std::f64::consts::PI / 30.0;
+pub use crate::consts::{D2R, RPM2RPS};
 /// FAST's `MaxOutPts`: the most output channels a deck may list.
 pub const MAX_OUT_PTS: usize = 200;
 

@@ -22,7 +22,7 @@ use std::path::{Path, PathBuf};
 use crate::error::InputError;
 use crate::input::grammar::{items, parse_real, parse_reals, SourceFile};
 
-const D2R: f64 = PI / 180.0;
+use crate::consts::D2R;
 const NUM_COLS: usize = 8;
 const COLUMNS: &str = "Time, V, Delta, VZ, HShr, VShr, VLinShr, VGust";
 

@@ -13,8 +13,7 @@ use crate::structure::coords::V3;
 use crate::structure::params::*;
 use crate::structure::rths::RtHS;
 
-const R2D: f64 = 180.0 / std::f64::consts::PI;
-const RPS2RPM: f64 = 60.0 / std::f64::consts::TAU;
+use crate::consts::{R2D, RPS2RPM};
 
 /// Output parameters CalcOuts needs beyond the structural ones (FAST's SetParameters).
 #[derive(Debug, Clone, Default)]
@@ -96,6 +95,42 @@ impl std::ops::IndexMut<Channel> for AllOuts {
     }
 }
 
+/// The accelerations and loads of the last RtHS evaluation with their QD2T terms (loads in
+/// kN and kN m): what CalcOuts derives from RtHS's partials before it writes any channel.
+struct Acc {
+    AngAccEB: V3,
+    AngAccER: V3,
+    AngAccEX: V3,
+    LinAccEIMU: V3,
+    LinAccEO: V3,
+    LinAccEZ: V3,
+    FrcONcRt: V3,
+    FrcPRot: V3,
+    FrcT0Trb: V3,
+    MomBNcRt: V3,
+    MomLPRot: V3,
+    MomNGnRt: V3,
+    MomNTail: V3,
+    MomX0Trb: V3,
+    LinAccES: [Vec<V3>; MAXBL],
+    FrcS0B: [V3; MAXBL],
+    MomH0B: [V3; MAXBL],
+    AngAccEM: [Vec<V3>; MAXBL],
+    LinAccET: Vec<V3>,
+}
+
+/// What every CalcOuts stage reads.
+#[derive(Clone, Copy)]
+struct Ctx<'a> {
+    p: &'a StructParams,
+    op: &'a OutputParams,
+    r: &'a RtHS,
+    QT: &'a [f64; MAXDOF],
+    QDT: &'a [f64; MAXDOF],
+    oi: &'a OutputInputs,
+    a: &'a Acc,
+}
+
 /// FAST's CalcOuts: fills `out` from the RtHS workspace `r` (its last evaluation, at the
 /// state `QT`, `QDT`), the structural parameters `p`, the output parameters `op` and the
 /// aerodynamic and drivetrain values `oi`.
@@ -113,17 +148,18 @@ pub fn calc_outs(
     out.values.fill(0.0);
     out.time = time;
     out[Ch::Time] = time;
-    let di = &r.di;
-    let cs = &r.cs;
+    let a = accelerations(p, r);
+    let c = Ctx { p, op, r, QT, QDT, oi, a: &a };
+    wind_and_blade_motions(out, &c);
+    rotor_nacelle_tower_motions(out, &c);
+    blade_loads(out, &c);
+    shaft_and_tower_loads(out, &c);
+}
+
+/// The QD2T terms added to RtHS's accelerations and loads (CalcOuts's first part).
+fn accelerations(p: &StructParams, r: &RtHS) -> Acc {
     let QD2T = &r.QD2T;
     let srt = r.sets.SrtPS.as_slice();
-    let (z1, z2, z3) = (cs.z1, cs.z2, cs.z3);
-    let (a1, a2, a3) = (cs.a1, cs.a2, cs.a3);
-    let (b1, b2, b3) = (cs.b1, cs.b2, cs.b3);
-    let (c1, c2, c3) = (cs.c1, cs.c2, cs.c3);
-    let (d1, d2, d3) = (cs.d1, cs.d2, cs.d3);
-    let (e1, e2, e3) = (cs.e1, cs.e2, cs.e3);
-    let g = p.Gravity;
 
     // Accelerations and loads including the QD2T terms.
     let mut AngAccEB = r.AngAccEBt;
@@ -160,7 +196,6 @@ pub fn calc_outs(
         LinAccEZ += r.PLinVelEZ[i][0] * QD2T[i];
     }
     let nb = p.NumBl;
-    let tip = p.BldNodes;
     let mut LinAccES: [Vec<V3>; MAXBL] = [Vec::new(), Vec::new(), Vec::new()];
     let mut FrcS0B = [V3::zeros(); MAXBL];
     let mut MomH0B = [V3::zeros(); MAXBL];
@@ -224,6 +259,19 @@ pub fn calc_outs(
         MomH0B[k] *= 0.001;
     }
 
+    Acc { AngAccEB, AngAccER, AngAccEX, LinAccEIMU, LinAccEO, LinAccEZ, FrcONcRt, FrcPRot, FrcT0Trb, MomBNcRt, MomLPRot, MomNGnRt, MomNTail, MomX0Trb, LinAccES, FrcS0B, MomH0B, AngAccEM, LinAccET }
+}
+
+/// The wind, tail-fin, blade-motion and teeter channels.
+fn wind_and_blade_motions(out: &mut AllOuts, c: &Ctx) {
+    let Ctx { p, op, r, QT, QDT, oi, a } = *c;
+    let (nb, tip) = (p.NumBl, p.BldNodes);
+    let di = &r.di;
+    let cs = &r.cs;
+    let QD2T = &r.QD2T;
+    let (d1, d2, d3) = (cs.d1, cs.d2, cs.d3);
+
+    let LinAccES = &a.LinAccES;
     // Wind and tail fin.
     if let Some(w) = oi.HHWndVec {
         out[Ch::WindVxi] = w[0];
@@ -311,6 +359,19 @@ pub fn calc_outs(
         out[Ch::TeetAya] = QD2T[di.DOF_Teet] * R2D;
     }
 
+}
+
+/// The shaft, nacelle IMU, furl, yaw, tower-top, tower-gage and platform motions.
+fn rotor_nacelle_tower_motions(out: &mut AllOuts, c: &Ctx) {
+    let Ctx { p, op, r, QT, QDT, oi, a } = *c;
+    let cs = &r.cs;
+    let QD2T = &r.QD2T;
+    let (a1, a2, a3) = (cs.a1, cs.a2, cs.a3);
+    let (b1, b2, b3) = (cs.b1, cs.b2, cs.b3);
+    let (c1, c2, c3) = (cs.c1, cs.c2, cs.c3);
+
+    let (AngAccEB, AngAccER, AngAccEX, LinAccEIMU, LinAccEO, LinAccEZ) = (a.AngAccEB, a.AngAccER, a.AngAccEX, a.LinAccEIMU, a.LinAccEO, a.LinAccEZ);
+    let LinAccET = &a.LinAccET;
     // Shaft motions.
     let fmod = |x: f64| x - 360.0 * (x / 360.0).trunc();
     out[Ch::LSSTipPxa] = fmod((QT[DOF_GeAz] + QT[DOF_DrTr]) * R2D + op.AzimB1Up + 90.0);
@@ -419,6 +480,17 @@ pub fn calc_outs(
         out[Ch::NacYawErr] = e;
     }
 
+}
+
+/// The blade root and span loads.
+fn blade_loads(out: &mut AllOuts, c: &Ctx) {
+    let Ctx { p, op, r, a, .. } = *c;
+    let (nb, tip) = (p.NumBl, p.BldNodes);
+    let cs = &r.cs;
+    let z2 = cs.z2;
+    let g = p.Gravity;
+
+    let (LinAccES, FrcS0B, MomH0B, AngAccEM) = (&a.LinAccES, &a.FrcS0B, &a.MomH0B, &a.AngAccEM);
     // Blade root and span loads.
     for k in 0..nb {
         let bp = &p.blades[k];
@@ -484,6 +556,24 @@ pub fn calc_outs(
         }
     }
 
+}
+
+/// The shaft loads and rotor performance, the yaw bearing, tower base and tower gage loads.
+fn shaft_and_tower_loads(out: &mut AllOuts, c: &Ctx) {
+    let Ctx { p, op, r, QDT, oi, a, .. } = *c;
+    let cs = &r.cs;
+    let (z1, z2, z3) = (cs.z1, cs.z2, cs.z3);
+    let (a1, a2, a3) = (cs.a1, cs.a2, cs.a3);
+    let (b1, b3) = (cs.b1, cs.b3);
+    let (c2, c3) = (cs.c2, cs.c3);
+    let (d1, d2, d3) = (cs.d1, cs.d2, cs.d3);
+    let (e1, e2, e3) = (cs.e1, cs.e2, cs.e3);
+    let g = p.Gravity;
+
+    let (LinAccEO, FrcONcRt, FrcPRot, FrcT0Trb, MomBNcRt, MomLPRot, MomNGnRt, MomNTail, MomX0Trb) = (a.LinAccEO, a.FrcONcRt, a.FrcPRot, a.FrcT0Trb, a.MomBNcRt, a.MomLPRot, a.MomNGnRt, a.MomNTail, a.MomX0Trb);
+    let LinAccET = &a.LinAccET;
+    let wvx = out[Ch::WindVxi];
+    let fmod = |x: f64| x - 360.0 * (x / 360.0).trunc();
     // Shaft loads and rotor performance.
     let com_denom = 0.5 * p.AirDens * op.ProjArea * wvx * wvx;
     out[Ch::LSShftFxa] = FrcPRot.dot(&e1);
