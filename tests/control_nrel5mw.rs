@@ -56,15 +56,21 @@ fn copy_dir(from: &Path, to: &Path) {
 
 /// The deck in a scratch folder with a steady `wind` m/s hub-height wind and TMax = 60 s.
 fn deck(src: &Path, name: &str, wind: f64) -> PathBuf {
+    let hh = format!("! steady wind\n! t V dir vz hsh vsh lvsh gust\n0.0 {wind} 0 0 0 0 0 0\n9999.9 {wind} 0 0 0 0 0 0\n");
+    deck_with(src, name, &hh, 60.0)
+}
+
+/// The deck in a scratch folder with the hub-height wind file `hh` (its text) and TMax.
+fn deck_with(src: &Path, name: &str, hh: &str, tmax: f64) -> PathBuf {
     let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("control_nrel5mw").join(name);
     let _ = std::fs::remove_dir_all(&d);
     copy_dir(src, &d);
-    std::fs::write(d.join("wind.hh"), format!("! steady wind\n! t V dir vz hsh vsh lvsh gust\n0.0 {wind} 0 0 0 0 0 0\n9999.9 {wind} 0 0 0 0 0 0\n")).unwrap();
+    std::fs::write(d.join("wind.hh"), hh).unwrap();
     let ad = std::fs::read_to_string(d.join(AD)).unwrap();
     let ad: Vec<String> = ad.lines().map(|l| if l.contains("WindFile") { "\"wind.hh\"   WindFile - steady wind".to_string() } else { l.to_string() }).collect();
     std::fs::write(d.join(AD), ad.join("\r\n") + "\r\n").unwrap();
     let fst = std::fs::read_to_string(d.join(DECK)).unwrap();
-    let fst: Vec<String> = fst.lines().map(|l| if l.split_whitespace().nth(1) == Some("TMax") { "  60.0      TMax        - Total run time (s)".to_string() } else { l.to_string() }).collect();
+    let fst: Vec<String> = fst.lines().map(|l| if l.split_whitespace().nth(1) == Some("TMax") { format!("  {tmax:.1}      TMax        - Total run time (s)") } else { l.to_string() }).collect();
     std::fs::write(d.join(DECK), fst.join("\r\n") + "\r\n").unwrap();
     d.join(DECK)
 }
@@ -117,7 +123,7 @@ fn nrel5mw_with_rosco_from_pypi_reaches_rated_power_at_12() {
     let Some(src) = find("nrel5mw") else { return };
     let Some(infile) = find("rosco/NREL-5MW/DISCON.IN") else { return };
     let lib = std::env::var("ROSCO_LIB").ok().map(PathBuf::from).or_else(|| {
-        let o = Command::new("python3").args(["-c", "import rosco, os; print(os.path.join(os.path.dirname(rosco.__file__), 'lib', 'libdiscon.so'))"]).output().ok()?;
+        let o = Command::new("python3").args(["-c", "import importlib.util, os; s = importlib.util.find_spec('rosco'); print(os.path.join(s.submodule_search_locations[0], 'lib', 'libdiscon.so'))"]).output().ok()?;
         o.status.success().then(|| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()))
     });
     let Some(lib) = lib.filter(|l| l.is_file()) else {
@@ -128,4 +134,48 @@ fn nrel5mw_with_rosco_from_pypi_reaches_rated_power_at_12() {
     let o = run(&deck(&src, "rosco12", 12.0), spec);
     let p = tail_mean(&o, "GenPwr");
     assert!(p > 0.97 * 5000.0 && p < 1.02 * 5000.0, "ROSCO 12 m/s: GenPwr {p} kW, rated 5000");
+}
+
+/// FAST v7.02 + the same DISCON built from source (regression/fast-v7.02-nrel5mw-discon/): a
+/// steady 12 m/s, a steady 8 m/s and a gust with shear and direction change, 90 s each, every
+/// channel within 1% RMS / 5% max of its range. FAST prints its single-precision time to the
+/// millisecond (15.012 for 15.0125), so rows are matched within 1.1 ms; the azimuth is compared
+/// modulo 360 deg (a hair's difference at the wrap is not a 360 deg error).
+#[test]
+fn nrel5mw_with_its_discon_matches_fast_v702_with_the_same_discon() {
+    use curvefast::post::compare::{compare, CompareOptions};
+    let Some(src) = find("nrel5mw") else { return };
+    let Some(lib) = discon_lib(&src) else { return };
+    let refs = Path::new(env!("CARGO_MANIFEST_DIR")).join("regression/fast-v7.02-nrel5mw-discon");
+    let mut report = Vec::new();
+    let mut all = true;
+    for case in ["steady12", "steady8", "gust"] {
+        let hh = std::fs::read_to_string(refs.join(format!("{case}.hh"))).unwrap();
+        let deck = deck_with(&src, &format!("fast702_{case}"), &hh, 90.0);
+        let mut new = run(&deck, ControllerSpec::from_arg(&lib.to_string_lossy()));
+        let reference = OutFile::read(&refs.join(format!("{case}.out"))).unwrap();
+        let ia = |o: &OutFile| o.names.iter().position(|n| n == "Azimuth");
+        if let (Some(ri), Some(ni)) = (ia(&reference), ia(&new)) {
+            // Put the new azimuth on the reference's branch at the same time.
+            let (rt, nt) = (reference.columns[0].clone(), new.columns[0].clone());
+            let mut j = 0;
+            for (k, t) in nt.iter().enumerate() {
+                while j + 1 < rt.len() && rt[j + 1] <= *t + 1.1e-3 {
+                    j += 1;
+                }
+                let r = reference.columns[ri][j];
+                let v = new.columns[ni][k];
+                new.columns[ni][k] = r + (v - r + 180.0).rem_euclid(360.0) - 180.0;
+            }
+        }
+        let c = compare(&reference, &new, &CompareOptions { time_tol: 1.1e-3, ..Default::default() });
+        assert!(c.time.samples == reference.columns[0].len(), "{case}: {} of {} reference rows matched", c.time.samples, reference.columns[0].len());
+        all &= c.passed();
+        report.push(format!("{case}: {}", c.summary()));
+        for w in c.worst().iter().take(3) {
+            report.push(format!("    {:<10} RMS {:.3}% max {:.3}%", w.name, 100.0 * w.rms_rel, 100.0 * w.max_rel));
+        }
+    }
+    eprintln!("{}", report.join("\n"));
+    assert!(all, "{}", report.join("\n"));
 }
