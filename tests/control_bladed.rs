@@ -49,7 +49,7 @@ fn compile(src: &str, compiler: &str, out: &Path) -> Option<PathBuf> {
         Ok(s) if s.success() => Some(lib),
         Ok(s) => panic!("{compiler} failed on {}: {s}", src.display()),
         Err(e) => {
-            eprintln!("\n*** {compiler} NOT FOUND ({e}): the {} controller test is SKIPPED (.ci/run installs it) ***\n", src.display());
+            loud(&format!("{compiler} NOT FOUND ({e}): the {} controller test is SKIPPED (.ci/run installs it)", src.display()));
             None
         }
     }
@@ -318,4 +318,11 @@ fn gfortran_controller_gets_hidden_lengths_and_fast_v7_counts() {
         }
     }
     assert_eq!(log.len(), 60, "one call per step from t = DT to the failing call at t = 0.3");
+}
+
+/// A message that shows even when the test harness captures output (a skipped check must be
+/// seen in CI logs).
+fn loud(msg: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "\n*** {msg} ***\n");
 }

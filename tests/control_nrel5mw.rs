@@ -37,7 +37,7 @@ fn shared() -> Vec<PathBuf> {
 fn find(rel: &str) -> Option<PathBuf> {
     let hit = shared().into_iter().map(|d| d.join(rel)).find(|p| p.exists());
     if hit.is_none() {
-        eprintln!("\n*** shared/{rel} NOT FOUND (looked in {:?}): this NREL 5 MW controller check is SKIPPED ***\n", shared());
+        loud(&format!("shared/{rel} NOT FOUND (looked in {:?}): this NREL 5 MW controller check is SKIPPED", shared()));
     }
     hit
 }
@@ -97,7 +97,7 @@ fn discon_lib(deck_dir: &Path) -> Option<PathBuf> {
         Ok(s) if s.success() => Some(lib),
         Ok(s) => panic!("gfortran failed on {}: {s}", src.display()),
         Err(e) => {
-            eprintln!("\n*** gfortran NOT FOUND ({e}): the NREL 5 MW DISCON check is SKIPPED ***\n");
+            loud(&format!("gfortran NOT FOUND ({e}): the NREL 5 MW DISCON check is SKIPPED"));
             None
         }
     }
@@ -127,7 +127,7 @@ fn nrel5mw_with_rosco_from_pypi_reaches_rated_power_at_12() {
         o.status.success().then(|| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()))
     });
     let Some(lib) = lib.filter(|l| l.is_file()) else {
-        eprintln!("\n*** ROSCO's libdiscon.so NOT FOUND (pip install rosco, or set ROSCO_LIB): the ROSCO check is SKIPPED ***\n");
+        loud(&format!("ROSCO's libdiscon.so NOT FOUND (pip install rosco, or set ROSCO_LIB): the ROSCO check is SKIPPED"));
         return;
     };
     let spec = ControllerSpec::from_arg(&format!("{}:{}", lib.display(), infile.display()));
@@ -178,4 +178,11 @@ fn nrel5mw_with_its_discon_matches_fast_v702_with_the_same_discon() {
     }
     eprintln!("{}", report.join("\n"));
     assert!(all, "{}", report.join("\n"));
+}
+
+/// A message that shows even when the test harness captures output (a skipped check must be
+/// seen in CI logs).
+fn loud(msg: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "\n*** {msg} ***\n");
 }
