@@ -326,3 +326,43 @@ fn loud(msg: &str) {
     use std::io::Write;
     let _ = writeln!(std::io::stderr(), "\n*** {msg} ***\n");
 }
+
+/// The interface on its own: individual pitch (Ptch_Cntrl = 1), the torque-speed table records,
+/// and the DTCntrl gate (the library is called only when the output time has moved on by
+/// DTCntrl; every other request returns the held demands).
+#[test]
+fn individual_pitch_table_records_and_the_communication_interval() {
+    use curvefast::control::bladed::{BladedInterface, BladedParams};
+    use curvefast::output::calcouts::AllOuts;
+    let dir = scratch("api");
+    let Some(lib) = compile("echo_discon.c", "cc", &dir) else { return };
+    let inf = dir.join("api.in");
+    std::fs::write(&inf, "").unwrap();
+    let spec = ControllerSpec::from_arg(&format!("{}:{}", lib.display(), inf.display()));
+    let p = BladedParams { Ptch_Cntrl: 1, DTCntrl: 0.02, TLU: vec![(70.0, 0.0), (120.0, 20000.0)], Gain_OM: 2.0, ..Default::default() };
+    let mut b = BladedInterface::load(&spec, p, 3, DT, &dir.join("root")).unwrap();
+    let mut outs = AllOuts::new();
+    // Before any outputs (t = 0) nothing is called: FAST's initial demands.
+    let d = b.update().unwrap().clone();
+    assert_eq!((b.calls, d.BlPitchCom.clone(), d.GenTrq, d.BrkState, d.GenState), (0, vec![0.0; 3], 0.0, 0, 1));
+    for step in 1..=20 {
+        let t = step as f64 * DT;
+        outs.time = t;
+        outs.values[0] = t;
+        b.measure(&outs);
+        for _ in 0..3 {
+            b.update().unwrap();
+        }
+        // Called at t = 0.02, 0.04, ... (OnePlusEps keeps 0.02 - 0 >= 0.02 true in single precision).
+        assert_eq!(b.calls, (t / 0.02 + 1e-9).floor() as u64, "t = {t}");
+    }
+    let s = b.swap();
+    assert_eq!((s[24], s[25], s[84], s[85], s[86], s[87]), (85.0, 2.0, 70.0, 0.0, 120.0, 20000.0), "table records 25, 26, 85..88");
+    assert_eq!((s[15], s[27]), (0.0, 1.0), "record 16 is 0 with a table; record 28 says individual pitch");
+    assert_eq!(s[2], (20.0 * DT) as f32 - (16.0 * DT) as f32, "record 3, the interval since the last call (single precision, as FAST)");
+    let t = (20.0 * DT) as f32;
+    let d = b.demands();
+    for k in 0..3 {
+        assert_eq!(d.BlPitchCom[k], (0.01 * (k + 1) as f32 + 0.01 * t) as f64, "blade {}", k + 1);
+    }
+}
