@@ -88,11 +88,13 @@ fn tail_mean(o: &OutFile, ch: &str) -> f64 {
     xs.iter().sum::<f64>() / xs.len() as f64
 }
 
-fn discon_lib(deck_dir: &Path) -> Option<PathBuf> {
+/// DISCON.f90 of the deck folder compiled into `libdiscon_<tag>.so` (one file per test: the
+/// tests run in parallel).
+fn discon_lib(deck_dir: &Path, tag: &str) -> Option<PathBuf> {
     let src = deck_dir.join("DISCON.f90");
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("control_nrel5mw");
     std::fs::create_dir_all(&out).unwrap();
-    let lib = out.join("libdiscon_nrel5mw.so");
+    let lib = out.join(format!("libdiscon_{tag}.so"));
     match Command::new("gfortran").args(["-shared", "-fPIC", "-O2", "-ffree-line-length-none", "-o"]).arg(&lib).arg(&src).status() {
         Ok(s) if s.success() => Some(lib),
         Ok(s) => panic!("gfortran failed on {}: {s}", src.display()),
@@ -106,7 +108,7 @@ fn discon_lib(deck_dir: &Path) -> Option<PathBuf> {
 #[test]
 fn nrel5mw_with_its_discon_reaches_rated_power_at_12_and_stays_below_at_8() {
     let Some(src) = find("nrel5mw") else { return };
-    let Some(lib) = discon_lib(&src) else { return };
+    let Some(lib) = discon_lib(&src, "rated") else { return };
     let spec = ControllerSpec::from_arg(&lib.to_string_lossy());
     let o = run(&deck(&src, "discon12", 12.0), spec.clone());
     let (p, pitch) = (tail_mean(&o, "GenPwr"), tail_mean(&o, "BldPitch1"));
@@ -145,7 +147,7 @@ fn nrel5mw_with_rosco_from_pypi_reaches_rated_power_at_12() {
 fn nrel5mw_with_its_discon_matches_fast_v702_with_the_same_discon() {
     use curvefast::post::compare::{compare, CompareOptions};
     let Some(src) = find("nrel5mw") else { return };
-    let Some(lib) = discon_lib(&src) else { return };
+    let Some(lib) = discon_lib(&src, "fast702") else { return };
     let refs = Path::new(env!("CARGO_MANIFEST_DIR")).join("regression/fast-v7.02-nrel5mw-discon");
     let mut report = Vec::new();
     let mut all = true;
