@@ -284,8 +284,8 @@ pub use ffi::Convention;
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct Measured {
     time: f64,
-    /// Record number (1-based) and value.
-    rec: [(usize, f64); 31],
+    /// Record number (1-based) and value; records 2 and 3 (time, interval) are set at the call.
+    rec: [(usize, f64); 29],
 }
 
 /// The demands held between calls (FAST's SAVEd variables of BladedDLLInterface).
@@ -420,9 +420,6 @@ impl BladedInterface {
                 (82, v(C::NcIMURAxs) * d2r),
                 (83, v(C::NcIMURAys) * d2r),
                 (84, v(C::NcIMURAzs) * d2r),
-                // Records 2 and 3 (time and interval) are set at the call.
-                (0, 0.0),
-                (0, 0.0),
             ],
         });
     }
@@ -480,7 +477,7 @@ impl BladedInterface {
             set(R + 2 * i + 1, trq);
         }
         if let Some(m) = self.meas {
-            for &(rec, v) in m.rec.iter().filter(|(r, _)| *r > 0) {
+            for &(rec, v) in &m.rec {
                 set(rec, v);
             }
         }
