@@ -263,11 +263,15 @@ pub struct OutFile {
 }
 
 impl OutFile {
-    /// Reads a text `.out` file. The names line is the first line whose first word is `Time`
+    /// Reads a text `.out` file (or, by its extension, a binary `.outb`). The names line is the first line whose first word is `Time`
     /// (any case); the units line follows it, the title is the last non-blank line before it,
     /// and every later non-blank line is a row with one number per name. Fields written as
     /// asterisks (Fortran field overflow) read as NaN. Errors name the file and line.
     pub fn read(path: &Path) -> Result<OutFile, InputError> {
+        // A binary `.outb` (FAST v7.02 / v8) is read by its own reader.
+        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("outb")) {
+            return crate::output::outb::OutbFile::read(path).map(|b| b.to_out_file());
+        }
         let bytes = std::fs::read(path)
             .map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
         Self::from_bytes(path, &bytes)

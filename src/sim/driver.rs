@@ -126,17 +126,46 @@ impl InitialState {
 
 /// The `.out` writer, and with [`RunOptions::keep_series`] a copy of the rows in memory.
 struct RunSink {
-    file: OutFileSink,
+    /// The text `.out` (OutFileFmt 1 or 3).
+    file: Option<OutFileSink>,
     memory: Option<MemorySink>,
+    /// The rows of the `.outb` (OutFileFmt 2 or 3), written at the end as FAST does.
+    binary: Option<BinarySink>,
 }
 
 impl OutputSink for RunSink {
     fn row(&mut self, time: f64, outs: &AllOuts) -> crate::Result<()> {
-        self.file.row(time, outs)?;
+        if let Some(f) = self.file.as_mut() {
+            f.row(time, outs)?;
+        }
         if let Some(m) = self.memory.as_mut() {
             m.row(time, outs)?;
         }
+        if let Some(b) = self.binary.as_mut() {
+            b.row(time, outs);
+        }
         Ok(())
+    }
+}
+
+/// Collects the `.outb` rows in single precision, as FAST's AllOutData holds them.
+struct BinarySink {
+    channels: Vec<crate::output::channels::OutParam>,
+    first_time: Option<f64>,
+    rows: Vec<Vec<f32>>,
+}
+
+impl BinarySink {
+    fn row(&mut self, time: f64, outs: &AllOuts) {
+        self.first_time.get_or_insert(time);
+        self.rows.push(self.channels.iter().map(|c| c.value(&outs.values) as f32).collect());
+    }
+
+    /// WrBinOutput, after the time loop (or after a failure, with the rows so far).
+    fn write(&self, path: &Path, desc: &str, dt: f64) -> crate::Result<()> {
+        let names: Vec<String> = self.channels.iter().map(|c| c.name.clone()).collect();
+        let units: Vec<String> = self.channels.iter().map(|c| c.units.clone()).collect();
+        crate::output::outb::write(path, desc, &names, &units, self.first_time.unwrap_or(0.0), dt, &self.rows)
     }
 }
 
@@ -233,14 +262,24 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         .map_err(|e| crate::Error::Input(fst.error("OutFmt", format!("is not a Fortran format: {e}"))))?;
     let header = OutHeader::new(&fst.FTitle, fst.TabDelim, fmt);
     let columns: Vec<OutColumn> = params.iter().map(OutColumn::from).collect();
-    let writer = OutWriter::create(&out_file, &header, &columns)?;
     let memory = opts.keep_series.then(|| MemorySink { channels: params.clone(), ..Default::default() });
-    let mut sink = RunSink { file: OutFileSink::new(params, writer), memory };
+    let binary = fst.OutFileFmt.binary().then(|| BinarySink { channels: params.clone(), first_time: None, rows: Vec::new() });
+    let file = if fst.OutFileFmt.text() {
+        Some(OutFileSink::new(params, OutWriter::create(&out_file, &header, &columns)?))
+    } else {
+        None
+    };
+    let mut sink = RunSink { file, memory, binary };
 
     let cfg = super::RunConfig { DT: fst.DT, TMax: fst.TMax, TStart: fst.TStart, DecFact: fst.DecFact.max(1) as u64, SttsTime: fst.SttsTime };
     let mut sim = super::Simulation::new(p, op, dofs, &q0, &qd0, inputs, cfg)?;
     let result = sim.run(&mut forcing, &mut sink);
+    if let Some(b) = &sink.binary {
+        let desc = format!("{} {}", header.generated_line(), header.aero_line());
+        b.write(&root.with_extension("outb"), &desc, fst.DT * fst.DecFact.max(1) as f64)?;
+    }
     let report = result?;
+    let out_file = if fst.OutFileFmt.text() { out_file } else { root.with_extension("outb") };
     let series = sink.memory.map(|m| series_of(m, &out_file, &fst.FTitle));
     Ok(RunOutcome { out_file, report, series })
 }
