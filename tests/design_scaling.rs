@@ -184,9 +184,18 @@ fn derived_deck_is_written_and_runs() {
     let cf = String::from_utf8_lossy(&std::fs::read(dir.join("Curve1500_CurveFAST_Blade.dat")).unwrap()).into_owned();
     assert!(cf.contains("BLADE TORSION AND FINITE-ELEMENT MODE SHAPES"));
     assert!(deck.blades[0].curve_ext.is_some());
-    // the bigger rotor's optimal-mode gain exceeds what rated torque allows at rated speed: region 2 1/2
-    assert!(d.new_law.k_rpm2 > d.base_law.k_rpm2);
-    assert!(d.new_law.transition_rpm < d.new_law.rated_gen_rpm);
+    // k = 0.5 rho pi R^5 Cp_max / lambda^3 / N^3 by hand, in N m/rpm^2, from the ROSCO file's surface
+    let l = &d.new_law;
+    let hand = 0.5 * 1.225 * std::f64::consts::PI * d.blade.tip_rad.powi(5) * l.cp_max / l.tsr_opt.powi(3) / 87.965f64.powi(3) * (std::f64::consts::PI / 30.0).powi(2);
+    assert!((l.k_rpm2 - hand).abs() < 1e-6 * hand, "{} {hand}", l.k_rpm2);
+    assert_eq!(l.rated_torque, 8376.58);
+    assert!(l.cp_max > 0.4 && l.cp_max < 0.593, "{}", l.cp_max);
+    // FAST's region 2 1/2 needs either k w_r^2 <= T_r (vertical line at rated) or the tangent line
+    if l.k_rpm2 * 1800f64.powi(2) <= l.rated_torque {
+        assert!(l.slip_pct < 1e-3 && (l.transition_rpm - 1800.0).abs() < 1e-9);
+    } else {
+        assert!(l.transition_rpm < 1800.0 && l.slip_pct > 0.0);
+    }
     assert!(d.pitch_factor.is_some_and(|f| f > 0.2 && f < 5.0), "{:?}", d.pitch_factor);
     // Cp_Ct_Cq in ROSCO's layout
     let rosco = std::fs::read_to_string(dir.join("Curve1500_Cp_Ct_Cq.txt")).unwrap();
@@ -197,6 +206,7 @@ fn derived_deck_is_written_and_runs() {
     let t = edit::set_value(&std::fs::read_to_string(&ad).unwrap(), "WindFile", &dir.join("steady12.hh").display().to_string()).unwrap();
     std::fs::write(&ad, t).unwrap();
     let f = edit::set_value(&std::fs::read_to_string(&d.fst).unwrap(), "TMax", "3.0").unwrap();
+    let f = edit::set_value(&f, "TStart", "0.0").unwrap();
     std::fs::write(&d.fst, f).unwrap();
     curvefast::sim::driver::run_deck(&d.fst, &Default::default()).expect("derived deck runs");
 }

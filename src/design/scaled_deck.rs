@@ -228,7 +228,7 @@ pub fn derive_deck(base_fst: &Path, recipe: &Recipe, dir: &Path, name: &str, gri
     let mut t = edit::absolute_file_names(&read_text(base_fst)?, base_fst, &keep_ref);
     let set = |t: &str, v: &str, x: &str| edit::set_value(t, v, x).map_err(|m| bad(base_fst, v, m));
     t = replace_line(&t, 2, &title);
-    t = set(&t, "TipRad", &format!("{:.4}", s.tip_rad))?;
+    t = set(&t, "TipRad", &format!("{:.6}", s.tip_rad))?;
     t = set(&t, "ADFile", &format!("{name}_AD.ipt"))?;
     for k in 1..=fst.NumBl {
         t = set(&t, &format!("BldFile({k})"), &format!("{name}_CurveFAST_Blade.dat"))?;
@@ -257,7 +257,8 @@ pub fn derive_deck(base_fst: &Path, recipe: &Recipe, dir: &Path, name: &str, gri
     };
     let new_law = controller::torque_law(&sn, fst.GBRatio, rated_gen_rpm, fst.VS_RtTq);
     t = set(&t, "VS_Rgn2K", &format!("{:.6}", new_law.k_rpm2))?;
-    t = set(&t, "VS_SlPc", &format!("{:.4}", new_law.slip_pct))?;
+    let slip = if new_law.slip_pct < 0.01 { format!("{:.4E}", new_law.slip_pct) } else { format!("{:.4}", new_law.slip_pct) };
+    t = set(&t, "VS_SlPc", &slip)?;
     write_text(&fst_path, &t)?;
 
     let mut rep = scaling::report(&base, &s);
@@ -276,7 +277,7 @@ pub fn derive_deck(base_fst: &Path, recipe: &Recipe, dir: &Path, name: &str, gri
     row(&mut rep, "  optimal-mode k of the surface", format!("{k_opt_base:.6}"), format!("{:.6}", new_law.k_rpm2));
     row(&mut rep, "VS_RtTq (N m)", format!("{:.2}", base_law.rated_torque), format!("{:.2}", new_law.rated_torque));
     row(&mut rep, "VS_RtGnSp (rpm)", format!("{:.1}", rated_gen_rpm), format!("{:.1}", rated_gen_rpm));
-    row(&mut rep, "VS_SlPc (%), region 2 1/2", format!("{:.3e}", base_law.slip_pct), format!("{:.4}", new_law.slip_pct));
+    row(&mut rep, "VS_SlPc (%), region 2 1/2", format!("{:.3e}", base_law.slip_pct), slip.clone());
     row(&mut rep, "region 2 ends at (gen rpm)", format!("{:.1}", base_law.transition_rpm), format!("{:.1}", new_law.transition_rpm));
     let elec = fst.VS_RtTq * fst.VS_RtGnSp * fst.GenEff;
     let _ = writeln!(rep, "rated power kept: VS_RtTq x VS_RtGnSp x GenEff = {:.1} kW; rated rotor speed {:.3} rpm", elec / 1e3, rated_rotor_rpm);
