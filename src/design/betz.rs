@@ -62,12 +62,12 @@ pub fn max_lift_to_drag(foil: &AirfoilFile) -> Option<DesignPoint> {
 mod tests {
     use super::*;
 
-    /// R = 27 m, B = 3, C_L = 1, λ = 6 at r/R = 2/3: λ_r = 4, c = 8π / sqrt(148) by hand.
+    /// R = 27 m, B = 3, C_L = 1, λ = 6 at r/R = 2/3: λ_r = 4, c = 8π / sqrt(148) = 2.065899 m by hand.
     #[test]
     fn chord_by_hand() {
         let c = chord(18.0, 27.0, 3, 1.0, 6.0);
         assert!((c - 8.0 * std::f64::consts::PI / 148f64.sqrt()).abs() < 1e-12, "{c}");
-        assert!((c - 2.065933).abs() < 1e-6);
+        assert!((c - 2.065899).abs() < 1e-6);
         // c scales as 1/(B C_L)
         assert!((chord(18.0, 27.0, 2, 0.5, 6.0) - 3.0 * c).abs() < 1e-12);
     }
