@@ -33,6 +33,7 @@ pub mod sim;
 pub mod fem;
 pub mod post;
 pub mod study;
+pub mod turbsim;
 
 pub use error::{Error, InputError, Result, SimError};
 

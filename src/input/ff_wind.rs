@@ -727,8 +727,8 @@ fn read_turbsim(path: &Path) -> Result<FullFieldWind, InputError> {
 fn parse_turbsim_impl(path: &Path, bytes: &[u8]) -> Result<FullFieldWind, InputError> {
     let mut bin = Bin { path, b: bytes, pos: 0 };
     let id = bin.i16("file ID")?;
-    if id != 7 {
-        return Err(bin.err("file ID", format!("7 expected for a TurbSim file, found {id}")));
+    if id != 7 && id != 8 {
+        return Err(bin.err("file ID", format!("7 (or 8, periodic) expected for a TurbSim file, found {id}")));
     }
     let nz = bin.i32("NZGrids")? as i64;
     let ny = bin.i32("NYGrids")? as i64;
@@ -799,7 +799,7 @@ fn parse_turbsim_impl(path: &Path, bytes: &[u8]) -> Result<FullFieldWind, InputE
         RefHt: refht,
         GridBase: gridbase,
         MeanFFWS: mean,
-        Periodic: false,
+        Periodic: id == 8,
         data,
         tower,
     })

@@ -24,6 +24,8 @@ pub mod aerodyn;
 pub mod airfoil;
 pub mod hh_wind;
 pub mod ff_wind;
+// TurbSim (turbulence generator) input files.
+pub mod turbsim;
 
 // Controller input files read by FAST v7's user routines.
 pub mod pitch_ipt;

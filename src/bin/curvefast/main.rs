@@ -14,6 +14,7 @@ mod plot;
 mod regress;
 mod run;
 mod study;
+mod turbsim;
 
 #[derive(Parser)]
 #[command(name = "curvefast", version, about = "FAST v7 / AeroDyn compatible aeroelastic simulator with swept-blade extensions")]
@@ -42,11 +43,13 @@ enum Command {
     Study(study::Args),
     /// Plot time series of `.out` files to SVG/PNG.
     Plot(plot::Args),
+    /// Generate turbulent wind files from a TurbSim input file (TurbSim-compatible).
+    Turbsim(turbsim::Args),
 }
 
 /// Subcommand names, so that `curvefast DECK.fst` can be told from `curvefast check ...`.
 const SUBCOMMANDS: &[&str] =
-    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "help"];
+    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "turbsim", "help"];
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
@@ -70,6 +73,7 @@ fn main() -> ExitCode {
         Command::Aep(a) => aep::main(a),
         Command::Study(a) => study::main(a),
         Command::Plot(a) => plot::main(a),
+        Command::Turbsim(a) => turbsim::main(a),
     };
     match result {
         Ok(code) => code,

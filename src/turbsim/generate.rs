@@ -1,0 +1,332 @@
+//! The turbulence itself: target spectra (`CalcTargetPSD`), random phases (`RndPhases`),
+//! Veers' method with the packed Cholesky factor of the coherence matrix
+//! (`CalcFourierCoeffs_IEC`, `Coh2H`, `EyeCoh2H`, `H2Coeffs`), the inverse FFT
+//! (`Coeffs2TimeSeries`), IEC scaling (`TimeSeriesScaling_IEC`) and the mean flow
+//! (`AddMeanAndRotate`).
+//!
+//! Veers (1988): at each frequency f_k the Fourier coefficients of the n points are
+//! X = H·e^{iφ}, with H the lower Cholesky factor of the cross-spectral matrix
+//! S_ij = Coh_ij(f) sqrt(S_i S_j) (times Δf/2) and φ independent uniform phases. TurbSim factors
+//! the coherence matrix and scales rows and columns by sqrt(S) afterwards, which is the same
+//! factor. Frequencies are independent, so they are factored in parallel (rayon).
+
+use rayon::prelude::*;
+use realfft::RealFftPlanner;
+
+use super::params::{CohMod, Params, RngKind, SpecModel};
+use super::rng::{FastRng, Ranlux};
+
+/// A generated field: velocities (m/s) along the mean flow without the mean, then with the
+/// mean added and rotated by the flow angles ([`Field::add_mean_and_rotate`]).
+#[derive(Debug, Clone)]
+pub struct Field {
+    pub npoints: usize,
+    pub nsteps: usize,
+    /// `v[(c * npoints + p) * nsteps + t]`, component c = 0, 1, 2 (u, v, w).
+    pub v: Vec<f64>,
+}
+
+impl Field {
+    pub fn series(&self, c: usize, p: usize) -> &[f64] {
+        let k = (c * self.npoints + p) * self.nsteps;
+        &self.v[k..k + self.nsteps]
+    }
+    pub fn series_mut(&mut self, c: usize, p: usize) -> &mut [f64] {
+        let k = (c * self.npoints + p) * self.nsteps;
+        &mut self.v[k..k + self.nsteps]
+    }
+    pub fn at(&self, c: usize, p: usize, t: usize) -> f64 {
+        self.v[(c * self.npoints + p) * self.nsteps + t]
+    }
+}
+
+/// What the random-number stage reports for the summary (TurbSim's "harvested seeds").
+#[derive(Debug, Clone)]
+pub enum Harvest {
+    Ranlux { k1: i64, k2: i64 },
+    Fast,
+}
+
+/// One-sided target spectra (m²/s²/Hz) of u, v, w at each frequency (`Spec_IECKAI`,
+/// `Spec_IECVKM`); the IEC models are uniform over the grid.
+pub fn target_spectra(p: &Params) -> [Vec<f64>; 3] {
+    let f = &p.grid.freq;
+    let u = p.uhub;
+    match p.model {
+        SpecModel::IecKai => {
+            let mut out: [Vec<f64>; 3] = Default::default();
+            for c in 0..3 {
+                let lu = p.integral_scale[c] / u;
+                let num = 4.0 * p.sigma_iec[c].powi(2) * lu;
+                out[c] = f.iter().map(|&fi| num / (1.0 + 6.0 * lu * fi).powf(5.0 / 3.0)).collect();
+            }
+            out
+        }
+        SpecModel::IecVkm => {
+            let l1u = p.integral_scale[0] / u;
+            let s = 2.0 * p.sigma_iec[0].powi(2) * l1u;
+            let su: Vec<f64> = f.iter().map(|&fi| 2.0 * s / (1.0 + 71.0 * (fi * l1u).powi(2)).powf(5.0 / 6.0)).collect();
+            let sv: Vec<f64> = f
+                .iter()
+                .map(|&fi| {
+                    let x = (fi * l1u).powi(2);
+                    s * (1.0 + 189.0 * x) / (1.0 + 71.0 * x).powf(11.0 / 6.0)
+                })
+                .collect();
+            [su, sv.clone(), sv]
+        }
+        SpecModel::None => [vec![0.0; f.len()], vec![0.0; f.len()], vec![0.0; f.len()]],
+    }
+}
+
+/// Phases (radians) `phase[(c * npoints + j) * nfreq + k]`, drawn in TurbSim's order: one
+/// array of 3·n·nf uniform numbers, element `k + j·nf + c·n·nf` for frequency k, point j,
+/// component c; the phase at the last (Nyquist) frequency is zeroed (`SetPhaseAngles`).
+pub fn phases(p: &Params) -> (Vec<f64>, Harvest) {
+    let n = p.grid.npoints();
+    let nf = p.grid.num_freq;
+    let total = 3 * n * nf;
+    let two_pi = std::f32::consts::TAU;
+    let (mut ph, harvest): (Vec<f64>, Harvest) = match p.rng {
+        RngKind::Ranlux => {
+            let mut r = Ranlux::new(3, p.seed1.abs());
+            let mut u = vec![0f32; total];
+            r.fill(&mut u);
+            let (k1, k2) = r.counters();
+            // TurbSim forms TwoPi*RandNum in single precision.
+            (u.iter().map(|&x| (two_pi * x) as f64).collect(), Harvest::Ranlux { k1, k2 })
+        }
+        RngKind::Fast(_) => {
+            let mut r = FastRng::new(p.seed1, p.seed2);
+            ((0..total).map(|_| std::f64::consts::TAU * r.uniform()).collect(), Harvest::Fast)
+        }
+    };
+    for c in 0..3 {
+        for j in 0..n {
+            ph[(c * n + j) * nf + nf - 1] = 0.0;
+        }
+    }
+    (ph, harvest)
+}
+
+/// LAPACK `xPPTRF('L')`: in-place Cholesky factor of a packed lower-triangular symmetric matrix
+/// (columns stacked), right-looking as LAPACK's unblocked code. Returns the failing column.
+pub fn pptrf_lower(ap: &mut [f64], n: usize) -> Result<(), usize> {
+    let mut jj = 0;
+    for j in 0..n {
+        let ajj = ap[jj];
+        if !(ajj > 0.0) {
+            return Err(j + 1);
+        }
+        let ajj = ajj.sqrt();
+        ap[jj] = ajj;
+        if j + 1 < n {
+            let m = n - j - 1;
+            let inv = 1.0 / ajj;
+            for x in &mut ap[jj + 1..jj + 1 + m] {
+                *x *= inv;
+            }
+            // SSPR: A(trailing) -= x x^T, packed lower.
+            let (col, rest) = ap[jj + 1..].split_at_mut(m);
+            let mut kk = 0;
+            for c in 0..m {
+                let xc = col[c];
+                if xc != 0.0 {
+                    for r in c..m {
+                        rest[kk + r - c] -= col[r] * xc;
+                    }
+                }
+                kk += m - c;
+            }
+            jj += n - j;
+        }
+    }
+    Ok(())
+}
+
+/// Fourier coefficients of component `c` at frequency index `k` for all points: Veers' H·e^{iφ}.
+fn coefficients(p: &Params, c: usize, k: usize, s: f64, dist: &[f64], ph: &[f64]) -> Result<Vec<(f64, f64)>, String> {
+    let n = p.grid.npoints();
+    let nf = p.grid.num_freq;
+    let sq = s.abs().sqrt();
+    let phase = |j: usize| ph[(c * n + j) * nf + k];
+    let mut out = vec![(0.0, 0.0); n];
+    match p.scmod[c] {
+        CohMod::None => {
+            // Identity coherence: H = diag(sqrt(S)).
+            for (j, o) in out.iter_mut().enumerate() {
+                let a = phase(j);
+                *o = (sq * a.cos(), sq * a.sin());
+            }
+        }
+        CohMod::Iec => {
+            let f = p.grid.freq[k];
+            let (a, b) = (p.incdec[c], p.incohb[c]);
+            let mut h: Vec<f64> = dist
+                .iter()
+                .map(|&r| (-a * ((f * r / p.uhub).powi(2) + (b * r).powi(2)).sqrt()).exp())
+                .collect();
+            pptrf_lower(&mut h, n).map_err(|col| {
+                format!(
+                    "Cholesky factorization failed at column {col} of the {}-component coherence matrix at frequency {} ({} Hz)",
+                    ["u", "v", "w"][c],
+                    k + 1,
+                    f
+                )
+            })?;
+            // Uniform spectra: H·sqrt(S_i S_j)^(1/2) = H·sqrt(S).
+            let mut idx = 0;
+            for j in 0..n {
+                let (cp, sp) = (phase(j).cos(), phase(j).sin());
+                for o in out.iter_mut().skip(j) {
+                    let hij = h[idx] * sq;
+                    o.0 += hij * cp;
+                    o.1 += hij * sp;
+                    idx += 1;
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Generates the zero-mean turbulence along the mean flow (TurbSim up to `ScaleTimeSeries`).
+pub fn generate(p: &Params) -> Result<(Field, Harvest), String> {
+    let g = &p.grid;
+    let n = g.npoints();
+    let nf = g.num_freq;
+    let nt = g.num_steps;
+    let spectra = target_spectra(p);
+    let half_df = 0.5 * g.freq[0];
+    let (ph, harvest) = phases(p);
+    // Packed distances |r_i - r_j|, column j from row j down.
+    let mut dist = Vec::with_capacity(n * (n + 1) / 2);
+    for j in 0..n {
+        for i in j..n {
+            dist.push(((g.y[i] - g.y[j]).powi(2) + (g.z[i] - g.z[j]).powi(2)).sqrt());
+        }
+    }
+    let mut field = Field { npoints: n, nsteps: nt, v: vec![0.0; 3 * n * nt] };
+    if p.model == SpecModel::None {
+        return Ok((field, harvest));
+    }
+    let mut planner = RealFftPlanner::<f64>::new();
+    let fft = planner.plan_fft_inverse(nt);
+    for c in 0..3 {
+        // Per frequency (in parallel): the coefficients of all points.
+        // The Nyquist term is dropped below, so its factorisation is skipped.
+        let coeffs: Vec<Vec<(f64, f64)>> = (0..nf - 1)
+            .into_par_iter()
+            .map(|k| coefficients(p, c, k, spectra[c][k] * half_df, &dist, &ph))
+            .collect::<Result<_, _>>()?;
+        // Per point: FFTPACK RFFTB of [0, Re1, Im1, ..., Re_{nf-1}, Im_{nf-1}, 0] (the Nyquist
+        // term zeroed as TurbSim does), i.e. x_t = 2 Σ (Re_k cos - Im_k sin)(2π k t / N).
+        let chunks: Vec<Vec<f64>> = (0..n)
+            .into_par_iter()
+            .map_init(
+                || (fft.make_input_vec(), fft.make_output_vec(), fft.make_scratch_vec()),
+                |(spec, out, scratch), j| {
+                    spec[0] = realfft::num_complex::Complex::new(0.0, 0.0);
+                    for k in 1..nf {
+                        let (re, im) = coeffs[k - 1][j];
+                        spec[k] = realfft::num_complex::Complex::new(re, im);
+                    }
+                    spec[nf] = realfft::num_complex::Complex::new(0.0, 0.0);
+                    fft.process_with_scratch(spec, out, scratch).expect("FFT sizes");
+                    out.clone()
+                },
+            )
+            .collect();
+        for (j, x) in chunks.into_iter().enumerate() {
+            field.series_mut(c, j).copy_from_slice(&x);
+        }
+    }
+    Ok((field, harvest))
+}
+
+/// Sigma statistics for `TimeSeriesScaling_IEC` (mean-removed, over all FFT steps).
+fn sigma(x: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    let s: f64 = x.iter().sum();
+    let s2: f64 = x.iter().map(|v| v * v).sum();
+    let m = s / n;
+    (s2 / n - m * m).abs().sqrt()
+}
+
+/// `TimeSeriesScaling_IEC`: ScaleIEC 1 scales every point by the hub factor, 2 scales each point
+/// of u to the target (v and w by the hub factor). Returns (target, simulated, factor) per
+/// component, `None` when ScaleIEC is 0.
+pub fn scale_iec(p: &Params, field: &mut Field) -> Option<[(f64, f64, f64); 3]> {
+    if p.scale_iec < 1 || p.model == SpecModel::None {
+        return None;
+    }
+    let n = field.npoints;
+    let mut rep = [(0.0, 0.0, 0.0); 3];
+    for c in 0..3 {
+        let actual = sigma(field.series(c, p.grid.hub_index));
+        let factor = p.sigma_iec[c] / actual;
+        rep[c] = (p.sigma_iec[c], actual, factor);
+        for j in 0..n {
+            let f = if p.scale_iec == 1 || c > 0 { factor } else { p.sigma_iec[c] / sigma(field.series(c, j)) };
+            for x in field.series_mut(c, j) {
+                *x *= f;
+            }
+        }
+    }
+    Some(rep)
+}
+
+/// `CalculateWindComponents`: (u', v', w') along the flow plus the mean `ubar`, rotated by the
+/// horizontal and vertical flow angles (degrees) into the inertial frame.
+pub fn rotate(v: [f64; 3], ubar: f64, hflow: f64, vflow: f64) -> [f64; 3] {
+    let (sh, ch) = hflow.to_radians().sin_cos();
+    let (sv, cv) = vflow.to_radians().sin_cos();
+    let u = v[0] + ubar;
+    [u * ch * cv - v[1] * sh - v[2] * ch * sv, u * sh * cv + v[1] * ch - v[2] * sh * sv, u * sv + v[2] * cv]
+}
+
+impl Field {
+    /// `AddMeanAndRotate`: adds the mean profile and rotates by the flow angles (uniform with
+    /// height for the IEC models).
+    pub fn add_mean_and_rotate(&mut self, p: &Params, mean: &[f64]) {
+        let (n, nt) = (self.npoints, self.nsteps);
+        for j in 0..n {
+            for t in 0..nt {
+                let v = [self.at(0, j, t), self.at(1, j, t), self.at(2, j, t)];
+                let r = rotate(v, mean[j], p.hflow_ang, p.vflow_ang);
+                for (c, rc) in r.iter().enumerate() {
+                    self.v[(c * n + j) * nt + t] = *rc;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pptrf_matches_dense_cholesky() {
+        let n = 7;
+        let pts: Vec<f64> = (0..n).map(|i| i as f64 * 3.0).collect();
+        let mut ap = Vec::new();
+        for j in 0..n {
+            for i in j..n {
+                ap.push((-0.3 * (pts[i] - pts[j]).abs()).exp());
+            }
+        }
+        let full = nalgebra::DMatrix::from_fn(n, n, |i, j| (-0.3 * (pts[i] - pts[j]).abs()).exp());
+        let l = full.cholesky().unwrap().l();
+        pptrf_lower(&mut ap, n).unwrap();
+        let mut k = 0;
+        for j in 0..n {
+            for i in j..n {
+                assert!((ap[k] - l[(i, j)]).abs() < 1e-12);
+                k += 1;
+            }
+        }
+        let mut bad = vec![1.0, 2.0, 1.0];
+        assert_eq!(pptrf_lower(&mut bad, 2), Err(2));
+    }
+}
