@@ -447,3 +447,52 @@ fn wind_files_read_back_and_rerun_bit_for_bit() {
     assert_eq!(rows.len(), g.num_out_steps);
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+#[test]
+fn generated_12mps_field_runs_test13() {
+    // The WindPACT deck's own TurbSim v1.50 input, generated here, then Test13 run in it.
+    let root_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("turbsim_test13");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let inp = TurbSimInput::read(&root_dir.join("legacy_inputs/fast-v7.00.01a-certtest/Wind/WP_Baseline/84m_12mps.inp")).unwrap();
+    let out = curvefast::turbsim::run(&inp, &dir.join("84m_12mps")).unwrap();
+    // IEC 61400-1 ed. 3 class A at 12 m/s: TI 19.47 %; the hub TI of the field is near it.
+    let p = &out.params;
+    assert!((p.turb_int - 0.16 * (0.75 * 12.0 + 5.6) / 12.0).abs() < 1e-12);
+    let sum = std::fs::read_to_string(dir.join("84m_12mps.sum")).unwrap();
+    let ti: f64 = sum.lines().find(|l| l.trim_start().starts_with("TI(u)")).unwrap().split('=').nth(1).unwrap().trim().trim_end_matches('%').trim().parse().unwrap();
+    assert!((ti - 19.47).abs() < 3.0, "TI(u) {ti}");
+    // The Bladed file + summary read by the project's reader as AeroDyn 13 reads them.
+    let ff = FullFieldWind::read(&dir.join("84m_12mps.wnd")).unwrap();
+    assert_eq!((ff.NYGrids, ff.NZGrids), (7, 7));
+    let study = format!(
+        "base = \"{}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\n[set]\nADAMSPrep = 1\nTMax = 4.0\nTStart = 0.0\n[wind]\nspeeds = [12]\nfiles = \"{}/84m_{{speed}}mps\"\n",
+        root_dir.display(),
+        dir.display()
+    );
+    let file = dir.join("s.toml");
+    std::fs::write(&file, study).unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_curvefast")).args(["study", file.to_str().unwrap(), "-q"]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let outs: Vec<PathBuf> = walk(&dir.join("s-runs/cases")).into_iter().filter(|p| p.extension().is_some_and(|e| e == "out")).collect();
+    assert_eq!(outs.len(), 1);
+    let text = String::from_utf8_lossy(&std::fs::read(&outs[0]).unwrap()).into_owned();
+    let rows = text.lines().filter(|l| l.split_whitespace().next().is_some_and(|t| t.parse::<f64>().is_ok())).count();
+    assert!(rows > 10, "{rows} output rows");
+}
+
+fn walk(d: &Path) -> Vec<PathBuf> {
+    let mut v = Vec::new();
+    if let Ok(rd) = std::fs::read_dir(d) {
+        for e in rd.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                v.extend(walk(&p));
+            } else {
+                v.push(p);
+            }
+        }
+    }
+    v
+}
