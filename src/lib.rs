@@ -39,6 +39,8 @@ pub mod post;
 pub mod study;
 pub mod design;
 
+pub mod turbsim;
+
 pub use error::{Error, InputError, Result, SimError};
 
 /// The program name and version written into output headers.

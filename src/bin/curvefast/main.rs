@@ -15,6 +15,7 @@ mod plot;
 mod regress;
 mod run;
 mod study;
+mod turbsim;
 
 #[derive(Parser)]
 #[command(name = "curvefast", version, about = "FAST v7 / AeroDyn compatible aeroelastic simulator with swept-blade extensions")]
@@ -47,11 +48,13 @@ enum Command {
     DeriveScaled(design::DeriveArgs),
     /// Steady Cp/Ct/Cq surfaces over tip-speed ratio and pitch (WT_Perf step), ROSCO layout.
     Perf(design::PerfArgs),
+    /// Generate turbulent wind files from a TurbSim input file (TurbSim-compatible).
+    Turbsim(turbsim::Args),
 }
 
 /// Subcommand names, so that `curvefast DECK.fst` can be told from `curvefast check ...`.
 const SUBCOMMANDS: &[&str] =
-    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "help"];
+    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "turbsim", "help"];
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
@@ -77,6 +80,7 @@ fn main() -> ExitCode {
         Command::Plot(a) => plot::main(a),
         Command::DeriveScaled(a) => design::derive(a),
         Command::Perf(a) => design::perf(a),
+        Command::Turbsim(a) => turbsim::main(a),
     };
     match result {
         Ok(code) => code,
