@@ -38,7 +38,6 @@ pub mod fem;
 pub mod post;
 pub mod study;
 pub mod design;
-
 pub mod turbsim;
 
 pub use error::{Error, InputError, Result, SimError};
