@@ -74,20 +74,7 @@ impl SimpleVs {
 
     /// From SI values (VS_RtGnSp in rad/s, VS_Rgn2K in N·m/(rad/s)², VS_SlPc in %).
     pub fn new(VS_RtGnSp: f64, VS_RtTq: f64, VS_Rgn2K: f64, VS_SlPc: f64) -> Self {
-        let VS_SySp = VS_RtGnSp / (1.0 + 0.01 * VS_SlPc);
-        // FAST compares with single-precision epsilon (its build was single precision).
-        let eps = f32::EPSILON as f64;
-        let (VS_Slope, VS_TrGnSp) = if VS_SlPc < eps.sqrt() {
-            (9999.9, VS_RtGnSp)
-        } else {
-            let slope = VS_RtTq / (VS_RtGnSp - VS_SySp);
-            let tr = if VS_Rgn2K.abs() < eps {
-                VS_SySp
-            } else {
-                (slope - (slope * (slope - 4.0 * VS_Rgn2K * VS_SySp)).sqrt()) / (2.0 * VS_Rgn2K)
-            };
-            (slope, tr)
-        };
+        let (VS_SySp, VS_Slope, VS_TrGnSp) = crate::model::build::vs_constants(VS_RtGnSp, VS_RtTq, VS_Rgn2K, VS_SlPc);
         SimpleVs { VS_RtGnSp, VS_RtTq, VS_Rgn2K, VS_SlPc, VS_SySp, VS_Slope, VS_TrGnSp }
     }
 }

@@ -300,24 +300,7 @@ impl Turbine {
         let tc = &mut self.cont;
         tc.THSSBrFl = tc.THSSBrDp + self.drivetrain.HSSBrDT;
         if tc.VSContrl == 1 {
-            tc.VS_SySp = tc.VS_RtGnSp / (1.0 + 0.01 * tc.VS_SlPc);
-            // FAST tests against the EPSILON of its REAL(4); the CertTest decks rely on it
-            // (VS_SlPc = 9999.9E-9 means "no region 2 1/2"), so keep single precision's
-            let eps = f32::EPSILON as f64;
-            if tc.VS_SlPc < eps.sqrt() {
-                // no region 2 1/2: jump straight to rated
-                tc.VS_Slope = 9999.9;
-                tc.VS_TrGnSp = tc.VS_RtGnSp;
-            } else {
-                tc.VS_Slope = tc.VS_RtTq / (tc.VS_RtGnSp - tc.VS_SySp);
-                tc.VS_TrGnSp = if tc.VS_Rgn2K.abs() < eps {
-                    tc.VS_SySp
-                } else {
-                    (tc.VS_Slope
-                        - (tc.VS_Slope * (tc.VS_Slope - 4.0 * tc.VS_Rgn2K * tc.VS_SySp)).sqrt())
-                        / (2.0 * tc.VS_Rgn2K)
-                };
-            }
+            (tc.VS_SySp, tc.VS_Slope, tc.VS_TrGnSp) = vs_constants(tc.VS_RtGnSp, tc.VS_RtTq, tc.VS_Rgn2K, tc.VS_SlPc);
         } else if tc.GenModel == 1 {
             let d = &mut self.drivetrain;
             d.SIG_RtSp = d.SIG_SySp * (1.0 + 0.01 * d.SIG_SlPc);
@@ -388,4 +371,23 @@ impl Turbine {
         flag[DOF_Y] = f.PtfmYDOF;
         d.DOF_Flag = flag;
     }
+}
+
+/// The simple variable-speed controller's derived constants (FAST_IO.f90 GetPrimary):
+/// `(VS_SySp, VS_Slope, VS_TrGnSp)` from the rated speed and torque, the region-2 constant and
+/// the slip percentage, in any consistent units. The one derivation: `control::params::SimpleVs`
+/// uses it too.
+#[allow(non_snake_case)]
+pub fn vs_constants(VS_RtGnSp: f64, VS_RtTq: f64, VS_Rgn2K: f64, VS_SlPc: f64) -> (f64, f64, f64) {
+    let VS_SySp = VS_RtGnSp / (1.0 + 0.01 * VS_SlPc);
+    // FAST tests against the EPSILON of its REAL(4); the CertTest decks rely on it
+    // (VS_SlPc = 9999.9E-9 means "no region 2 1/2"), so keep single precision's
+    let eps = f32::EPSILON as f64;
+    if VS_SlPc < eps.sqrt() {
+        // no region 2 1/2: jump straight to rated
+        return (VS_SySp, 9999.9, VS_RtGnSp);
+    }
+    let slope = VS_RtTq / (VS_RtGnSp - VS_SySp);
+    let tr = if VS_Rgn2K.abs() < eps { VS_SySp } else { (slope - (slope * (slope - 4.0 * VS_Rgn2K * VS_SySp)).sqrt()) / (2.0 * VS_Rgn2K) };
+    (VS_SySp, slope, tr)
 }

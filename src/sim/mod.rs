@@ -336,116 +336,6 @@ pub fn check_supported(fst: &crate::input::fst::PrimaryFile) -> crate::Result<()
     Ok(())
 }
 
-/// FAST's Initialize for the DOF states: initial displacements, velocities and enabled DOFs
-/// from the primary-file initial conditions (angles in radians, rotor speed in rad/s) and the
-/// initial blade deflections of InitBlDefl (per blade: flap 1, flap 2, edge 1).
-#[derive(Debug, Clone, Default)]
-pub struct InitialStates {
-    pub Q: [f64; MAXDOF],
-    pub QD: [f64; MAXDOF],
-    pub dofs: Dofs,
-}
-
-/// Deck flags and initial conditions [`initial_states`] reads (radians, rad/s, metres).
-#[derive(Debug, Clone, Default)]
-pub struct InitialConditions {
-    pub NumBl: usize,
-    pub FlapDOF1: bool,
-    pub FlapDOF2: bool,
-    pub EdgeDOF: bool,
-    pub TeetDOF: bool,
-    pub DrTrDOF: bool,
-    pub GenDOF: bool,
-    pub YawDOF: bool,
-    pub TwFADOF1: bool,
-    pub TwFADOF2: bool,
-    pub TwSSDOF1: bool,
-    pub TwSSDOF2: bool,
-    pub RFrlDOF: bool,
-    pub TFrlDOF: bool,
-    pub PtfmSgDOF: bool,
-    pub PtfmSwDOF: bool,
-    pub PtfmHvDOF: bool,
-    pub PtfmRDOF: bool,
-    pub PtfmPDOF: bool,
-    pub PtfmYDOF: bool,
-    pub TeetDefl: f64,
-    /// Azimuth and AzimB1Up in degrees, as in the deck.
-    pub Azimuth: f64,
-    pub AzimB1Up: f64,
-    pub RotSpeed: f64,
-    pub RotFurl: f64,
-    pub TailFurl: f64,
-    pub NacYaw: f64,
-    pub TTDspFA: f64,
-    pub TTDspSS: f64,
-    pub PtfmSurge: f64,
-    pub PtfmSway: f64,
-    pub PtfmHeave: f64,
-    pub PtfmRoll: f64,
-    pub PtfmPitch: f64,
-    pub PtfmYaw: f64,
-    /// InitBlDefl's result per blade: (InitQF1, InitQF2, InitQE1).
-    pub blade_defl: Vec<(f64, f64, f64)>,
-}
-
-/// FAST's Initialize (the DOF part).
-pub fn initial_states(ic: &InitialConditions, di: &DofIndex) -> InitialStates {
-    let mut s = InitialStates::default();
-    let f = &mut s.dofs.DOF_Flag;
-    for k in 0..ic.NumBl {
-        let (qf1, qf2, qe1) = ic.blade_defl.get(k).copied().unwrap_or_default();
-        s.Q[di.DOF_BF[k][0]] = qf1;
-        s.Q[di.DOF_BF[k][1]] = qf2;
-        s.Q[di.DOF_BE[k]] = qe1;
-        f[di.DOF_BF[k][0]] = ic.FlapDOF1;
-        f[di.DOF_BF[k][1]] = ic.FlapDOF2;
-        f[di.DOF_BE[k]] = ic.EdgeDOF;
-    }
-    if ic.NumBl == 2 {
-        s.Q[di.DOF_Teet] = ic.TeetDefl;
-        f[di.DOF_Teet] = ic.TeetDOF;
-    }
-    f[DOF_DrTr] = ic.DrTrDOF;
-    let azim = (ic.Azimuth - ic.AzimB1Up + 270.0 + 360.0) % 360.0;
-    s.Q[DOF_GeAz] = azim.to_radians();
-    s.QD[DOF_GeAz] = ic.RotSpeed;
-    f[DOF_GeAz] = ic.GenDOF;
-    s.Q[DOF_RFrl] = ic.RotFurl;
-    f[DOF_RFrl] = ic.RFrlDOF;
-    s.Q[DOF_TFrl] = ic.TailFurl;
-    f[DOF_TFrl] = ic.TFrlDOF;
-    s.Q[DOF_Yaw] = ic.NacYaw;
-    f[DOF_Yaw] = ic.YawDOF;
-    if ic.TwFADOF1 {
-        s.Q[DOF_TFA1] = ic.TTDspFA;
-    } else if ic.TwFADOF2 {
-        s.Q[DOF_TFA2] = ic.TTDspFA;
-    }
-    if ic.TwSSDOF1 {
-        s.Q[DOF_TSS1] = -ic.TTDspSS;
-    } else if ic.TwSSDOF2 {
-        s.Q[DOF_TSS2] = -ic.TTDspSS;
-    }
-    f[DOF_TFA1] = ic.TwFADOF1;
-    f[DOF_TSS1] = ic.TwSSDOF1;
-    f[DOF_TFA2] = ic.TwFADOF2;
-    f[DOF_TSS2] = ic.TwSSDOF2;
-    s.Q[DOF_Sg] = ic.PtfmSurge;
-    s.Q[DOF_Sw] = ic.PtfmSway;
-    s.Q[DOF_Hv] = ic.PtfmHeave;
-    s.Q[DOF_R] = ic.PtfmRoll;
-    s.Q[DOF_P] = ic.PtfmPitch;
-    s.Q[DOF_Y] = ic.PtfmYaw;
-    f[DOF_Sg] = ic.PtfmSgDOF;
-    f[DOF_Sw] = ic.PtfmSwDOF;
-    f[DOF_Hv] = ic.PtfmHvDOF;
-    f[DOF_R] = ic.PtfmRDOF;
-    f[DOF_P] = ic.PtfmPDOF;
-    f[DOF_Y] = ic.PtfmYDOF;
-    s
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -488,13 +378,12 @@ mod tests {
     #[test]
     fn fixed_speed_rotor_turns_and_rows_follow_tstart_and_decfact() {
         let p = rotor();
-        let di = p.dof_index();
-        let ic = InitialConditions { NumBl: 3, RotSpeed: 2.0, Azimuth: 0.0, ..Default::default() };
-        let s0 = initial_states(&ic, &di);
-        // FAST's azimuth origin: blade 1 up is 270 deg of the internal azimuth.
-        assert!((s0.Q[DOF_GeAz] - 270f64.to_radians()).abs() < 1e-12);
+        // Azimuth 0 with AzimB1Up 0 (model::init): FAST's internal azimuth 270 deg; 2 rad/s.
+        let (mut q, mut qd) = ([0.0; MAXDOF], [0.0; MAXDOF]);
+        q[DOF_GeAz] = 270f64.to_radians();
+        qd[DOF_GeAz] = 2.0;
         let cfg = RunConfig { DT: 0.01, TMax: 2.0, TStart: 1.0, DecFact: 5, SttsTime: 1.0 };
-        let mut sim = Simulation::new(p, OutputParams::default(), s0.dofs.clone(), &s0.Q, &s0.QD, StructInputs::default(), cfg).unwrap();
+        let mut sim = Simulation::new(p, OutputParams::default(), Dofs::default(), &q, &qd, StructInputs::default(), cfg).unwrap();
         let mut sink = MemorySink::default();
         let names: Vec<(String, usize)> = ["LSSTipVxa", "LSSTipPxa", "RootFzc1"].iter().map(|n| (n.to_string(), 1)).collect();
         sink.channels = resolve(&names, &OutChannelSpec::default(), std::path::Path::new("test.fst")).unwrap();
