@@ -190,12 +190,15 @@ fn derived_deck_is_written_and_runs() {
     assert!((l.k_rpm2 - hand).abs() < 1e-6 * hand, "{} {hand}", l.k_rpm2);
     assert_eq!(l.rated_torque, 8376.58);
     assert!(l.cp_max > 0.4 && l.cp_max < 0.593, "{}", l.cp_max);
-    // FAST's region 2 1/2 needs either k w_r^2 <= T_r (vertical line at rated) or the tangent line
-    if l.k_rpm2 * 1800f64.powi(2) <= l.rated_torque {
-        assert!(l.slip_pct < 1e-3 && (l.transition_rpm - 1800.0).abs() < 1e-9);
-    } else {
-        assert!(l.transition_rpm < 1800.0 && l.slip_pct > 0.0);
-    }
+    // region 2 1/2: k w_r^2 below the rated torque (this rotor) takes the 10% slip line, whose
+    // lower crossing with k w^2 is where region 2 ends: k w_t^2 = slope (w_t - w_s) by hand
+    assert!(l.k_rpm2 * 1800f64.powi(2) < l.rated_torque);
+    assert_eq!(l.slip_pct, 10.0);
+    let (ws, slope) = (1800.0 / 1.1, l.rated_torque / (1800.0 - 1800.0 / 1.1));
+    let wt = l.transition_rpm;
+    assert!(wt > ws && wt < 1800.0, "{wt}");
+    assert!((l.k_rpm2 * wt * wt - slope * (wt - ws)).abs() < 1e-6 * l.rated_torque);
+    assert!((d.base_law.transition_rpm - 1800.0).abs() < 1.0, "{}", d.base_law.transition_rpm);
     assert!(d.pitch_factor.is_some_and(|f| f > 0.2 && f < 5.0), "{:?}", d.pitch_factor);
     // Cp_Ct_Cq in ROSCO's layout
     let rosco = std::fs::read_to_string(dir.join("Curve1500_Cp_Ct_Cq.txt")).unwrap();

@@ -5,9 +5,12 @@
 //!   gain k = ½ ρ π R⁵ Cp_max / λ_opt³ / N³ (VS_Rgn2K, generator side), the rated torque
 //!   P_rated / (η_gen ω_rated) and region 2½. FAST's region 2½ is the line from the synchronous
 //!   speed ω_s = ω_rated / (1 + VS_SlPc/100) to (ω_rated, T_rated); it leaves k ω² at the lower
-//!   root of k ω² = slope (ω − ω_s). When k ω_rated² ≤ T_rated the baseline's near-vertical line
-//!   at rated speed serves; otherwise the highest transition FAST's formula admits is the line
-//!   tangent to k ω², ω_s = (ω_r − sqrt(ω_r² − T_r / k)) / 2, tangent at 2 ω_s.
+//!   root of k ω² = slope (ω − ω_s). When k ω_rated² equals T_rated (within 0.1%, the WindPACT
+//!   deck) the baseline's vertical line at rated speed serves. When it is lower, a vertical line
+//!   would leave a torque step at rated speed that the speed-regulating pitch loop sits on (power
+//!   short of rated), so the line from 10% slip (the NREL 5-MW's choice, Jonkman et al. 2009)
+//!   bridges k ω² to T_rated. When it is higher, the highest transition FAST's formula admits is
+//!   the line tangent to k ω², ω_s = (ω_r − sqrt(ω_r² − T_r / k)) / 2, tangent at 2 ω_s.
 //! * the pitch loop: rotor-speed error to pitch, PI(D) with gain schedule (PitchCntrl_ACH). With
 //!   the rotor inertia I and the aerodynamic sensitivities Q_θ = ∂Q/∂θ, Q_Ω = ∂Q/∂Ω at the trimmed
 //!   above-rated point, the linear loop I Δω' = Q_θ Δθ + Q_Ω Δω with Δθ = Kp Δω + Ki ∫Δω + Kd Δω'
@@ -45,10 +48,18 @@ pub fn torque_law(s: &Surfaces, gb_ratio: f64, rated_gen_rpm: f64, rated_torque:
     let k_si = 0.5 * s.air_density * std::f64::consts::PI * r.powi(5) * cp_max / tsr_opt.powi(3) / gb_ratio.powi(3);
     let k_rpm2 = k_si * RPM * RPM;
     let wr = rated_gen_rpm;
-    let (slip_pct, transition_rpm) = if k_rpm2 * wr * wr <= rated_torque {
-        (9999.9e-9, (rated_torque / k_rpm2).sqrt().min(wr))
+    let at_rated = k_rpm2 * wr * wr;
+    // 10% slip, the NREL 5-MW's choice (Jonkman et al. 2009): the line from wr / 1.1 to rated.
+    let ws10 = wr / 1.1;
+    let slope10 = rated_torque / (wr - ws10);
+    let disc10 = slope10 * (slope10 - 4.0 * k_rpm2 * ws10);
+    let (slip_pct, transition_rpm) = if (at_rated - rated_torque).abs() <= 1e-3 * rated_torque {
+        // k wr^2 meets the rated torque at rated speed (the WindPACT deck): a vertical line there
+        (9999.9e-9, wr)
+    } else if at_rated < rated_torque && disc10 >= 0.0 {
+        (10.0, (slope10 - disc10.sqrt()) / (2.0 * k_rpm2))
     } else {
-        let ws = 0.5 * (wr - (wr * wr - rated_torque / k_rpm2).sqrt());
+        let ws = 0.5 * (wr - (wr * wr - rated_torque / k_rpm2).max(0.0).sqrt());
         (100.0 * (wr / ws - 1.0), 2.0 * ws)
     };
     TorqueLaw { cp_max, tsr_opt, pitch_opt_deg, k_rpm2, rated_torque, rated_gen_rpm, slip_pct, transition_rpm }
