@@ -127,12 +127,11 @@ fn classify(path: &Path) -> Result<WindFileKind, String> {
 
 /// FF_Init: the first 2-byte integer chooses TurbSim (7) or Bladed style (-1, -2, -3, -99).
 fn full_field(file: PathBuf) -> Result<WindFileKind, String> {
-    use std::io::Read;
-    let mut head = [0u8; 2];
-    let mut f = std::fs::File::open(&file).map_err(|e| format!("{} cannot be read: {e}", file.display()))?;
-    f.read_exact(&mut head)
-        .map_err(|_| format!("{} is too short for a binary full-field file", file.display()))?;
-    let id = i16::from_le_bytes(head);
+    let head = crate::input::grammar::read_prefix(&file, 2).map_err(|e| e.to_string())?;
+    if head.len() < 2 {
+        return Err(format!("{} is too short for a binary full-field file", file.display()));
+    }
+    let id = i16::from_le_bytes([head[0], head[1]]);
     match id {
         7 => Ok(WindFileKind::TurbSim { bts: file }),
         -1 | -2 | -3 | -99 => {
@@ -294,8 +293,40 @@ impl<'a> Bin<'a> {
     }
 }
 
+/// The largest Bladed-style `.wnd`/`.twr` file read (4 GiB); TurbSim files are bounded by
+/// what their header declares ([`turbsim_declared_len`]).
+pub const MAX_BLADED_FILE: u64 = 4 << 30;
+
 fn read_bytes(path: &Path) -> Result<Vec<u8>, InputError> {
-    std::fs::read(path).map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))
+    crate::input::grammar::read_limited(path, MAX_BLADED_FILE)
+}
+
+/// The length a TurbSim `.bts` header declares: 70 header bytes, the description, then
+/// NFFSteps x (NZGrids x NYGrids + NTGrids) x 3 components of 2 bytes; None when the header
+/// is too short or its counts negative (the parser then says which).
+pub fn turbsim_declared_len(head: &[u8]) -> Option<u64> {
+    if head.len() < 70 {
+        return None;
+    }
+    let i = |o: usize| i32::from_le_bytes([head[o], head[o + 1], head[o + 2], head[o + 3]]) as i64;
+    let (nz, ny, ntwr, nt, nchar) = (i(2), i(6), i(10), i(14), i(66));
+    if nz < 0 || ny < 0 || ntwr < 0 || nt < 0 || nchar < 0 {
+        return None;
+    }
+    let data = (nz as u64).checked_mul(ny as u64)?.checked_add(ntwr as u64)?.checked_mul(nt as u64)?.checked_mul(6)?;
+    data.checked_add(70 + nchar as u64)
+}
+
+/// A TurbSim file read up to the length its header declares (a longer file is read only so
+/// far, as TurbSim's readers do; a shorter one is reported truncated by the parser).
+fn read_turbsim_bytes(path: &Path) -> Result<Vec<u8>, InputError> {
+    use std::io::Read;
+    let head = crate::input::grammar::read_prefix(path, 70)?;
+    let limit = turbsim_declared_len(&head).unwrap_or(70);
+    let f = std::fs::File::open(path).map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+    let mut bytes = Vec::new();
+    f.take(limit).read_to_end(&mut bytes).map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+    Ok(bytes)
 }
 
 /// Grid sizes must be positive and the whole field must fit the bytes that remain (so a
@@ -720,7 +751,7 @@ fn read_bladed_tower(ff: &mut FullFieldWind, path: &Path, bytes: &[u8]) -> Resul
 
 /// Read_TurbSim_FF: a TurbSim `.bts` file (ID 7).
 fn read_turbsim(path: &Path) -> Result<FullFieldWind, InputError> {
-    let bytes = read_bytes(path)?;
+    let bytes = read_turbsim_bytes(path)?;
     parse_turbsim_impl(path, &bytes)
 }
 

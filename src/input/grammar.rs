@@ -36,12 +36,85 @@ pub struct SourceFile {
     pub lines: Vec<String>,
 }
 
+/// The largest input file read whole (256 MiB): text decks, airfoil tables, hub-height wind
+/// files, `.out` files read back. Binary wind files are bounded by what their header declares.
+pub const MAX_INPUT_FILE: u64 = 256 << 20;
+
+/// Bytes as a short human size (`1.5 GiB`).
+pub fn human_size(n: u64) -> String {
+    let units = ["bytes", "KiB", "MiB", "GiB", "TiB"];
+    let mut v = n as f64;
+    let mut u = 0;
+    while v >= 1024.0 && u + 1 < units.len() {
+        v /= 1024.0;
+        u += 1;
+    }
+    if u == 0 { format!("{n} bytes") } else { format!("{v:.1} {}", units[u]) }
+}
+
+/// The one place input files are read: refuses anything but a regular file (a device such as
+/// /dev/zero, a FIFO, a directory) before opening it, and a file longer than `limit` bytes
+/// (checked on the size and again while reading, for a file that grows). Errors name the file
+/// and the limit.
+pub fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, InputError> {
+    use std::io::Read;
+    let err = |m: String| InputError::invalid(path, None, "file", m);
+    let len = regular_file_len(path)?;
+    let too_big = |n: u64| err(format!("is {} long, more than the {} an input file of this kind may have", human_size(n), human_size(limit)));
+    if len > limit {
+        return Err(too_big(len));
+    }
+    let f = std::fs::File::open(path).map_err(|e| err(format!("cannot be read: {e}")))?;
+    let mut bytes = Vec::with_capacity(len as usize);
+    f.take(limit + 1).read_to_end(&mut bytes).map_err(|e| err(format!("cannot be read: {e}")))?;
+    if bytes.len() as u64 > limit {
+        return Err(too_big(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
+/// The first `n` bytes of a regular file (fewer if it is shorter); non-regular files are
+/// refused as by [`read_limited`].
+pub fn read_prefix(path: &Path, n: u64) -> Result<Vec<u8>, InputError> {
+    use std::io::Read;
+    regular_file_len(path)?;
+    let f = std::fs::File::open(path).map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+    let mut bytes = Vec::new();
+    f.take(n).read_to_end(&mut bytes).map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+    Ok(bytes)
+}
+
+/// The length of a regular file; anything else (a device, FIFO, socket, directory) is refused
+/// before it is opened, since opening a FIFO blocks and a device never ends.
+pub fn regular_file_len(path: &Path) -> Result<u64, InputError> {
+    let err = |m: String| InputError::invalid(path, None, "file", m);
+    let meta = std::fs::metadata(path).map_err(|e| err(format!("cannot be read: {e}")))?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() { "a directory" } else { "not a regular file (a device, FIFO or socket)" };
+        return Err(err(format!("is {what}; input files must be regular files")));
+    }
+    Ok(meta.len())
+}
+
+/// [`read_limited`] at [`MAX_INPUT_FILE`].
+pub fn read_input(path: &Path) -> Result<Vec<u8>, InputError> {
+    read_limited(path, MAX_INPUT_FILE)
+}
+
+/// A text file through [`read_limited`], UTF-8 or else latin-1 (one char per byte).
+pub fn read_text_limited(path: &Path, limit: u64) -> Result<String, InputError> {
+    let b = read_limited(path, limit)?;
+    Ok(match String::from_utf8(b) {
+        Ok(s) => s,
+        Err(e) => e.into_bytes().iter().map(|&c| c as char).collect(),
+    })
+}
+
 impl SourceFile {
-    /// Reads a file from disk. A missing or unreadable file is an error naming the file.
+    /// Reads a file from disk ([`read_input`]). A missing, unreadable, non-regular or oversized
+    /// file is an error naming the file.
     pub fn read(path: &Path) -> Result<Self, InputError> {
-        let bytes = std::fs::read(path).map_err(|e| {
-            InputError::invalid(path, None, "file", format!("cannot be read: {e}"))
-        })?;
+        let bytes = read_input(path)?;
         Ok(Self::from_bytes(path, &bytes))
     }
 

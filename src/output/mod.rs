@@ -4,5 +4,6 @@
 pub mod channels;
 pub mod fortran_fmt;
 pub mod out_file;
+pub mod guard;
 pub mod summary;
 pub mod calcouts;

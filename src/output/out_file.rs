@@ -20,7 +20,7 @@
 //! CertTest reference has them ([`OutHeader::crlf`] selects LF instead).
 
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, InputError};
@@ -117,6 +117,11 @@ impl From<&OutParam> for OutColumn {
 }
 
 /// Latin-1 bytes of a text (chars above U+00FF, which FAST could not write, become `?`).
+fn push_latin1(out: &mut Vec<u8>, s: &str) {
+    out.extend(s.chars().map(|c| if (c as u32) < 256 { c as u8 } else { b'?' }));
+}
+
+#[cfg(test)]
 fn latin1(s: &str) -> Vec<u8> {
     s.chars().map(|c| if (c as u32) < 256 { c as u8 } else { b'?' }).collect()
 }
@@ -128,9 +133,31 @@ fn adjustr10(s: &str) -> String {
     format!("{t:>NAME_WIDTH$}")
 }
 
-/// The streaming `.out` writer. Each row goes to the file as it is written, so a run that
-/// stops part-way leaves every row written so far.
-pub struct OutWriter<W: Write = BufWriter<File>> {
+/// A byte sink that can drop what a failed write left after the last whole row.
+pub trait RowSink: Write {
+    /// Cuts the sink back to its first `len` bytes (the rows written whole).
+    fn truncate_to(&mut self, len: u64) -> std::io::Result<()>;
+}
+
+impl RowSink for File {
+    fn truncate_to(&mut self, len: u64) -> std::io::Result<()> {
+        use std::io::Seek;
+        self.set_len(len)?;
+        self.seek(std::io::SeekFrom::Start(len)).map(|_| ())
+    }
+}
+
+impl RowSink for Vec<u8> {
+    fn truncate_to(&mut self, len: u64) -> std::io::Result<()> {
+        self.truncate(len as usize);
+        Ok(())
+    }
+}
+
+/// The streaming `.out` writer. Each row is formatted whole and goes to the sink in one
+/// `write_all` as it is written, so a run that stops part-way leaves every row written so far.
+/// A row whose write fails (full disk) is cut off again: the file holds whole rows only.
+pub struct OutWriter<W: RowSink = File> {
     out: W,
     path: PathBuf,
     fmt: FortranFormat,
@@ -139,17 +166,20 @@ pub struct OutWriter<W: Write = BufWriter<File>> {
     ncols: usize,
     rows: usize,
     line: String,
+    bytes: Vec<u8>,
+    /// Bytes of the header and the whole rows written.
+    committed: u64,
 }
 
-impl OutWriter<BufWriter<File>> {
+impl OutWriter<File> {
     /// Creates (or replaces) the file and writes the header (`WrOutHdr`).
     pub fn create(path: &Path, header: &OutHeader, columns: &[OutColumn]) -> Result<Self, Error> {
         let f = File::create(path).map_err(|e| Error::io(path, e))?;
-        Self::from_writer(BufWriter::new(f), path, header, columns)
+        Self::from_writer(f, path, header, columns)
     }
 }
 
-impl<W: Write> OutWriter<W> {
+impl<W: RowSink> OutWriter<W> {
     /// A writer on any byte sink; `path` is used in error messages only.
     pub fn from_writer(out: W, path: &Path, header: &OutHeader, columns: &[OutColumn]) -> Result<Self, Error> {
         let mut w = OutWriter {
@@ -161,6 +191,8 @@ impl<W: Write> OutWriter<W> {
             ncols: columns.len(),
             rows: 0,
             line: String::new(),
+            bytes: Vec::new(),
+            committed: 0,
         };
         w.put_line("")?;
         w.put_line(&header.generated_line())?;
@@ -185,14 +217,37 @@ impl<W: Write> OutWriter<W> {
         let units = row("   (sec)", &mut columns.iter().map(|c| c.units.as_str()), w.tab);
         w.put_line(&names)?;
         w.put_line(&units)?;
-        w.flush()?;
+        w.commit("the header")?;
         Ok(w)
     }
 
+    /// Appends a line to the pending bytes.
     fn put_line(&mut self, s: &str) -> Result<(), Error> {
-        let mut bytes = latin1(s);
-        bytes.extend_from_slice(self.eol);
-        self.out.write_all(&bytes).map_err(|e| Error::io(&self.path, e))
+        push_latin1(&mut self.bytes, s);
+        self.bytes.extend_from_slice(self.eol);
+        Ok(())
+    }
+
+    /// Writes the pending bytes in one `write_all` and flushes; on failure cuts the sink back
+    /// to the whole rows before and says what was lost.
+    fn commit(&mut self, what: &str) -> Result<(), Error> {
+        let r = self.out.write_all(&self.bytes).and_then(|_| self.out.flush());
+        let n = self.bytes.len() as u64;
+        self.bytes.clear();
+        match r {
+            Ok(()) => {
+                self.committed += n;
+                Ok(())
+            }
+            Err(e) => {
+                let cut = self.out.truncate_to(self.committed);
+                let kept = match cut {
+                    Ok(()) => format!("the {} rows before it are kept whole", self.rows),
+                    Err(c) => format!("and the partial row could not be cut off ({c})"),
+                };
+                Err(Error::io(&self.path, std::io::Error::new(e.kind(), format!("writing {what} failed: {e}; {kept}"))))
+            }
+        }
     }
 
     fn flush(&mut self) -> Result<(), Error> {
@@ -219,10 +274,11 @@ impl<W: Write> OutWriter<W> {
             line.push(sep);
             self.fmt.write(v, &mut line);
         }
-        let r = self.put_line(&line).and_then(|_| self.flush());
+        self.put_line(&line)?;
         self.line = line;
+        self.commit(&format!("the row at t = {time:.3} s"))?;
         self.rows += 1;
-        r
+        Ok(())
     }
 
     /// Rows written so far.
@@ -268,8 +324,7 @@ impl OutFile {
     /// and every later non-blank line is a row with one number per name. Fields written as
     /// asterisks (Fortran field overflow) read as NaN. Errors name the file and line.
     pub fn read(path: &Path) -> Result<OutFile, InputError> {
-        let bytes = std::fs::read(path)
-            .map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+        let bytes = crate::input::grammar::read_input(path)?;
         Self::from_bytes(path, &bytes)
     }
 
@@ -320,24 +375,31 @@ impl OutFile {
             None => (String::new(), Vec::new()),
         };
         let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+        // The last row may be torn (a run stopped by a full disk mid-row): it is dropped with
+        // a warning naming the file and line; a bad row anywhere else is an error.
+        let last = (names_at + 2..lines.len()).rev().find(|&i| !lines[i].trim().is_empty());
+        let mut row = Vec::with_capacity(names.len());
         for (i, l) in lines.iter().enumerate().skip(names_at + 2) {
             if l.trim().is_empty() {
                 continue;
             }
             let fields = split(l);
-            if fields.len() != names.len() {
-                return Err(InputError::invalid(
-                    path,
-                    Some(i + 1),
-                    "output row",
-                    format!("has {} values for {} channels", fields.len(), names.len()),
-                ));
-            }
-            for (c, f) in fields.iter().enumerate() {
-                let v = parse_field(f).ok_or_else(|| {
-                    InputError::expected(path, Some(i + 1), &names[c], "real", f)
-                })?;
-                columns[c].push(v);
+            let parsed: Result<(), InputError> = if fields.len() != names.len() {
+                Err(InputError::invalid(path, Some(i + 1), "output row", format!("has {} values for {} channels", fields.len(), names.len())))
+            } else {
+                row.clear();
+                fields.iter().enumerate().try_for_each(|(c, f)| {
+                    let v = parse_field(f).ok_or_else(|| InputError::expected(path, Some(i + 1), &names[c], "real", f))?;
+                    row.push(v);
+                    Ok(())
+                })
+            };
+            match parsed {
+                Ok(()) => row.iter().zip(columns.iter_mut()).for_each(|(v, c)| c.push(*v)),
+                Err(e) if Some(i) == last && i > names_at + 2 => {
+                    log::warn!("{}:{}: the last row is incomplete ({}); it is left out", path.display(), i + 1, e.message);
+                }
+                Err(e) => return Err(e),
             }
         }
         Ok(OutFile { path: path.to_path_buf(), header_lines, title, names, units, columns, tab_delimited, crlf })

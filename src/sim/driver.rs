@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use super::{check_supported, MemorySink, OutFileSink, OutputSink, RunReport};
+use crate::output::guard::{RunLock, Staged};
 use crate::output::calcouts::AllOuts;
 use crate::output::out_file::OutFile;
 
@@ -18,6 +19,9 @@ pub struct RunOptions {
     pub perturbation: Perturbation,
     /// Also keep the output channels in memory at full f64 precision ([`RunOutcome::series`]).
     pub keep_series: bool,
+    /// Set (to the signal's number, e.g. by a SIGINT/SIGTERM handler) to stop the run after
+    /// the current step; the outputs are closed with the rows written so far.
+    pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicUsize>>,
 }
 
 /// What a finished run produced.
@@ -181,9 +185,14 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
             std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))?;
         }
     }
+    // One run per output root at a time; every output goes to NAME.partial and is renamed
+    // into place at the end (output::guard).
+    let _lock = RunLock::acquire(&root, deck_path)?;
+    let mut staged: Vec<Staged> = Vec::new();
     if fst.SumPrint {
-        let fsm = root.with_extension("fsm");
-        crate::output::summary::write_summary(&fsm, &t)?;
+        let fsm = Staged::new(&root.with_extension("fsm"));
+        crate::output::summary::write_summary(fsm.partial(), &t)?;
+        staged.push(fsm);
     }
 
     let p = StructParams::from_turbine(&t);
@@ -217,14 +226,18 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
             params.dynin_min_mean_wind = crate::aero::params::DYNIN_MIN_MEAN_WIND_CURVEFAST;
         }
         let ad = AeroDyn::new(params, crate::inflow::Wind::read(&ad_in.Wind)?, &cfg)?;
-        write_opt(&ad, &root.with_extension("opt"))?;
+        let opt = Staged::new(&root.with_extension("opt"));
+        write_opt(&ad, opt.partial())?;
+        staged.push(opt);
         Some(ad)
     } else {
         None
     };
     let mut forcing = super::deck_forcing::DeckForcing::new(aero, servo, &p, t.conf.FASTHH);
     if let Some(ad) = forcing.aero.as_ref().filter(|ad| ad.writes_elm()) {
-        forcing.elm = Some(open_elm(ad, &root.with_extension("elm"))?);
+        let elm = Staged::new(&root.with_extension("elm"));
+        forcing.elm = Some(open_elm(ad, elm.partial())?);
+        staged.push(elm);
     }
 
     let params = deck.resolve_outputs()?;
@@ -233,15 +246,31 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         .map_err(|e| crate::Error::Input(fst.error("OutFmt", format!("is not a Fortran format: {e}"))))?;
     let header = OutHeader::new(&fst.FTitle, fst.TabDelim, fmt);
     let columns: Vec<OutColumn> = params.iter().map(OutColumn::from).collect();
-    let writer = OutWriter::create(&out_file, &header, &columns)?;
+    let out = Staged::new(&out_file);
+    let writer = OutWriter::create(out.partial(), &header, &columns)?;
+    staged.push(out);
     let memory = opts.keep_series.then(|| MemorySink { channels: params.clone(), ..Default::default() });
     let mut sink = RunSink { file: OutFileSink::new(params, writer), memory };
 
     let cfg = super::RunConfig { DT: fst.DT, TMax: fst.TMax, TStart: fst.TStart, DecFact: fst.DecFact.max(1) as u64, SttsTime: fst.SttsTime };
     let mut sim = super::Simulation::new(p, op, dofs, &q0, &qd0, inputs, cfg)?;
-    let result = sim.run(&mut forcing, &mut sink);
-    let report = result?;
-    let series = sink.memory.map(|m| series_of(m, &out_file, &fst.FTitle));
+    let result = sim.run_until(&mut forcing, &mut sink, opts.stop.as_deref());
+    // Close every output and rename it into place, also after a stop: the final names then
+    // hold this run's rows up to the stop.
+    let RunSink { file, memory } = sink;
+    let closed = file.writer.finish().map(drop);
+    drop(forcing);
+    let committed: crate::Result<Vec<PathBuf>> = staged.into_iter().map(Staged::commit).collect();
+    let report = result.map_err(|e| match e {
+        crate::Error::Sim(mut s) => {
+            s.reason = format!("{}; {} rows kept in {}", s.reason, sim.rows_written(), out_file.display());
+            crate::Error::Sim(s)
+        }
+        e => e,
+    })?;
+    closed?;
+    committed?;
+    let series = memory.map(|m| series_of(m, &out_file, &fst.FTitle));
     Ok(RunOutcome { out_file, report, series })
 }
 

@@ -266,12 +266,32 @@ impl Simulation {
     /// FAST's TimeMarch: steps until the time passes TMax, with a status message every
     /// SttsTime and the closing run-time report. Rows written before an error stay written.
     pub fn run(&mut self, forcing: &mut dyn SimForcing, sink: &mut dyn OutputSink) -> crate::Result<RunReport> {
+        self.run_until(forcing, sink, None)
+    }
+
+    /// Output rows written so far.
+    pub fn rows_written(&self) -> u64 {
+        self.rows
+    }
+
+    /// [`Simulation::run`], stopping after the step in which `stop` becomes non-zero (the
+    /// number of the signal that asked, SIGINT 2 or SIGTERM 15): a SimError naming the time
+    /// reached and the signal.
+    pub fn run_until(&mut self, forcing: &mut dyn SimForcing, sink: &mut dyn OutputSink, stop: Option<&std::sync::atomic::AtomicUsize>) -> crate::Result<RunReport> {
         let start = Instant::now();
         let t_begin = self.time();
         self.last_status = t_begin;
         log::info!("Timestep: {:>8.3} of {} seconds.", t_begin, self.cfg.TMax);
         loop {
             let time = self.step(forcing, sink)?;
+            if let Some(sig) = stop.map(|s| s.load(std::sync::atomic::Ordering::Relaxed)).filter(|&s| s != 0) {
+                let name = match sig {
+                    2 => "SIGINT".to_string(),
+                    15 => "SIGTERM".to_string(),
+                    n => format!("signal {n}"),
+                };
+                return Err(SimError { time, dof: "the time loop".into(), reason: format!("interrupted by {name} (TMax = {} s)", self.cfg.TMax) }.into());
+            }
             if time - self.last_status >= self.cfg.SttsTime {
                 self.last_status = time;
                 let elapsed = start.elapsed().as_secs_f64();

@@ -148,12 +148,8 @@ pub fn is_finished(study: &Study, plan: &Plan, case: &Case) -> bool {
 }
 
 fn read_text(path: &Path) -> Result<String> {
-    let b = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    // Legacy decks are ASCII or Latin-1: map bytes to chars one to one.
-    Ok(match String::from_utf8(b) {
-        Ok(s) => s,
-        Err(e) => e.into_bytes().iter().map(|&c| c as char).collect(),
-    })
+    // Legacy decks are ASCII or Latin-1: bytes map to chars one to one.
+    Ok(crate::input::grammar::read_text_limited(path, crate::input::grammar::MAX_INPUT_FILE)?)
 }
 
 fn write_text(path: &Path, text: &str) -> Result<()> {

@@ -172,8 +172,7 @@ fn key_on_line(text: &str, line: usize) -> String {
 impl Study {
     /// Reads a study file.
     pub fn read(path: &Path) -> Result<Study, InputError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| InputError::invalid(path, None, "study file", format!("cannot be read: {e}")))?;
+        let text = crate::input::grammar::read_text_limited(path, crate::input::grammar::MAX_INPUT_FILE)?;
         Self::parse(path, &text)
     }
 

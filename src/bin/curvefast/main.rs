@@ -16,7 +16,12 @@ mod run;
 mod study;
 
 #[derive(Parser)]
-#[command(name = "curvefast", version, about = "FAST v7 / AeroDyn compatible aeroelastic simulator with swept-blade extensions")]
+#[command(
+    name = "curvefast",
+    version,
+    about = "FAST v7 / AeroDyn compatible aeroelastic simulator with swept-blade extensions",
+    override_usage = "curvefast DECK.fst            (run a deck, as FAST.exe DECK.fst)\n       curvefast <COMMAND> [ARGS]    (check, compare, regress, crunch, ...)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -48,7 +53,22 @@ enum Command {
 const SUBCOMMANDS: &[&str] =
     &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "help"];
 
+/// Output into a closed pipe (`curvefast ... | head`) ends the program quietly with status 0,
+/// as ripgrep does, instead of the panic `println!` raises on EPIPE (Rust ignores SIGPIPE).
+fn quiet_on_broken_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let p = info.payload();
+        let msg = p.downcast_ref::<String>().map(String::as_str).or_else(|| p.downcast_ref::<&str>().copied()).unwrap_or("");
+        if msg.starts_with("failed printing to std") && msg.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default(info)
+    }));
+}
+
 fn main() -> ExitCode {
+    quiet_on_broken_pipe();
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
         .format_timestamp(None)
         .format_target(false)

@@ -3,7 +3,9 @@
 //! legacy_inputs/ and every channel is compared with FAST v7.00.01a's own output in
 //! regression/fast-v7.00.01a/. Per test: the worst normalised error (RMS and maximum of the
 //! difference over the reference channel's range) and its channel. The exit code is non-zero
-//! when a test cannot run or passes 1% RMS / 5% max.
+//! when a test cannot run or some channel passes its tolerance: 1% RMS / 5% max, or 2% / 10%
+//! for the channels of Tests 07-09 that the ensemble classification in
+//! regression/chaotic-channels.tsv lists as chaotic (post::tolerance).
 //!
 //! `--ensemble N` runs each test N + 1 times instead, member k from an initial state perturbed
 //! by k x 1e-6 rad of azimuth (sim::ensemble), and reports how the members score against the reference and
@@ -15,8 +17,9 @@ use std::process::ExitCode;
 
 use curvefast::output::out_file::OutFile;
 use curvefast::post::compare::{compare, CompareOptions};
+use curvefast::post::tolerance::{judge, Classification, CHAOTIC_THRESHOLD, LOOSENED_TESTS};
 use curvefast::sim::driver::{run_deck, RunOptions};
-use curvefast::sim::ensemble::{run_ensemble, Ensemble, EnsembleOptions, PerturbWhat, Spread};
+use curvefast::sim::ensemble::{run_ensemble, Ensemble, EnsembleOptions, PerturbWhat, Spread, Worst};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -45,7 +48,17 @@ pub struct Args {
     /// chaotic.
     #[arg(long, default_value_t = 1e-3, requires = "ensemble")]
     pub chaotic: f64,
+    /// With --ensemble: write the chaotic channels (Tests 07-09 only) to this file, the
+    /// classification the scoreboard reads (regression/chaotic-channels.tsv).
+    #[arg(long, value_name = "FILE", requires = "ensemble")]
+    pub write_classification: Option<PathBuf>,
+    /// The chaotic-channel classification to apply (default: ROOT/regression/chaotic-channels.tsv).
+    #[arg(long, value_name = "FILE")]
+    pub classification: Option<PathBuf>,
 }
+
+/// Where the scoreboard's classification lives, relative to the project root.
+const CLASSIFICATION: &str = "regression/chaotic-channels.tsv";
 
 #[derive(Clone, Copy, clap::ValueEnum)]
 pub enum Perturb {
@@ -66,11 +79,27 @@ struct TestScore {
     max_channel: Option<String>,
     channels: usize,
     wall_s: Option<f64>,
+    /// Channels held to 2% RMS / 10% max (chaotic in the classification).
+    loosened: Vec<String>,
+    /// Channels beyond their tolerance.
+    failing: Vec<String>,
+}
+
+/// A test's score with the tolerance rule applied.
+struct Scored {
+    rms: f64,
+    rms_channel: String,
+    max: f64,
+    max_channel: String,
+    channels: usize,
+    pass: bool,
+    loosened: Vec<String>,
+    failing: Vec<String>,
 }
 
 /// Worst normalised RMS and maximum errors over the channels (post::compare, the default
-/// tolerances and range floors): (rms, its channel, max, its channel, channels, passed).
-fn score(reference: &Path, new: &Path) -> Result<(f64, String, f64, String, usize, bool), String> {
+/// range floors), judged channel by channel with the tolerance rule (post::tolerance).
+fn score(reference: &Path, new: &Path, test: u32, rule: &Classification) -> Result<Scored, String> {
     let r = OutFile::read(reference).map_err(|e| e.to_string())?;
     let n = OutFile::read(new).map_err(|e| e.to_string())?;
     let c = compare(&r, &n, &CompareOptions::default());
@@ -81,18 +110,29 @@ fn score(reference: &Path, new: &Path) -> Result<(f64, String, f64, String, usiz
         }
         return Err(why.join("; "));
     }
-    let (mut rms, mut rc, mut mx, mut mc) = (0.0f64, String::new(), 0.0f64, String::new());
-    for ch in &c.channels {
-        if !(ch.rms_rel <= rms) {
-            rms = ch.rms_rel;
-            rc = ch.name.clone();
-        }
-        if !(ch.max_rel <= mx) {
-            mx = ch.max_rel;
-            mc = ch.name.clone();
-        }
+    let w = Worst::of(&c);
+    let v = judge(&c, test, rule);
+    Ok(Scored {
+        rms: w.rms,
+        rms_channel: w.rms_channel,
+        max: w.max,
+        max_channel: w.max_channel,
+        channels: c.channels.len(),
+        pass: v.pass,
+        loosened: v.loosened.iter().map(|ch| ch.name.clone()).collect(),
+        failing: v.failing.iter().map(|ch| ch.name.clone()).collect(),
+    })
+}
+
+/// The classification to apply: --classification, else ROOT/regression/chaotic-channels.tsv;
+/// without one every channel is held to 1% / 5% (with a warning).
+fn load_rule(args: &Args, root: &Path) -> curvefast::Result<Classification> {
+    let path = args.classification.clone().unwrap_or_else(|| root.join(CLASSIFICATION));
+    if args.classification.is_none() && !path.exists() {
+        log::warn!("{} not found: every channel is held to 1% RMS / 5% max", path.display());
+        return Ok(Classification::default());
     }
-    Ok((rms, rc, mx, mc, c.channels.len(), c.passed()))
+    Classification::read(&path)
 }
 
 fn project_root(arg: &Option<PathBuf>) -> Result<PathBuf, String> {
@@ -133,18 +173,34 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         if !(args.scale.is_finite() && args.scale > 0.0) || members == 0 {
             return Err(curvefast::Error::Unsupported(format!("--ensemble {members} --scale {}: need N >= 1 and a positive scale", args.scale)));
         }
+        if let Some(out) = &args.write_classification {
+            if tests.iter().any(|t| !LOOSENED_TESTS.contains(t)) || args.chaotic != CHAOTIC_THRESHOLD {
+                std::fs::remove_dir_all(&scratch).ok();
+                return Err(curvefast::Error::Unsupported(format!(
+                    "--write-classification {}: the classification is of Tests 07-09 at --chaotic 1e-3 (the scoreboard's rule); use --tests 07,08,09 or a subset",
+                    out.display()
+                )));
+            }
+        }
         let opts = EnsembleOptions { members, what, scale: args.scale, ..Default::default() };
-        let result = ensembles(&tests, &scratch, &refs, &opts, args.chaotic, args.json);
+        let result = ensembles(&tests, &scratch, &refs, &opts, args.chaotic, args.json, args.write_classification.as_deref());
         std::fs::remove_dir_all(&scratch).ok();
         return result;
     }
 
+    let rule = load_rule(&args, &root)?;
+    if !args.json {
+        println!("tolerance: 1% RMS / 5% max of range; 2% / 10% on the chaotic channels of Tests 07-09 listed in {}", rule.path.display());
+        for p in rule.provenance.iter().filter(|p| p.starts_with("written by") || p.starts_with("ensemble")) {
+            println!("  ({p})");
+        }
+    }
     let mut scores = Vec::new();
     let mut failed = false;
     for n in tests {
         let name = format!("Test{n:02}");
         let deck = scratch.join(format!("{name}.fst"));
-        let mut s = TestScore { test: name.clone(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None };
+        let mut s = TestScore { test: name.clone(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None, loosened: Vec::new(), failing: Vec::new() };
         match run_deck(&deck, &RunOptions::default()) {
             Err(e) => {
                 // Linearization (Test14) is reported, not counted as a failure.
@@ -155,11 +211,12 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             }
             Ok(outcome) => {
                 s.wall_s = Some(outcome.report.wall.as_secs_f64());
-                match score(&refs.join(format!("{name}.out")), &outcome.out_file) {
-                    Ok((rms, rc, mx, mc, ch, pass)) => {
-                        failed |= !pass;
-                        s.status = if pass { "pass".into() } else { "fail".into() };
-                        (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(rms), Some(rc), Some(mx), Some(mc), ch);
+                match score(&refs.join(format!("{name}.out")), &outcome.out_file, n, &rule) {
+                    Ok(sc) => {
+                        failed |= !sc.pass;
+                        s.status = if sc.pass { "pass".into() } else { "fail".into() };
+                        (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(sc.rms), Some(sc.rms_channel), Some(sc.max), Some(sc.max_channel), sc.channels);
+                        (s.loosened, s.failing) = (sc.loosened, sc.failing);
                     }
                     Err(m) => {
                         failed = true;
@@ -182,6 +239,12 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
                 ),
                 _ => println!("{name}  {:<5}  {}", s.status, s.message.as_deref().unwrap_or("")),
             }
+            if !s.loosened.is_empty() {
+                println!("        2% RMS / 10% max (chaotic): {}", s.loosened.join(", "));
+            }
+            if !s.failing.is_empty() {
+                println!("        beyond tolerance: {}", s.failing.join(", "));
+            }
         }
         scores.push(s);
     }
@@ -194,7 +257,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
 
 /// `--ensemble`: per test, the ensemble's scores (text or JSON); fails as the scoreboard does
 /// on the unperturbed runs.
-fn ensembles(tests: &[u32], scratch: &Path, refs: &Path, opts: &EnsembleOptions, chaotic: f64, json: bool) -> curvefast::Result<ExitCode> {
+fn ensembles(tests: &[u32], scratch: &Path, refs: &Path, opts: &EnsembleOptions, chaotic: f64, json: bool, write: Option<&Path>) -> curvefast::Result<ExitCode> {
     #[derive(serde::Serialize)]
     struct Entry {
         test: String,
@@ -230,6 +293,30 @@ fn ensembles(tests: &[u32], scratch: &Path, refs: &Path, opts: &EnsembleOptions,
     }
     if json {
         println!("{}", serde_json::to_string_pretty(&entries).unwrap_or_default());
+    }
+    if let Some(path) = write {
+        let done: Vec<(u32, &Ensemble)> =
+            tests.iter().zip(&entries).filter_map(|(&t, e)| e.ensemble.as_ref().map(|en| (t, en))).collect();
+        if done.len() != tests.len() {
+            return Err(curvefast::Error::Unsupported(format!("{} not written: some ensemble failed", path.display())));
+        }
+        let command: Vec<String> = std::env::args().skip(1).collect();
+        let provenance = vec![
+            "Chaotic channels of CertTests 07-09: median member-vs-member RMS above 0.1% of range; `curvefast regress` holds them to 2% RMS / 10% max, every other channel to 1% / 5%.".to_string(),
+            format!("written by: curvefast {}", command.join(" ")),
+            format!(
+                "ensemble: {} members and the unperturbed run, {what}; curvefast {} ({}); tests {}",
+                opts.members,
+                env!("CARGO_PKG_VERSION"),
+                chrono::Utc::now().format("%Y-%m-%d %H:%M UTC"),
+                tests.iter().map(|t| format!("Test{t:02}")).collect::<Vec<_>>().join(" ")
+            ),
+        ];
+        let c = Classification::from_ensembles(&done, provenance);
+        std::fs::write(path, c.render()).map_err(|e| curvefast::Error::io(path, e))?;
+        if !json {
+            println!("{} chaotic channels written to {}", c.channels.len(), path.display());
+        }
     }
     Ok(if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS })
 }
@@ -308,8 +395,8 @@ mod tests {
     #[test]
     fn a_reference_scores_zero_against_itself() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("regression/fast-v7.00.01a/Test10.out");
-        let (rms, _, mx, _, n, pass) = score(&path, &path).unwrap();
-        assert_eq!((rms, mx), (0.0, 0.0));
-        assert!(n > 10 && pass);
+        let s = score(&path, &path, 10, &Classification::default()).unwrap();
+        assert_eq!((s.rms, s.max), (0.0, 0.0));
+        assert!(s.channels > 10 && s.pass && s.loosened.is_empty());
     }
 }

@@ -1,8 +1,12 @@
 //! `curvefast [run] DECK.fst`: runs a deck as `FAST.exe DECK.fst`, writing ROOT.out (and the
-//! summaries) beside it.
+//! summaries) beside it. SIGINT or SIGTERM stops the run after the current step with a
+//! message naming the time reached and the rows kept, the outputs closed (a second SIGINT or
+//! SIGTERM ends the program at once).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
 
 use curvefast::sim::driver::{run_deck, RunOptions};
 
@@ -15,8 +19,38 @@ pub struct Args {
     pub out_dir: Option<PathBuf>,
 }
 
+/// The flag the time loop polls: set to the number of the signal received.
+fn stop_on_signals() -> Option<Arc<AtomicUsize>> {
+    use signal_hook::consts::{SIGINT, SIGTERM, SIGXFSZ};
+    let stop = Arc::new(AtomicUsize::new(0));
+    let twice = Arc::new(AtomicBool::new(false));
+    for sig in [SIGINT, SIGTERM] {
+        // Order matters: the second signal finds the flag set and exits at once.
+        let ok = signal_hook::flag::register_conditional_shutdown(sig, 128 + sig, Arc::clone(&twice)).is_ok()
+            && signal_hook::flag::register(sig, Arc::clone(&twice)).is_ok()
+            && signal_hook::flag::register_usize(sig, Arc::clone(&stop), sig as usize).is_ok();
+        if !ok {
+            log::warn!("cannot handle signal {sig}: an interrupted run stops without a message");
+            return None;
+        }
+    }
+    // A file-size limit (ulimit -f) then makes writes fail like a full disk instead of
+    // killing the run mid-row.
+    let _ = signal_hook::flag::register(SIGXFSZ, Arc::new(AtomicBool::new(false)));
+    Some(stop)
+}
+
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
-    let outcome = run_deck(&args.deck, &RunOptions { out_dir: args.out_dir, ..Default::default() })?;
+    let stop = stop_on_signals();
+    let result = run_deck(&args.deck, &RunOptions { out_dir: args.out_dir, stop: stop.clone(), ..Default::default() });
+    let signal = stop.as_ref().map_or(0, |s| s.load(Ordering::Relaxed));
+    let outcome = match result {
+        Err(e) if signal != 0 => {
+            eprintln!("curvefast: {e}");
+            return Ok(ExitCode::from((128 + signal).min(255) as u8));
+        }
+        r => r?,
+    };
     let r = &outcome.report;
     println!(
         "{}: {:.3} s simulated in {:.3} s ({:.1}x real time), {} rows written to {}",
