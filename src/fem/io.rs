@@ -44,7 +44,17 @@ pub struct FemInput {
     /// 1-based lines of BldFile and ADFile (for errors found later).
     pub bld_line: usize,
     pub ad_line: usize,
+    /// 1-based lines of RotSpeed and NModes (for errors found once the model is built).
+    pub rot_speed_line: usize,
+    pub n_modes_line: usize,
 }
+
+/// The most elements CurveFEM takes (NElem): the eigen-solve is dense, and 500 elements
+/// (3000 DOFs) already take minutes.
+pub const MAX_NELEM: i64 = 500;
+/// The largest rotor speed CurveFEM takes (rpm): past it centrifugal stiffening swamps the
+/// blade's own stiffness and no turbine turns that fast.
+pub const MAX_ROT_SPEED_RPM: f64 = 1.0e4;
 
 /// Reads a CurveFEM input file; errors name the file, line and variable.
 pub fn read_input(path: &Path) -> Result<FemInput, InputError> {
@@ -76,8 +86,8 @@ pub fn parse_input(src: &SourceFile) -> Result<FemInput, InputError> {
         return Err(c.error("TipRad", format!("must exceed HubRad ({HubRad} m), found {TipRad}")));
     }
     let n = c.int("NElem")?;
-    if !(0..=5000).contains(&n) {
-        return Err(c.error("NElem", format!("must be 0 (AeroDyn nodes) or 1-5000, found {n}")));
+    if !(0..=MAX_NELEM).contains(&n) {
+        return Err(c.error("NElem", format!("must be 0 (AeroDyn nodes) or 1-{MAX_NELEM}, found {n}")));
     }
     let ad = c.string("ADFile")?;
     let ad_line = c.last_line_no();
@@ -90,9 +100,13 @@ pub fn parse_input(src: &SourceFile) -> Result<FemInput, InputError> {
         None
     };
     let rs = c.string("RotSpeed")?;
+    let rot_speed_line = c.last_line_no();
     let mut RotSpeed = Vec::new();
     for tok in rs.split([' ', ',', '\t', ';']).filter(|t| !t.is_empty()) {
         match parse_real(tok) {
+            Some(v) if v > MAX_ROT_SPEED_RPM => {
+                return Err(c.error("RotSpeed", format!("{tok} rpm is beyond the {MAX_ROT_SPEED_RPM} rpm CurveFEM takes")));
+            }
             Some(v) if v >= 0.0 => RotSpeed.push(v),
             _ => return Err(c.expected("RotSpeed", "list of rotor speeds >= 0 in rpm", tok)),
         }
@@ -109,8 +123,12 @@ pub fn parse_input(src: &SourceFile) -> Result<FemInput, InputError> {
         return Err(c.error("PreCone", format!("must lie in (-90, 90) deg, found {cone}")));
     }
     let nm = c.int("NModes")?;
+    let n_modes_line = c.last_line_no();
     if nm < 1 {
         return Err(c.error("NModes", format!("must be at least 1, found {nm}")));
+    }
+    if n > 0 && nm > 6 * n {
+        return Err(c.error("NModes", format!("{nm} exceeds the {} degrees of freedom of {n} elements (6 per element)", 6 * n)));
     }
     let Gyro = c.logical("Gyro")?;
     let ob = c.string("OutBlade")?;
@@ -131,6 +149,8 @@ pub fn parse_input(src: &SourceFile) -> Result<FemInput, InputError> {
         OutBlade,
         bld_line,
         ad_line,
+        rot_speed_line,
+        n_modes_line,
     })
 }
 
@@ -172,18 +192,44 @@ pub fn build_model(input: &FemInput, blade: &BladeFile) -> Result<Model> {
     Ok(blade_model(blade, input.HubRad, input.TipRad, &stations)?)
 }
 
+/// The modes at one rotor speed; matrices or modes that are not finite (absurd inputs) are
+/// refused, naming the rotor speed's line.
 fn solve_case(model: &Model, input: &FemInput, rpm: f64, n: usize) -> Result<Vec<Mode>> {
     let w = rotation_vector(rpm, input.BlPitch, input.PreCone);
     let sys = assemble(model, &w)?;
+    let bad = |what: &str| {
+        Error::Input(InputError::invalid(
+            &input.path,
+            Some(input.rot_speed_line),
+            "RotSpeed",
+            format!("at {rpm} rpm {what} (check the blade file's section properties and the rotor speed)"),
+        ))
+    };
+    if sys.m.iter().chain(sys.stiffness().iter()).any(|v| !v.is_finite()) {
+        return Err(bad("the mass or stiffness matrix is not finite"));
+    }
     let form = if input.Gyro { Formulation::Gyroscopic } else { Formulation::Real };
     let raw = eigen(model, &sys, form, n)?;
-    Ok(finish(model, &sys, raw))
+    let modes = finish(model, &sys, raw);
+    if modes.iter().any(|m| !m.frequency_hz.is_finite() || m.shape.iter().flatten().any(|v| !v.is_finite())) {
+        return Err(bad("some mode's frequency or shape is not finite"));
+    }
+    Ok(modes)
 }
 
 /// Runs every rotor speed of the input.
 pub fn run(input: &FemInput) -> Result<FemRun> {
     let blade = BladeFile::read(&input.BldFile)?;
     let model = build_model(input, &blade)?;
+    let free = super::solve::free_dofs(&model).len();
+    if input.NModes > free {
+        return Err(Error::Input(InputError::invalid(
+            &input.path,
+            Some(input.n_modes_line),
+            "NModes",
+            format!("{} exceeds the {free} degrees of freedom of the model ({} elements)", input.NModes, model.elements.len()),
+        )));
+    }
     let mut cases = Vec::new();
     for &rpm in &input.RotSpeed {
         cases.push(Case { rpm, modes: solve_case(&model, input, rpm, input.NModes)? });

@@ -10,7 +10,7 @@
 //!   beside the final name (readable while the run goes, e.g. with `tail -f`) and renamed into
 //!   place when the run ends, also when it stops early (divergence, signal, write error), so
 //!   that the final name holds one run's output or the previous file, never a mix. A run that
-//!   dies without ending (SIGKILL, power loss) leaves `NAME.partial`.
+//!   dies without ending (SIGKILL, power loss, a panic) leaves `NAME.partial`.
 //!
 //! Both together: the lock keeps two runs out of one `.partial`, the rename keeps a reader of
 //! the final name from ever seeing a half-written file.
@@ -132,8 +132,14 @@ impl Staged {
 }
 
 impl Drop for Staged {
+    /// A run that ends with an error before committing (an input refused after the `.fsm` was
+    /// written) still puts what it wrote in place, as FAST leaves it; a panicking one keeps
+    /// the partial file under its own name and says so.
     fn drop(&mut self) {
-        if !self.committed && self.partial.exists() {
+        if self.committed || !self.partial.exists() {
+            return;
+        }
+        if std::thread::panicking() || std::fs::rename(&self.partial, &self.final_path).is_err() {
             log::warn!("{} was not finished: what was written is kept in {}", self.final_path.display(), self.partial.display());
         }
     }

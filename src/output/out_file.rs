@@ -544,11 +544,60 @@ mod tests {
         }
     }
 
+    /// A sink that takes `room` bytes, the last write partly, then fails as a full disk does.
+    struct Full {
+        data: Vec<u8>,
+        room: usize,
+    }
+    impl Write for Full {
+        fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+            let n = b.len().min(self.room - self.data.len());
+            if n == 0 {
+                return Err(std::io::Error::new(std::io::ErrorKind::StorageFull, "no space left on device"));
+            }
+            self.data.extend_from_slice(&b[..n]);
+            Ok(n)
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    impl RowSink for Full {
+        fn truncate_to(&mut self, len: u64) -> std::io::Result<()> {
+            self.data.truncate(len as usize);
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_full_sink_keeps_whole_rows_only() {
+        let mut w = OutWriter::from_writer(Full { data: Vec::new(), room: 900 }, Path::new("x.out"), &header(true, true), &cols()).unwrap();
+        let mut err = None;
+        for k in 0..100 {
+            if let Err(e) = w.write_row(0.01 * k as f64, &[18.31, 1234.5]) {
+                err = Some(e.to_string());
+                break;
+            }
+        }
+        let e = err.expect("the sink fills up");
+        assert!(e.contains("x.out") && e.contains("the row at t = ") && e.contains("kept whole"), "{e}");
+        let rows = w.rows();
+        let data = w.finish().unwrap().data;
+        assert!(data.ends_with(b"\r\n"));
+        let f = OutFile::from_bytes(Path::new("x.out"), &data).unwrap();
+        assert_eq!(f.rows(), rows);
+        assert!(rows > 2);
+    }
+
     #[test]
     fn reader_errors_name_the_line() {
-        let text = "\nTitle\n Time  A  B\n (s) (m) (m)\n 0.0 1.0 2.0\n 0.1 1.0\n";
+        let text = "\nTitle\n Time  A  B\n (s) (m) (m)\n 0.0 1.0 2.0\n 0.1 1.0\n 0.2 1.0 2.0\n";
         let e = OutFile::from_bytes(Path::new("bad.out"), text.as_bytes()).unwrap_err();
         assert_eq!(e.line, Some(6));
+        // The same short row last is a torn write: left out (with a warning).
+        let text = "\nTitle\n Time  A  B\n (s) (m) (m)\n 0.0 1.0 2.0\n 0.1 1.0 2.0\n 0.2 1.";
+        let f = OutFile::from_bytes(Path::new("torn.out"), text.as_bytes()).unwrap();
+        assert_eq!(f.time(), &[0.0, 0.1]);
         assert!(e.to_string().starts_with("bad.out:6: output row has 2 values for 3 channels"), "{e}");
         let text = "Time history title\n\nTime A\n(s) (m)\n0.0 x1\n";
         let e = OutFile::from_bytes(Path::new("bad.out"), text.as_bytes()).unwrap_err();
