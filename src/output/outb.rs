@@ -173,8 +173,7 @@ impl<'a> Bytes<'a> {
 
 impl OutbFile {
     pub fn read(path: &Path) -> Result<OutbFile, InputError> {
-        let bytes = std::fs::read(path)
-            .map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+        let bytes = crate::input::grammar::read_input(path)?;
         Self::from_bytes(path, &bytes)
     }
 
