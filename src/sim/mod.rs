@@ -17,6 +17,7 @@
 
 pub mod deck_forcing;
 pub mod driver;
+pub mod nrel5mw;
 pub mod ensemble;
 
 use std::time::{Duration, Instant};

@@ -186,6 +186,10 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         scores.push(s);
     }
     std::fs::remove_dir_all(&scratch).ok();
+    if args.tests.is_empty() {
+        failed |= nrel5mw(&root, &scratch, args.json, &mut scores);
+        std::fs::remove_dir_all(&scratch).ok();
+    }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&scores).unwrap_or_default());
     }
@@ -312,4 +316,61 @@ mod tests {
         assert_eq!((rms, mx), (0.0, 0.0));
         assert!(n > 10 && pass);
     }
+}
+
+/// The NREL 5 MW cases (sim::nrel5mw) against FAST v7.02's outputs in
+/// regression/fast-v7.02-nrel5mw/, when the deck is found in the shared data; said loudly when
+/// it is not. Returns whether a case failed.
+fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>) -> bool {
+    use curvefast::sim::nrel5mw;
+    let Some(deck) = nrel5mw::find_deck(root) else {
+        let looked: Vec<String> = nrel5mw::deck_candidates(root).iter().map(|p| p.display().to_string()).collect();
+        eprintln!(
+            "*** NREL 5 MW deck ({}) not found in {}: its {} cases were NOT run ***",
+            nrel5mw::PRIMARY,
+            looked.join(", "),
+            nrel5mw::CASES.len()
+        );
+        return false;
+    };
+    let refs = root.join("regression/fast-v7.02-nrel5mw");
+    let mut failed = false;
+    for (case, _) in nrel5mw::CASES {
+        let name = format!("5MW_{case}");
+        let mut s = TestScore { test: name.clone(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None };
+        let dir = scratch.join(&name);
+        let run = nrel5mw::prepare(&deck, &refs.join("inputs"), case, &dir).and_then(|fst| run_deck(&fst, &RunOptions::default()));
+        match run.map_err(|e| e.to_string()).and_then(|o| {
+            s.wall_s = Some(o.report.wall.as_secs_f64());
+            score(&refs.join(format!("{name}.out")), &o.out_file)
+        }) {
+            Ok((rms, rc, mx, mc, ch, pass)) => {
+                failed |= !pass;
+                s.status = if pass { "pass".into() } else { "fail".into() };
+                (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(rms), Some(rc), Some(mx), Some(mc), ch);
+            }
+            Err(m) => {
+                failed = true;
+                s.status = "error".into();
+                s.message = Some(m);
+            }
+        }
+        if !json {
+            match (s.rms, s.max) {
+                (Some(r), Some(m)) => println!(
+                    "{name:<13} {:<5}  RMS {:>8.4}% ({})  max {:>8.4}% ({})  {} channels",
+                    s.status,
+                    100.0 * r,
+                    s.rms_channel.as_deref().unwrap_or(""),
+                    100.0 * m,
+                    s.max_channel.as_deref().unwrap_or(""),
+                    s.channels
+                ),
+                _ => println!("{name}  {:<5}  {}", s.status, s.message.as_deref().unwrap_or("")),
+            }
+        }
+        std::fs::remove_dir_all(&dir).ok();
+        scores.push(s);
+    }
+    failed
 }

@@ -1,0 +1,117 @@
+//! The NREL 5 MW onshore deck (FAST v7.02, `NRELOffshrBsline5MW_Onshore/` of the public
+//! old-NWTC/FAST repository) as comparison cases against FAST v7.02 built from source.
+//!
+//! The deck itself is not in this repository; it is looked for in the shared data folder
+//! ([`find_deck`]). Each case is the deck with the built-in controllers of a standard FAST v7
+//! build: the simple variable-speed controller with the 5 MW report's values (VSContrl 1,
+//! VS_RtGnSp 1161.963 rpm, VS_RtTq 43093.55 N·m, VS_Rgn2K 0.0255764 N·m/rpm², VS_SlPc 10 %)
+//! and PitchCntrl_ACH (PCMode 1, as the deck has it) with a `Pitch.ipt` holding the 5 MW
+//! gains; 90 s (TMax), no ADAMS dataset (ADAMSPrep 1), and a hub-height wind file of this
+//! project (`regression/fast-v7.02-nrel5mw/inputs/`). Everything else is the deck unchanged.
+
+use std::path::{Path, PathBuf};
+
+/// The cases: name and wind file.
+pub const CASES: [(&str, &str); 3] = [("steady12", "steady12.hh"), ("steady8", "steady8.hh"), ("gust", "gust.hh")];
+
+/// The deck's primary file name.
+pub const PRIMARY: &str = "NRELOffshrBsline5MW_Onshore.fst";
+
+/// Where the deck is looked for: `$CURVEFAST_SHARED/legacy/fast-v7.02-nrel5mw`,
+/// `/work/shared/legacy/fast-v7.02-nrel5mw`, and `../shared/legacy/fast-v7.02-nrel5mw` beside
+/// `root` (CI's copy of shared/ next to the clone).
+pub fn deck_candidates(root: &Path) -> Vec<PathBuf> {
+    let sub = "legacy/fast-v7.02-nrel5mw";
+    let mut v = Vec::new();
+    if let Some(s) = std::env::var_os("CURVEFAST_SHARED") {
+        v.push(PathBuf::from(s).join(sub));
+    }
+    v.push(PathBuf::from("/work/shared").join(sub));
+    if let Some(parent) = root.parent() {
+        v.push(parent.join("shared").join(sub));
+    }
+    v
+}
+
+/// The first candidate folder holding the deck's primary file.
+pub fn find_deck(root: &Path) -> Option<PathBuf> {
+    deck_candidates(root).into_iter().find(|d| d.join(PRIMARY).is_file())
+}
+
+/// `text` with the value (first item) of the line labelled `label` replaced by `value`.
+fn set_value(text: &str, label: &str, value: &str) -> Result<String, String> {
+    let mut done = false;
+    let out: Vec<String> = text
+        .split_inclusive('\n')
+        .map(|l| {
+            let items = crate::input::grammar::items(l);
+            // The label is the 2nd item, or later where extra values precede it (the 5 MW
+            // AeroDyn file's WindFile line names two files).
+            if !done && items.iter().skip(1).any(|i| !i.quoted && i.text.eq_ignore_ascii_case(label)) {
+                done = true;
+                let rest = &l[l.find(label).unwrap_or(0)..];
+                format!("{value:<12}{rest}")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    if done {
+        Ok(out.concat())
+    } else {
+        Err(format!("no {label} line"))
+    }
+}
+
+fn latin1(p: &Path) -> crate::Result<String> {
+    Ok(std::fs::read(p).map_err(|e| crate::Error::io(p, e))?.iter().map(|&b| b as char).collect())
+}
+
+fn write_latin1(p: &Path, s: &str) -> crate::Result<()> {
+    std::fs::write(p, s.chars().map(|c| c as u8).collect::<Vec<u8>>()).map_err(|e| crate::Error::io(p, e))
+}
+
+/// Writes case `case` (one of [`CASES`]) into `out_dir`: a copy of the deck with the edits of
+/// the module doc, the wind file and `Pitch.ipt` from `inputs`. Returns the primary file.
+pub fn prepare(deck: &Path, inputs: &Path, case: &str, out_dir: &Path) -> crate::Result<PathBuf> {
+    let (_, wind) = CASES
+        .iter()
+        .find(|(c, _)| *c == case)
+        .ok_or_else(|| crate::Error::Unsupported(format!("no NREL 5 MW case \"{case}\"")))?;
+    crate::input::paths::copy_tree(deck, out_dir).map_err(|e| crate::Error::io(out_dir, e))?;
+    for (from, to) in [(inputs.join(wind), out_dir.join("wind.hh")), (inputs.join("Pitch.ipt"), out_dir.join("Pitch.ipt"))] {
+        std::fs::copy(&from, &to).map_err(|e| crate::Error::io(&from, e))?;
+    }
+    let bad = |e: String| crate::Error::Unsupported(format!("{}: {e}", deck.display()));
+    let mut fst = latin1(&deck.join(PRIMARY))?;
+    for (label, value) in [
+        ("TMax", "90.0"),
+        ("ADAMSPrep", "1"),
+        ("VSContrl", "1"),
+        ("VS_RtGnSp", "1161.963"),
+        ("VS_RtTq", "43093.55"),
+        ("VS_Rgn2K", "0.0255764"),
+        ("VS_SlPc", "10.0"),
+    ] {
+        fst = set_value(&fst, label, value).map_err(bad)?;
+    }
+    let primary = out_dir.join(format!("5MW_{case}.fst"));
+    write_latin1(&primary, &fst)?;
+    let ad_name = "NRELOffshrBsline5MW_AeroDyn.ipt";
+    let ad = set_value(&latin1(&deck.join(ad_name))?, "WindFile", "\"wind.hh\"").map_err(bad)?;
+    write_latin1(&out_dir.join(ad_name), &ad)?;
+    Ok(primary)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn set_value_replaces_the_labelled_line_only() {
+        let t = "x\r\n 630.0      TMax        - Total run time (s)\r\n   0.0125   DT          - step\r\n";
+        let s = super::set_value(t, "TMax", "90.0").unwrap();
+        assert_eq!(s, "x\r\n90.0        TMax        - Total run time (s)\r\n   0.0125   DT          - step\r\n");
+        assert!(super::set_value(t, "VSContrl", "1").is_err());
+        let w = "\"L:\\a b\\c.wnd\"  \"WindData\\x\"   WindFile    - Name\r\n";
+        assert_eq!(super::set_value(w, "WindFile", "\"wind.hh\"").unwrap(), "\"wind.hh\"   WindFile    - Name\r\n");
+    }
+}
