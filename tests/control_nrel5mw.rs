@@ -5,7 +5,7 @@
 //! Neither the deck nor DISCON.f90 nor ROSCO's DISCON.IN may live in this repository (fetched
 //! files); they are looked up under shared/ (CI: ../shared beside the clone; locally
 //! /work/shared, or `CURVEFAST_SHARED`):
-//!   shared/nrel5mw/                 the Onshore folder as published (the .fst, .dat, .ipt,
+//!   shared/legacy/fast-v7.02-nrel5mw/                 the Onshore folder as published (the .fst, .dat, .ipt,
 //!                                   AeroData/, DISCON.f90)
 //!   shared/rosco/NREL-5MW/          DISCON.IN and Cp_Ct_Cq.NREL5MW.txt of NREL/ROSCO's
 //!                                   Examples/Test_Cases/NREL-5MW
@@ -107,7 +107,7 @@ fn discon_lib(deck_dir: &Path, tag: &str) -> Option<PathBuf> {
 
 #[test]
 fn nrel5mw_with_its_discon_reaches_rated_power_at_12_and_stays_below_at_8() {
-    let Some(src) = find("nrel5mw") else { return };
+    let Some(src) = find("legacy/fast-v7.02-nrel5mw") else { return };
     let Some(lib) = discon_lib(&src, "rated") else { return };
     let spec = ControllerSpec::from_arg(&lib.to_string_lossy());
     let o = run(&deck(&src, "discon12", 12.0), spec.clone());
@@ -122,7 +122,7 @@ fn nrel5mw_with_its_discon_reaches_rated_power_at_12_and_stays_below_at_8() {
 
 #[test]
 fn nrel5mw_with_rosco_from_pypi_reaches_rated_power_at_12() {
-    let Some(src) = find("nrel5mw") else { return };
+    let Some(src) = find("legacy/fast-v7.02-nrel5mw") else { return };
     let Some(infile) = find("rosco/NREL-5MW/DISCON.IN") else { return };
     let lib = std::env::var("ROSCO_LIB").ok().map(PathBuf::from).or_else(|| {
         let o = Command::new("python3").args(["-c", "import importlib.util, os; s = importlib.util.find_spec('rosco'); print(os.path.join(s.submodule_search_locations[0], 'lib', 'libdiscon.so'))"]).output().ok()?;
@@ -146,7 +146,7 @@ fn nrel5mw_with_rosco_from_pypi_reaches_rated_power_at_12() {
 #[test]
 fn nrel5mw_with_its_discon_matches_fast_v702_with_the_same_discon() {
     use curvefast::post::compare::{compare, CompareOptions};
-    let Some(src) = find("nrel5mw") else { return };
+    let Some(src) = find("legacy/fast-v7.02-nrel5mw") else { return };
     let Some(lib) = discon_lib(&src, "fast702") else { return };
     let refs = Path::new(env!("CARGO_MANIFEST_DIR")).join("regression/fast-v7.02-nrel5mw-discon");
     let mut report = Vec::new();
