@@ -9,3 +9,4 @@ pub mod rainflow;
 pub mod stats;
 pub mod crunch;
 pub mod plot;
+pub mod spectra;
