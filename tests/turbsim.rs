@@ -496,3 +496,53 @@ fn walk(d: &Path) -> Vec<PathBuf> {
     }
     v
 }
+
+/// `curvefast crunch` and `plot` on generated wind files (.bts, .wnd + .sum, .hh): hub
+/// statistics agree between the three, the plot draws the PSDs with the target from the `.inp`
+/// beside the files, and the hub-point u PSD lies on the Kaimal target (Welch, 15 segments).
+#[test]
+fn wind_files_crunch_and_plot() {
+    let tmp = std::env::temp_dir().join(format!("cf_turbsim_wind_{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let text = v200("4711", "7", 5, 5, 0.1, 250.0, "240", 80.0, 60.0, "IECKAI", "1-ED3", "B", "NTM", 12.0, [true, true, true, false], 0);
+    let inp = tmp.join("w.inp");
+    std::fs::write(&inp, &text).unwrap();
+    let exe = env!("CARGO_BIN_EXE_curvefast");
+    let ok = |args: &[&str]| {
+        let o = std::process::Command::new(exe).args(args).output().unwrap();
+        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    ok(&["turbsim", inp.to_str().unwrap()]);
+    let files: Vec<String> = ["bts", "wnd", "hh"].iter().map(|e| tmp.join(format!("w.{e}")).display().to_string()).collect();
+    let js: serde_json::Value = serde_json::from_str(&ok(&["crunch", "--json", &files[0], &files[1], &files[2]])).unwrap();
+    let (b, w, h) = (&js[0]["components"], &js[1]["components"], &js[2]["components"]);
+    for c in ["u", "v", "w"] {
+        for k in ["mean", "std", "skewness", "kurtosis"] {
+            let (x, y) = (b[c][k].as_f64().unwrap(), w[c][k].as_f64().unwrap());
+            assert!((x - y).abs() < 2e-3 * (1.0 + x.abs()), "{c} {k}: bts {x} wnd {y}");
+        }
+    }
+    let u = b["u"]["mean"].as_f64().unwrap();
+    assert!((u - 12.0).abs() < 0.5, "hub mean u {u}");
+    assert!((h["HorSpd"]["mean"].as_f64().unwrap() - u).abs() < 0.5);
+    assert!((h["VZ"]["std"].as_f64().unwrap() - b["w"]["std"].as_f64().unwrap()).abs() < 1e-2);
+    let svg = tmp.join("w.svg");
+    ok(&["plot", &files[0], "-o", svg.to_str().unwrap()]);
+    let s = std::fs::read_to_string(&svg).unwrap();
+    assert!(s.contains("target IEC Kaimal") && s.contains("u coherence") && s.contains("IEC r = "), "plot lacks the targets");
+    // The PSD estimate itself against the target, through the library.
+    let p = Params::from_input(&TurbSimInput::read(&inp).unwrap()).unwrap();
+    let ff = FullFieldWind::read(&tmp.join("w.bts")).unwrap();
+    let x: Vec<f64> = (0..ff.NFFSteps).map(|it| ff.velocity(it, ff.NZGrids / 2, ff.NYGrids / 2)[0]).collect();
+    let l = curvefast::post::spectra::segment_length(x.len(), 8);
+    let est = curvefast::post::spectra::psd(&x, ff.FFDTime, l, curvefast::post::spectra::Window::Hann);
+    let mut q = p.clone();
+    q.grid.freq = est.f[1..].to_vec();
+    let t = &target_spectra(&q)[0];
+    // Log-averaged ratio over the band 0.1 Hz - 2 Hz: within 20 % (15 segments per bin).
+    let r: Vec<f64> = est.f[1..].iter().zip(&est.s[1..]).zip(t).filter(|((f, _), _)| (0.1..2.0).contains(*f)).map(|((_, s), t)| (s / t).ln()).collect();
+    let m = (r.iter().sum::<f64>() / r.len() as f64).exp();
+    assert!((m - 1.0).abs() < 0.2, "PSD / Kaimal = {m}");
+    let _ = std::fs::remove_dir_all(&tmp);
+}

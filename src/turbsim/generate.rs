@@ -190,15 +190,34 @@ fn coefficients(p: &Params, c: usize, k: usize, s: f64, dist: &[f64], ph: &[f64]
     Ok(out)
 }
 
+/// Wall times (s) of the stages of [`generate_timed`].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Timing {
+    /// Random phases.
+    pub phases_s: f64,
+    /// Coherence matrices, their Cholesky factors and the Fourier coefficients (all frequencies).
+    pub cholesky_s: f64,
+    /// Inverse FFTs of all points.
+    pub fft_s: f64,
+}
+
 /// Generates the zero-mean turbulence along the mean flow (TurbSim up to `ScaleTimeSeries`).
 pub fn generate(p: &Params) -> Result<(Field, Harvest), String> {
+    generate_timed(p).map(|(f, h, _)| (f, h))
+}
+
+/// [`generate`], also reporting the wall time of its stages.
+pub fn generate_timed(p: &Params) -> Result<(Field, Harvest, Timing), String> {
+    let mut timing = Timing::default();
     let g = &p.grid;
     let n = g.npoints();
     let nf = g.num_freq;
     let nt = g.num_steps;
     let spectra = target_spectra(p);
     let half_df = 0.5 * g.freq[0];
+    let t0 = std::time::Instant::now();
     let (ph, harvest) = phases(p);
+    timing.phases_s = t0.elapsed().as_secs_f64();
     // Packed distances |r_i - r_j|, column j from row j down.
     let mut dist = Vec::with_capacity(n * (n + 1) / 2);
     for j in 0..n {
@@ -208,17 +227,20 @@ pub fn generate(p: &Params) -> Result<(Field, Harvest), String> {
     }
     let mut field = Field { npoints: n, nsteps: nt, v: vec![0.0; 3 * n * nt] };
     if p.model == SpecModel::None {
-        return Ok((field, harvest));
+        return Ok((field, harvest, timing));
     }
     let mut planner = RealFftPlanner::<f64>::new();
     let fft = planner.plan_fft_inverse(nt);
     for c in 0..3 {
+        let t0 = std::time::Instant::now();
         // Per frequency (in parallel): the coefficients of all points.
         // The Nyquist term is dropped below, so its factorisation is skipped.
         let coeffs: Vec<Vec<(f64, f64)>> = (0..nf - 1)
             .into_par_iter()
             .map(|k| coefficients(p, c, k, spectra[c][k] * half_df, &dist, &ph))
             .collect::<Result<_, _>>()?;
+        timing.cholesky_s += t0.elapsed().as_secs_f64();
+        let t0 = std::time::Instant::now();
         // Per point: FFTPACK RFFTB of [0, Re1, Im1, ..., Re_{nf-1}, Im_{nf-1}, 0] (the Nyquist
         // term zeroed as TurbSim does), i.e. x_t = 2 Σ (Re_k cos - Im_k sin)(2π k t / N).
         let chunks: Vec<Vec<f64>> = (0..n)
@@ -240,8 +262,9 @@ pub fn generate(p: &Params) -> Result<(Field, Harvest), String> {
         for (j, x) in chunks.into_iter().enumerate() {
             field.series_mut(c, j).copy_from_slice(&x);
         }
+        timing.fft_s += t0.elapsed().as_secs_f64();
     }
-    Ok((field, harvest))
+    Ok((field, harvest, timing))
 }
 
 /// Sigma statistics for `TimeSeriesScaling_IEC` (mean-removed, over all FFT steps).

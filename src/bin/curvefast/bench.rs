@@ -22,6 +22,39 @@ pub struct Args {
     /// source tree this program was built from).
     #[arg(long)]
     pub root: Option<PathBuf>,
+    /// Time the turbulence generator on TurbSim input files instead (comma separated), e.g.
+    /// `benches/turbsim/small.inp,benches/turbsim/31x31_600s.inp`: wall time of generating the
+    /// field (no files written), split into phases, coherence + Cholesky and FFT.
+    #[arg(long, value_delimiter = ',')]
+    pub turbsim: Vec<PathBuf>,
+}
+
+fn bench_turbsim(files: &[PathBuf]) -> curvefast::Result<ExitCode> {
+    use curvefast::turbsim::{generate, params::Params};
+    println!("threads: {}", rayon::current_num_threads());
+    for f in files {
+        let inp = curvefast::input::turbsim::TurbSimInput::read(f)?;
+        let t0 = std::time::Instant::now();
+        let p = Params::from_input(&inp)?;
+        let (mut field, _, t) = generate::generate_timed(&p).map_err(curvefast::Error::Unsupported)?;
+        generate::scale_iec(&p, &mut field);
+        let total = t0.elapsed().as_secs_f64();
+        let g = &p.grid;
+        println!(
+            "{}: {}x{} grid, {} points, {} steps, {} frequencies: {:.3} s wall (phases {:.3} s, coherence+Cholesky {:.3} s, FFT {:.3} s)",
+            f.display(),
+            g.ny,
+            g.nz,
+            g.npoints(),
+            g.num_steps,
+            g.num_freq,
+            total,
+            t.phases_s,
+            t.cholesky_s,
+            t.fft_s
+        );
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 /// CPU time consumed by the calling thread (ns), where the OS reports it.
@@ -31,6 +64,9 @@ fn thread_cpu_ns() -> Option<u64> {
 }
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
+    if !args.turbsim.is_empty() {
+        return bench_turbsim(&args.turbsim);
+    }
     let root = [args.root.clone(), std::env::current_dir().ok(), Some(PathBuf::from(env!("CARGO_MANIFEST_DIR")))]
         .into_iter()
         .flatten()

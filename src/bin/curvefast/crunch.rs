@@ -9,7 +9,8 @@ use curvefast::post::crunch::{crunch, to_json, write_sts, CrunchOptions};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// FAST `.out` files.
+    /// FAST `.out` files, or wind files (`.bts`, `.wnd`, `.hh`: hub-point mean, std, TI,
+    /// skewness, kurtosis per component).
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Wöhler exponents for the damage-equivalent loads, e.g. `4,10`.
@@ -36,6 +37,10 @@ pub struct Args {
 }
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
+    if args.files.iter().all(|f| crate::wind::is_wind_file(f)) {
+        crate::wind::crunch(&args.files, args.json)?;
+        return Ok(ExitCode::SUCCESS);
+    }
     let mut ultimate = BTreeMap::new();
     for u in &args.ultimate {
         let parsed = u.split_once('=').and_then(|(k, v)| v.trim().parse::<f64>().ok().map(|v| (k.trim().to_string(), v)));

@@ -15,6 +15,7 @@ mod regress;
 mod run;
 mod study;
 mod turbsim;
+mod wind;
 
 #[derive(Parser)]
 #[command(name = "curvefast", version, about = "FAST v7 / AeroDyn compatible aeroelastic simulator with swept-blade extensions")]

@@ -9,11 +9,12 @@ use curvefast::post::plot::{Chart, Figure, Series};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// `.out` files to draw.
+    /// `.out` files to draw, or wind files (`.bts`, `.wnd`, `.hh`): hub-point PSDs of u, v, w
+    /// against the target spectrum and u coherence against the IEC curve.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Channels, comma separated or repeated (one panel each).
-    #[arg(long, short = 'c', value_delimiter = ',', required = true)]
+    #[arg(long, short = 'c', value_delimiter = ',')]
     pub channels: Vec<String>,
     /// Output file(s): .svg or .png by extension (default: the first file's name with .svg).
     #[arg(long, short = 'o')]
@@ -30,9 +31,26 @@ pub struct Args {
     /// Height of each panel (pixels).
     #[arg(long, default_value_t = 300)]
     pub height: u32,
+    /// Wind files: the TurbSim input file that defines the target (default: the wind file's
+    /// name with `.inp`, when it exists).
+    #[arg(long)]
+    pub inp: Option<PathBuf>,
+    /// Wind files: number of Welch segment lengths in the record (Hann, 50 % overlap).
+    #[arg(long, default_value_t = 8)]
+    pub segments: usize,
 }
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
+    if args.files.iter().all(|f| crate::wind::is_wind_file(f)) {
+        let mut panels = Vec::new();
+        for f in &args.files {
+            panels.extend(crate::wind::panels(f, args.inp.as_deref(), args.segments.max(1))?);
+        }
+        return write(&args, Figure { panels, width: args.width.max(200), panel_height: args.height.max(120) });
+    }
+    if args.channels.is_empty() {
+        return Err(curvefast::Error::Unsupported("plot: choose channels with -c".into()));
+    }
     let outs: Vec<OutFile> = args.files.iter().map(|f| OutFile::read(f)).collect::<Result<_, _>>()?;
     let (t0, t1) = (args.from.unwrap_or(f64::NEG_INFINITY), args.to.unwrap_or(f64::INFINITY));
     let mut panels = Vec::new();
@@ -59,6 +77,10 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         panels.push(Chart { title: ch.clone(), x_label: "Time (s)".into(), y_label: format!("{ch} {unit}"), series, markers: false });
     }
     let fig = Figure { panels, width: args.width.max(200), panel_height: args.height.max(120) };
+    write(&args, fig)
+}
+
+fn write(args: &Args, fig: Figure) -> curvefast::Result<ExitCode> {
     let outputs = if args.output.is_empty() { vec![args.files[0].with_extension("svg")] } else { args.output.clone() };
     for o in &outputs {
         let ext = o.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
