@@ -10,3 +10,4 @@ pub mod stats;
 pub mod crunch;
 pub mod plot;
 pub mod tolerance;
+pub mod spectra;

@@ -16,6 +16,7 @@ mod regress;
 mod run;
 mod study;
 mod turbsim;
+mod wind;
 
 #[derive(Parser)]
 #[command(
