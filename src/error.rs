@@ -109,6 +109,10 @@ pub enum Error {
     /// A feature the deck asks for that this program does not provide (yet).
     #[error("not supported: {0}")]
     Unsupported(String),
+    /// Inputs that are each valid but do not fit together (FAST's consistency checks of Coeff and
+    /// AD_Init): the message names the inputs and, where known, their files and lines.
+    #[error("{0}")]
+    Inconsistent(String),
     #[error("{path}: {source}")]
     Io { path: PathBuf, source: std::io::Error },
 }

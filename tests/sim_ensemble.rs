@@ -23,7 +23,7 @@ fn scratch(tag: &str) -> PathBuf {
 fn a_tiny_perturbation_changes_test01_by_a_tiny_amount() {
     let dir = scratch("pair");
     let deck = dir.join("Test01.fst");
-    let run = |p: Perturbation, keep: bool, out: &str| run_deck(&deck, &RunOptions { out_dir: Some(dir.join(out)), perturbation: p, keep_series: keep }).unwrap();
+    let run = |p: Perturbation, keep: bool, out: &str| run_deck(&deck, &RunOptions { out_dir: Some(dir.join(out)), perturbation: p, keep_series: keep, ..Default::default() }).unwrap();
     let plain = run(Perturbation::default(), false, "plain");
     assert!(plain.series.is_none());
     let base = run(Perturbation::default(), true, "base");

@@ -115,17 +115,17 @@ fn runs_restarts_and_summarises() {
 }
 
 #[test]
-fn failing_cases_are_listed_with_nonzero_exit() {
+fn a_value_every_case_would_refuse_stops_the_study_before_any_case_runs() {
     let dir = scratch("study_fail");
-    // DT = "abc" breaks every case's deck.
-    let file = write_study(&dir, &study_text("DT = \"abc\""));
+    // DT = "abc" would break every case's deck: the study is refused at its [set] line.
+    let text = study_text("DT = \"abc\"");
+    let file = write_study(&dir, &text);
     let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "-q"]).output().unwrap();
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("4 of 4 cases failed"), "{err}");
-    assert!(err.contains("case 0 (") && err.contains("DT (real) expected, found \"abc\""), "{err}");
-    let cases = std::fs::read_to_string(dir.join("s-runs/cases.csv")).unwrap();
-    assert_eq!(cases.lines().filter(|l| l.contains(",failed,")).count(), 4, "{cases}");
+    let line = text.lines().position(|l| l.starts_with("DT =")).unwrap() + 1;
+    assert!(err.contains(&format!("s.toml:{line}: DT")) && err.contains("(real) expected, found \"abc\""), "{err}");
+    assert!(!dir.join("s-runs/cases").exists(), "no case may run");
 }
 
 #[test]
@@ -232,7 +232,7 @@ fn torsdof_line_is_added_to_a_fast_deck() {
 }
 
 #[test]
-fn one_missing_wind_file_fails_that_case_only() {
+fn one_missing_wind_file_stops_the_study_before_any_case_runs() {
     let dir = scratch("study_partial");
     let text = format!(
         "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\n[set]\nADAMSPrep = 1\nTMax = 3.0\nTStart = 0.0\n[wind]\nspeeds = [12, 14]\nfiles = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Wind/WP_Baseline/84m_{{speed}}mps\"\n"
@@ -241,12 +241,9 @@ fn one_missing_wind_file_fails_that_case_only() {
     let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "-q"]).output().unwrap();
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("1 of 2 cases failed") && err.contains("case 1 (") && err.contains("84m_14mps"), "{err}");
-    let csv = std::fs::read_to_string(dir.join("s-runs/summary.csv")).unwrap();
-    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
-    assert_eq!(row[..7], ["baseline", "baseline", "1", "1", "2", "", ""], "an incomplete variant has no AEP");
-    let st: study::Status = serde_json::from_str(&std::fs::read_to_string(dir.join("s-runs/cases/baseline/ws12/case.json")).unwrap()).unwrap();
-    assert!(st.ok);
+    // 84m_12mps exists, 84m_14mps does not: named at the files line before anything runs.
+    assert!(err.contains("s.toml:8: files") && err.contains("84m_14mps") && err.contains("14 m/s"), "{err}");
+    assert!(!dir.join("s-runs/cases").exists(), "no case may run");
 }
 
 #[test]

@@ -132,6 +132,23 @@ pub struct AeroDyn {
     sweep_warned: bool,
 }
 
+/// OutsideTable as a sentence: the angle, the airfoil file and its range.
+fn outside_table(o: &super::airfoil::OutsideTable, foil: &super::params::AirfoilSet) -> String {
+    let range = match (foil.alpha.first(), foil.alpha.last()) {
+        (Some(a), Some(b)) => format!(", which covers {:.2} to {:.2} deg", a.to_degrees(), b.to_degrees()),
+        _ => String::new(),
+    };
+    if o.alpha_deg.is_finite() {
+        format!("the angle of attack {:.3} deg is outside the table of airfoil file #{} ({}){range}", o.alpha_deg, o.foil + 1, foil.name)
+    } else {
+        format!(
+            "the angle of attack is not a number (the element's inflow is not finite: check the wind file and the inputs of the element's motion), airfoil file #{} ({})",
+            o.foil + 1,
+            foil.name
+        )
+    }
+}
+
 fn sim_err(time: f64, what: String, reason: impl std::fmt::Display) -> Error {
     Error::Sim(SimError { time, dof: what, reason: reason.to_string() })
 }
@@ -167,10 +184,11 @@ impl AeroDyn {
         for (i, e) in params.elements.iter().enumerate() {
             let er = e.relm * cos_pc;
             if er == 0.0 {
-                return Err(Error::Unsupported(format!(
-                    "AeroDyn: cannot compute the tip-loss constant of element {} (RELM = 0)",
-                    i + 1
-                )));
+                return Err(params.source.element_error(
+                    i,
+                    &format!("RElm({})", i + 1),
+                    "= 0 (with PreCone): the tip-loss constant of the element cannot be computed".to_string(),
+                ));
             }
             tlcnst[i] = 0.5 * nb as f64 * (r - er) / er;
             if rhub > 0.001 {
@@ -511,7 +529,7 @@ impl AeroDyn {
             let flow = RotorFlow { r: self.r, revs: rs.revs, rho: self.params.rho, dt: st.dt, vrotor: rs.vrotor };
             if st.dyn_init && time > 0.0 {
                 let mean_a = st.a.iter().sum::<f64>() / st.a.len() as f64;
-                st.dynin.infinit(&flow, mean_a).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), format!("{e:?}")))?;
+                st.dynin.infinit(&flow, mean_a).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), e.to_string()))?;
                 st.dynin.reset_old();
                 st.dyn_init = false;
                 rs.skew = false;
@@ -519,7 +537,7 @@ impl AeroDyn {
             st.dynin.infupdt();
             st.dynin.get_phi_lq();
             if time > 1.0 {
-                st.dynin.infdist(&flow).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), format!("{e:?}")))?;
+                st.dynin.infdist(&flow).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), e.to_string()))?;
             }
         }
 
@@ -549,7 +567,7 @@ impl AeroDyn {
                     .wind
                     .velocity_at(&wind_now, &pos)
                     .map(|v| self.disturbed(v, &pos))
-                    .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), e))?;
+                    .map_err(|e| sim_err(time, self.params.source.element_name(ib, j), e))?;
                 let v = Vector3::new(vel[0], vel[1], vel[2]);
                 let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);
                 let tvec = -spitch * e0 + cpitch * e1;
@@ -564,7 +582,7 @@ impl AeroDyn {
                     let h = *harmonics.get_or_insert_with(|| ModeShape::harmonics(psi, wind_zero));
                     Some(
                         h.at_radius(rlocal, self.r)
-                            .map_err(|e| sim_err(time, format!("AeroDyn blade {} element {}", ib + 1, j + 1), format!("{e:?}")))?,
+                            .map_err(|e| sim_err(time, self.params.source.element_name(ib, j), e.to_string()))?,
                     )
                 } else {
                     None
@@ -601,7 +619,7 @@ impl AeroDyn {
         if deg > MAX_SWEEP_DEG {
             return Err(sim_err(
                 time,
-                format!("AeroDyn blade {} element {}", ib + 1, j + 1),
+                self.params.source.element_name(ib, j),
                 format!("local sweep angle {deg:.1} deg exceeds the {MAX_SWEEP_DEG} deg limit of the sweep correction (SweepAero)"),
             ));
         }
@@ -643,7 +661,7 @@ impl AeroDyn {
         let initial = st.no_loads_calculated;
         let wake = self.params.wake != WakeModel::None;
         let swirl = self.params.wake == WakeModel::Swirl;
-        let what = || format!("AeroDyn blade {} element {}", ib + 1, j + 1);
+        let what = || self.params.source.element_name(ib, j);
         if rlocal < 0.01 {
             st.a[idx] = 0.0;
             st.ap[idx] = 0.0;
@@ -699,7 +717,7 @@ impl AeroDyn {
                     &mut st.multab_loc,
                     &mut st.gtech,
                 )
-                .map_err(|o| sim_err(time, what(), format!("angle of attack {} deg is outside the table of airfoil {}", o.alpha_deg, o.foil + 1)))?;
+                .map_err(|o| sim_err(time, what(), outside_table(&o, foil)))?;
                 st.a[idx] = a;
                 st.ap[idx] = ap;
                 match outcome {
@@ -735,7 +753,7 @@ impl AeroDyn {
             st.multab_loc = renum;
         }
         let table_err = |o: super::airfoil::OutsideTable| {
-            sim_err(time, what(), format!("angle of attack {} deg is outside the table of airfoil {}", o.alpha_deg, o.foil + 1))
+            sim_err(time, what(), outside_table(&o, foil))
         };
         let (cla, cda_table, mut cma) = if self.params.stall == StallModel::Beddoes {
             if initial {
@@ -754,7 +772,7 @@ impl AeroDyn {
                     &mut st.multab_loc,
                     &mut self.alpha_hints[idx],
                 )
-                .map_err(|er| sim_err(time, what(), format!("{er:?}")))?
+                .map_err(|er| sim_err(time, what(), er.to_string()))?
             }
         } else {
             clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
@@ -803,44 +821,73 @@ impl AeroDyn {
     }
 }
 
-/// CheckRComp: RELM and DR must describe contiguous elements from the hub to the tip.
+/// CheckRComp: RELM and DR must describe contiguous elements from the hub to the tip. Errors
+/// name the AeroDyn file, the element's line and the structural radii it is checked against.
 fn check_r_comp(p: &AeroParams, hub_radius: f64, tip_radius: f64) -> Result<()> {
     let el = &p.elements;
+    let src = &p.source;
     let eps = f32::EPSILON as f64;
     let mut drn = vec![0.0; el.len()];
     drn[0] = 2.0 * (el[0].relm - hub_radius);
     let mut sum = drn[0] + hub_radius;
-    let mut mismatch = false;
+    let mut mismatch = None;
     if drn[0] <= eps {
-        return Err(Error::Unsupported(format!(
-            "AeroDyn: RElm(1) = {} must be larger than the hub radius {} (HubRadius = RElm(1) - 0.5*DR(1))",
-            el[0].relm, hub_radius
-        )));
+        return Err(src.element_error(
+            0,
+            "RElm(1)",
+            format!(
+                "= {} m must lie beyond the hub radius {hub_radius} m from {} (AeroDyn takes HubRadius = RElm(1) - DR(1)/2)",
+                el[0].relm, src.hub_rad
+            ),
+        ));
     }
     if (drn[0] - el[0].dr).abs() > 0.001 {
-        mismatch = true;
+        mismatch = Some(0);
     }
     for i in 1..el.len() {
         drn[i] = 2.0 * (el[i].relm - el[i - 1].relm) - drn[i - 1];
         sum += drn[i];
         if drn[i] <= eps {
-            return Err(Error::Unsupported(format!("AeroDyn: RElm({}) produces ill-conditioned DR(:)", i + 1)));
+            return Err(src.element_error(
+                i,
+                &format!("RElm({})", i + 1),
+                format!(
+                    "= {} m leaves element {} no length: from the hub radius {hub_radius} m ({}) and the elements before it, DR({}) = 2 (RElm({}) - RElm({})) - DR({}) = {:.4} m (elements must follow each other from hub to tip)",
+                    el[i].relm,
+                    i + 1,
+                    src.hub_rad,
+                    i + 1,
+                    i + 1,
+                    i,
+                    i,
+                    drn[i]
+                ),
+            ));
         }
-        if (drn[i] - el[i].dr).abs() > 0.001 {
-            mismatch = true;
+        if mismatch.is_none() && (drn[i] - el[i].dr).abs() > 0.001 {
+            mismatch = Some(i);
         }
     }
-    if mismatch {
-        let list: Vec<String> = el.iter().zip(&drn).map(|(e, n)| format!("{:.4} -> {:.4}", e.dr, n)).collect();
-        return Err(Error::Unsupported(format!(
-            "AeroDyn: input DR(:) are not compatible with RElm(:); DR (old) -> DR (new): {}",
-            list.join(", ")
-        )));
+    if let Some(i) = mismatch {
+        return Err(src.element_error(
+            i,
+            &format!("DR({})", i + 1),
+            format!(
+                "= {} m does not fit RElm: elements contiguous from the hub radius {hub_radius} m ({}) need DR({}) = {:.4} m",
+                el[i].dr,
+                src.hub_rad,
+                i + 1,
+                drn[i]
+            ),
+        ));
     }
     if (sum - tip_radius).abs() > 0.001 {
-        return Err(Error::Unsupported(format!(
-            "AeroDyn: TipRadius ({tip_radius}) must equal HubRadius + SUM(DR(:)) ({sum})"
-        )));
+        let last = el.len() - 1;
+        return Err(src.element_error(
+            last,
+            &format!("RElm({}), DR({})", last + 1, last + 1),
+            format!("the elements end at HubRadius + SUM(DR) = {sum} m, not at the tip radius {tip_radius} m ({})", src.tip_rad),
+        ));
     }
     Ok(())
 }

@@ -95,6 +95,23 @@ pub enum BeddoesError {
     OutsideTable { alpha_deg: f64 },
 }
 
+impl std::fmt::Display for BeddoesError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BeddoesError::OutsideTable { alpha_deg } if !alpha_deg.is_finite() => write!(
+                f,
+                "the effective angle of attack of the Beddoes-Leishman model (StallMod = BEDDOES) is not finite ({alpha_deg}): the element's inflow or motion has stopped being a number"
+            ),
+            BeddoesError::OutsideTable { alpha_deg } => write!(
+                f,
+                "the effective angle of attack {alpha_deg:.3} deg of the Beddoes-Leishman model (StallMod = BEDDOES) is outside the element's airfoil table"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for BeddoesError {}
+
 /// The f-value transform shared by BEDINIT and SEPAR: from the table Cn/CNA and Cc/CNA to the
 /// separation points f and fc (clamped to [-1, 1]).
 fn separation_points(fsp: f64, fspc: f64, afe: f64, aol1: f64) -> (f64, f64) {
@@ -348,4 +365,17 @@ pub fn coefficients(
     let cla = cn * ca + cc * sa;
     let cda = cn * sa - cc * ca + k.cdo;
     Ok((cla, cda, pmc))
+}
+
+#[cfg(test)]
+mod message_tests {
+    use super::BeddoesError;
+
+    #[test]
+    fn beddoes_errors_read_as_sentences() {
+        for a in [f64::NAN, 270.0] {
+            let m = BeddoesError::OutsideTable { alpha_deg: a }.to_string();
+            assert!(m.contains("StallMod") && !m.contains('{') && !m.contains("OutsideTable"), "{m}");
+        }
+    }
 }

@@ -125,6 +125,7 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
         elements: els.clone(),
         multi_tab: MultiTab::Single,
         dynin_min_mean_wind: DYNIN_MIN_MEAN_WIND_FAST,
+        source: Default::default(),
     };
     let mut wind = HubHeight::steady(11.0, 84.0, 70.0);
     wind.vert_shear[0] = 0.14;

@@ -22,6 +22,28 @@ pub enum DyninError {
     SkewOutside { x: f64 },
 }
 
+impl std::fmt::Display for DyninError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DyninError::RadiusOutside { rzero } if rzero.is_nan() => write!(
+                f,
+                "the element's radius over the rotor radius is not a number: the element positions (RElm, PreCone, the blade deflections) are no longer finite"
+            ),
+            DyninError::RadiusOutside { rzero } => write!(
+                f,
+                "the element lies at {rzero:.4e} of the rotor radius, outside the rotor (0 to 1) that dynamic inflow (DYNIN) models: check RElm against TipRad and HubRad"
+            ),
+            DyninError::Singular => write!(f, "the dynamic-inflow L matrix is singular (the wake skew or the inflow has become degenerate)"),
+            DyninError::SkewOutside { x } => write!(
+                f,
+                "the wake skew parameter {x:.4e} is outside [-1, 1] (the rotor-plane inflow is not finite or the rotor has turned edgewise to the wind)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DyninError {}
+
 fn idubfact(i: i32) -> f64 {
     if i >= 1 {
         let mut f = 1i64;
@@ -512,6 +534,25 @@ mod tests {
         abprecor(&mut f, &old, &d, 0.1, 0);
         for v in f {
             assert!((v - 1.2).abs() < 1e-14);
+        }
+    }
+}
+
+#[cfg(test)]
+mod message_tests {
+    use super::DyninError;
+
+    /// Users see sentences naming the inputs, not the variant's debug text.
+    #[test]
+    fn dynin_errors_read_as_sentences() {
+        for (e, want) in [
+            (DyninError::RadiusOutside { rzero: 6.26e49 }, "RElm"),
+            (DyninError::RadiusOutside { rzero: f64::NAN }, "not a number"),
+            (DyninError::Singular, "singular"),
+            (DyninError::SkewOutside { x: 2.0 }, "skew"),
+        ] {
+            let m = e.to_string();
+            assert!(m.contains(want) && !m.contains('{') && !m.contains("RadiusOutside") && !m.contains("SkewOutside"), "{m}");
         }
     }
 }

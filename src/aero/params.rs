@@ -180,6 +180,38 @@ pub struct AeroParams {
     pub multi_tab: MultiTab,
     /// Mean wind speed under which DYNIN is turned off at init.
     pub dynin_min_mean_wind: f64,
+    /// Where the parameters were read, for messages (empty for parameters built in code).
+    pub source: AeroSource,
+}
+
+/// The AeroDyn file the parameters come from and the lines of its element rows, so that the
+/// start-up checks of AD_Init (CheckRComp) name the file, the line and the variable.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct AeroSource {
+    pub path: PathBuf,
+    /// 1-based line of each element row (RElm, Twist, DR, Chord, NFoil).
+    pub element_lines: Vec<Option<usize>>,
+    /// The structural inputs AD_Init checks the elements against, as messages cite them
+    /// (`HubRad (Test01.fst:40)`).
+    pub hub_rad: String,
+    pub tip_rad: String,
+}
+
+impl AeroSource {
+    /// Blade `ib`, element `j` (0-based) as messages name it, with the line it was read from:
+    /// `AeroDyn blade 1 element 3 (Test01_AD.ipt:28)`.
+    pub fn element_name(&self, ib: usize, j: usize) -> String {
+        match (self.path.as_os_str().is_empty(), self.element_lines.get(j).copied().flatten()) {
+            (false, Some(l)) => format!("AeroDyn blade {} element {} ({}:{l})", ib + 1, j + 1, self.path.display()),
+            (false, None) => format!("AeroDyn blade {} element {} ({})", ib + 1, j + 1, self.path.display()),
+            _ => format!("AeroDyn blade {} element {}", ib + 1, j + 1),
+        }
+    }
+
+    /// An input error about element `i` (0-based) of the element table.
+    pub fn element_error(&self, i: usize, variable: &str, message: String) -> crate::Error {
+        crate::InputError::invalid(&self.path, self.element_lines.get(i).copied().flatten(), variable, message).into()
+    }
 }
 
 impl AeroParams {
@@ -411,6 +443,12 @@ impl AeroParams {
             elements,
             multi_tab,
             dynin_min_mean_wind: DYNIN_MIN_MEAN_WIND_FAST,
+            source: AeroSource {
+                path: input.path.clone(),
+                element_lines: (0..input.elements.len()).map(|i| input.line_of(&format!("RNodes({})", i + 1))).collect(),
+                hub_rad: "HubRad of the primary file".into(),
+                tip_rad: "TipRad of the primary file".into(),
+            },
         };
         p.validate().map_err(|e| match e {
             crate::Error::Unsupported(m) => {

@@ -70,6 +70,7 @@ pub(crate) fn params(elements: Vec<ElementDef>, inflow: InflowModel, wake: WakeM
         elements,
         multi_tab: MultiTab::Single,
         dynin_min_mean_wind: DYNIN_MIN_MEAN_WIND_FAST,
+        source: Default::default(),
     }
 }
 

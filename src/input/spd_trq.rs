@@ -64,6 +64,9 @@ impl SpdTrq {
             RPMSCH.push(v[0]);
             TRQSCH.push(v[1]);
         }
+        if RPMSCH.is_empty() {
+            return Err(InputError::invalid(path, Some(c.line_no()), "RPMSCH, TRQSCH", "no rows: the speed-torque schedule needs at least one \"rpm torque\" row"));
+        }
         Ok(SpdTrq { TITLE, RPMSCH, TRQSCH })
     }
 }

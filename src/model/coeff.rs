@@ -19,7 +19,7 @@ const Inv2Pi: f64 = 1.0 / (2.0 * PI);
 
 /// A Coeff consistency check failed (FAST aborts there): the message names the inputs.
 fn bad(msg: &str) -> Error {
-    Error::Unsupported(format!("inconsistent turbine inputs: {msg}"))
+    Error::Inconsistent(format!("inconsistent turbine inputs: {msg}"))
 }
 
 /// FAST Coeff. Needs the interpolated blade and tower properties, the geometry and masses

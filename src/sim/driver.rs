@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{check_supported, MemorySink, OutFileSink, OutputSink, RunReport};
+use super::{MemorySink, OutFileSink, OutputSink, RunReport};
 use crate::output::calcouts::AllOuts;
 use crate::output::out_file::OutFile;
 
@@ -18,6 +18,9 @@ pub struct RunOptions {
     pub perturbation: Perturbation,
     /// Also keep the output channels in memory at full f64 precision ([`RunOutcome::series`]).
     pub keep_series: bool,
+    /// Stop after this many time steps (the start of a run, for the mutated-deck corpus);
+    /// `None`, the default, runs to TMax.
+    pub max_steps: Option<u64>,
 }
 
 /// What a finished run produced.
@@ -154,27 +157,20 @@ fn series_of(m: MemorySink, path: &Path, title: &str) -> OutFile {
     OutFile { path: path.to_path_buf(), header_lines: Vec::new(), title: title.to_string(), names, units, columns, tab_delimited: true, crlf: false }
 }
 
-/// Runs a deck as FAST v7 does: reads and checks every file (Deck::load), builds the
-/// turbine (SetParameters, Coeff, InitBlDefl), AeroDyn and the controllers, writes the
-/// summary (`ROOT.fsm`) when SumPrint, and marches in time writing `ROOT.out`. A run that stops
-/// (SimError) keeps the rows written before it.
+/// Runs a deck as FAST v7 does: reads and checks every file and builds the turbine, AeroDyn
+/// and the controllers ([`super::prepare::prepare_deck`], the same function `check` calls),
+/// writes the echo, the summary (`ROOT.fsm`) when SumPrint and AeroDyn's `.opt`, and marches in
+/// time writing `ROOT.out`. A run that stops (SimError) keeps the rows written before it.
 pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome> {
-    use crate::aero::{AeroConfig, AeroDyn};
-    use crate::control::ServoDyn;
     use crate::input::deck::Deck;
-    use crate::model::Turbine;
-    use crate::output::calcouts::OutputParams;
-    use crate::output::fortran_fmt::FortranFormat;
     use crate::output::out_file::{OutColumn, OutHeader, OutWriter};
-    use crate::structure::params::StructParams;
 
     let deck = Deck::load(deck_path)?;
     // FAST writes DECK.ech while it reads, so it exists even for a deck the run then refuses.
     deck.write_echo()?;
+    let super::prepare::PreparedRun { deck, turbine: t, mut sim, mut forcing, channels: params, out_format: fmt } =
+        super::prepare::prepare_deck(deck, &opts.perturbation)?;
     let fst = &deck.primary;
-    check_supported(fst)?;
-    let ad_in = deck.aerodyn.as_ref().ok_or_else(|| crate::Error::Unsupported("the deck has no AeroDyn input".into()))?;
-    let t = Turbine::from_deck(&deck)?;
     let root = output_root(deck_path, opts);
     if let Some(dir) = root.parent() {
         if !dir.as_os_str().is_empty() {
@@ -185,62 +181,31 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         let fsm = root.with_extension("fsm");
         crate::output::summary::write_summary(&fsm, &t)?;
     }
-
-    let p = StructParams::from_turbine(&t);
-    let op = OutputParams {
-        TwrFlexL: t.tower.TwrFlexL,
-        AzimB1Up: t.conf.AzimB1Up,
-        AvgNrmTpRd: t.conf.AvgNrmTpRd,
-        ProjArea: t.conf.ProjArea,
-        TipRad: t.conf.TipRad,
-        ShftGagL: t.output.ShftGagL,
-        BldGagNd: t.output.BldGagNd.clone(),
-        TwrGagNd: t.output.TwrGagNd.clone(),
-    };
-    let mut init = InitialState::from_turbine(&t, p.NumBl);
-    init.perturb(&opts.perturbation);
-    let InitialState { q0, qd0, dofs, inputs } = init;
-
-    let furl = if fst.Furling {
-        let f = deck.furl.as_ref().ok_or_else(|| crate::Error::Unsupported("Furling = True but the deck has no furl file".into()))?;
-        Some(crate::control::params::DeckFurl::from_furl_file(f))
-    } else {
-        None
-    };
-    let servo = ServoDyn::from_primary(fst, furl)?;
-    let aero = if fst.CompAero {
-        let mut cfg = AeroConfig::fast_initial(&t.conf.PreCone, t.conf.HubRad, t.conf.TipRad);
-        cfg.sweep_aero = sweep_aero_flags(&deck)?;
-        let mut params = crate::aero::AeroParams::from_input(ad_in)?;
-        if is_curvefast(&deck) {
-            // Larwood (2009) appendix C: CurveFAST raised AeroDyn's DYNIN switch from 8 to 9 m/s.
-            params.dynin_min_mean_wind = crate::aero::params::DYNIN_MIN_MEAN_WIND_CURVEFAST;
-        }
-        let ad = AeroDyn::new(params, crate::inflow::Wind::read(&ad_in.Wind)?, &cfg)?;
-        write_opt(&ad, &root.with_extension("opt"))?;
-        Some(ad)
-    } else {
-        None
-    };
-    let mut forcing = super::deck_forcing::DeckForcing::new(aero, servo, &p, t.conf.FASTHH);
+    if let Some(ad) = forcing.aero.as_ref() {
+        write_opt(ad, &root.with_extension("opt"))?;
+    }
     if let Some(ad) = forcing.aero.as_ref().filter(|ad| ad.writes_elm()) {
         forcing.elm = Some(open_elm(ad, &root.with_extension("elm"))?);
     }
 
-    let params = deck.resolve_outputs()?;
     let out_file = root.with_extension("out");
-    let fmt = FortranFormat::parse(&fst.OutFmt)
-        .map_err(|e| crate::Error::Input(fst.error("OutFmt", format!("is not a Fortran format: {e}"))))?;
     let header = OutHeader::new(&fst.FTitle, fst.TabDelim, fmt);
     let columns: Vec<OutColumn> = params.iter().map(OutColumn::from).collect();
     let writer = OutWriter::create(&out_file, &header, &columns)?;
     let memory = opts.keep_series.then(|| MemorySink { channels: params.clone(), ..Default::default() });
     let mut sink = RunSink { file: OutFileSink::new(params, writer), memory };
 
-    let cfg = super::RunConfig { DT: fst.DT, TMax: fst.TMax, TStart: fst.TStart, DecFact: fst.DecFact.max(1) as u64, SttsTime: fst.SttsTime };
-    let mut sim = super::Simulation::new(p, op, dofs, &q0, &qd0, inputs, cfg)?;
-    let result = sim.run(&mut forcing, &mut sink);
-    let report = result?;
+    let report = match opts.max_steps {
+        None => sim.run(&mut forcing, &mut sink),
+        Some(n) => sim.run_steps(n, &mut forcing, &mut sink),
+    }
+    .map_err(|e| super::prepare::cite_inputs(&deck, e))?;
+    let induction = forcing.aero.as_ref().is_some_and(|a| a.params.wake != crate::aero::params::WakeModel::None);
+    if induction && opts.max_steps.is_none() {
+        if let Some(w) = sim.outs.get("RotCp").and_then(|cp| super::warnings::rotor_cp_warning(cp, sim.time())) {
+            log::warn!("{}: {w}", deck_path.display());
+        }
+    }
     let series = sink.memory.map(|m| series_of(m, &out_file, &fst.FTitle));
     Ok(RunOutcome { out_file, report, series })
 }

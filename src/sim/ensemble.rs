@@ -185,10 +185,13 @@ pub fn run_ensemble(deck: &Path, reference: Option<&OutFile>, out_dir: &Path, op
     let mut series = Vec::with_capacity(opts.members + 1);
     let mut vs_ref: Vec<Comparison> = Vec::new();
     for k in 0..=opts.members {
-        let ro = RunOptions { out_dir: Some(out_dir.to_path_buf()), perturbation: opts.perturbation(k), keep_series: true };
+        let ro = RunOptions { out_dir: Some(out_dir.to_path_buf()), perturbation: opts.perturbation(k), keep_series: true, ..Default::default() };
         let outcome = run_deck(deck, &ro).map_err(|e| match e {
             crate::Error::Sim(mut s) => {
-                s.reason = format!("{} (ensemble member {k}, {:?})", s.reason, ro.perturbation);
+                s.reason = format!(
+                    "{} (ensemble member {k}: rotor speed x (1 + {:e}), azimuth + {:e} rad)",
+                    s.reason, ro.perturbation.rot_speed_rel, ro.perturbation.azimuth
+                );
                 crate::Error::Sim(s)
             }
             e => e,

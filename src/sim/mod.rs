@@ -18,6 +18,8 @@
 pub mod deck_forcing;
 pub mod driver;
 pub mod ensemble;
+pub mod prepare;
+pub mod warnings;
 
 use std::time::{Duration, Instant};
 
@@ -291,6 +293,19 @@ impl Simulation {
             report.ratio()
         );
         Ok(report)
+    }
+
+    /// At most `n` steps of [`Simulation::run`] (stopping early past TMax), without the status
+    /// messages: the start of a run.
+    pub fn run_steps(&mut self, n: u64, forcing: &mut dyn SimForcing, sink: &mut dyn OutputSink) -> crate::Result<RunReport> {
+        let start = Instant::now();
+        let t_begin = self.time();
+        for _ in 0..n {
+            if self.step(forcing, sink)? > self.cfg.TMax {
+                break;
+            }
+        }
+        Ok(self.report(start.elapsed(), self.time() - t_begin))
     }
 
     fn report(&self, wall: Duration, simulated: f64) -> RunReport {

@@ -95,14 +95,14 @@ pub struct Study {
 #[serde(deny_unknown_fields)]
 struct RawStudy {
     title: Option<String>,
-    base: Spanned<String>,
+    base: Option<Spanned<String>>,
     out_dir: Option<String>,
     blade: Option<Spanned<String>>,
     fem: Option<Spanned<String>>,
     #[serde(default)]
     fem_polynomials: bool,
     track_modes: Option<bool>,
-    wind: Spanned<RawWind>,
+    wind: Option<Spanned<RawWind>>,
     #[serde(default)]
     channel: Vec<Spanned<RawChannel>>,
     power: Option<String>,
@@ -119,17 +119,46 @@ struct RawStudy {
     vary: Vec<Spanned<RawVary>>,
 }
 
-#[derive(Deserialize)]
-#[serde(untagged)]
+/// `speeds`: a list of speeds or a `{ from, to, step }` range, decoded by hand so that a wrong
+/// value gets a sentence rather than serde's "did not match any variant".
 enum RawSpeeds {
     List(Vec<f64>),
     Range { from: f64, to: f64, step: f64 },
 }
 
+fn number(v: &toml::Value) -> Option<f64> {
+    match v {
+        toml::Value::Integer(i) => Some(*i as f64),
+        toml::Value::Float(f) => Some(*f),
+        _ => None,
+    }
+}
+
+impl RawSpeeds {
+    fn from_value(v: &toml::Value) -> Result<RawSpeeds, String> {
+        const WANT: &str = "must be a list of wind speeds in m/s, such as [5, 11, 17], or a range such as { from = 3, to = 25, step = 2 }";
+        match v {
+            toml::Value::Array(a) => a
+                .iter()
+                .map(|x| number(x).ok_or_else(|| format!("{WANT}; found {x} in the list")))
+                .collect::<Result<Vec<f64>, String>>()
+                .map(RawSpeeds::List),
+            toml::Value::Table(t) => {
+                if let Some(k) = t.keys().find(|k| !["from", "to", "step"].contains(&k.as_str())) {
+                    return Err(format!("{WANT}; found the unknown key \"{k}\""));
+                }
+                let get = |k: &str| t.get(k).and_then(number).ok_or_else(|| format!("{WANT}; the range needs a number for {k}"));
+                Ok(RawSpeeds::Range { from: get("from")?, to: get("to")?, step: get("step")? })
+            }
+            other => Err(format!("{WANT}; found {other}")),
+        }
+    }
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawWind {
-    speeds: Spanned<RawSpeeds>,
+    speeds: Spanned<toml::Value>,
     #[serde(default)]
     steady: bool,
     shear: Option<f64>,
@@ -191,18 +220,21 @@ impl Study {
             crate::input::paths::find_existing(&p)
                 .ok_or_else(|| err(s.span(), key, format!("names \"{}\", which does not exist (looked for {})", s.get_ref(), p.display())))
         };
-        let base = existing(&raw.base, "base")?;
+        let missing = |key: &str, what: &str| InputError::invalid(path, None, key, format!("is missing: the study needs {what}"));
+        let raw_base = raw.base.as_ref().ok_or_else(|| missing("base", "the base deck, base = \"DECK.fst\""))?;
+        let raw_wind = raw.wind.as_ref().ok_or_else(|| missing("wind", "a [wind] table with speeds = [...]"))?;
+        let base = existing(raw_base, "base")?;
         let blade = raw.blade.as_ref().map(|b| existing(b, "blade")).transpose()?;
         let fem = raw.fem.as_ref().map(|b| existing(b, "fem")).transpose()?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| "study".into());
         let out_dir = rel(raw.out_dir.as_deref().unwrap_or(&format!("{stem}-runs")));
 
-        let w = raw.wind.get_ref();
+        let w = raw_wind.get_ref();
         let sp = &w.speeds;
-        let speeds = match sp.get_ref() {
-            RawSpeeds::List(v) => v.clone(),
+        let speeds = match RawSpeeds::from_value(sp.get_ref()).map_err(|m| err(sp.span(), "speeds", m))? {
+            RawSpeeds::List(v) => v,
             RawSpeeds::Range { from, to, step } => {
-                if !(*step > 0.0) || !(to >= from) {
+                if !(step > 0.0) || !(to >= from) || !from.is_finite() || !to.is_finite() || (to - from) / step > 1e6 {
                     return Err(err(sp.span(), "speeds", format!("range needs step > 0 and to >= from, found from = {from}, to = {to}, step = {step}")));
                 }
                 let n = ((to - from) / step + 1e-9).floor() as usize;
@@ -216,10 +248,10 @@ impl Study {
             return Err(err(sp.span(), "speeds", format!("must increase (each speed is an AEP bin), found {speeds:?}")));
         }
         let wind = match (w.steady, &w.files) {
-            (true, Some(_)) => return Err(err(raw.wind.span(), "wind", "sets both steady = true and files; choose one".into())),
+            (true, Some(_)) => return Err(err(raw_wind.span(), "wind", "sets both steady = true and files; choose one".into())),
             (true, None) => {
                 if w.seeds.is_some() {
-                    return Err(err(raw.wind.span(), "seeds", "has no meaning for steady wind".into()));
+                    return Err(err(raw_wind.span(), "seeds", "has no meaning for steady wind".into()));
                 }
                 WindSource::Steady { shear: w.shear.unwrap_or(0.0) }
             }
@@ -235,20 +267,20 @@ impl Study {
                         .collect(),
                 };
                 if seeds.is_empty() {
-                    return Err(err(raw.wind.span(), "seeds", "is empty".into()));
+                    return Err(err(raw_wind.span(), "seeds", "is empty".into()));
                 }
                 if seeds.len() > 1 && !t.contains("{seed}") {
-                    return Err(err(raw.wind.span(), "files", format!("\"{t}\" has no {{seed}} but {} seeds are given", seeds.len())));
+                    return Err(err(raw_wind.span(), "files", format!("\"{t}\" has no {{seed}} but {} seeds are given", seeds.len())));
                 }
                 if speeds.len() > 1 && !t.contains("{speed}") {
-                    return Err(err(raw.wind.span(), "files", format!("\"{t}\" has no {{speed}} but {} speeds are given", speeds.len())));
+                    return Err(err(raw_wind.span(), "files", format!("\"{t}\" has no {{speed}} but {} speeds are given", speeds.len())));
                 }
                 WindSource::Files { template: t.clone(), seeds }
             }
             (false, None) => WindSource::Base,
         };
         if w.shear.is_some() && !w.steady {
-            return Err(err(raw.wind.span(), "shear", "applies to steady wind only".into()));
+            return Err(err(raw_wind.span(), "shear", "applies to steady wind only".into()));
         }
 
         let mut channels = Vec::new();

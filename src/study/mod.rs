@@ -10,6 +10,7 @@
 //! | [`edit`] | text edits of FAST files: set a value, multiply a column, absolute file names, sweep curve |
 //! | [`case`] | variants × speeds × seeds, each case's deck, the run and its status file |
 //! | [`summary`] | per-variant metrics, CSV and charts |
+//! | [`validate`] | the whole study checked before any case runs |
 //! | [`slurm`] | Slurm job-array scripts; array index from Slurm or AWS Batch |
 
 pub mod case;
@@ -17,6 +18,7 @@ pub mod edit;
 pub mod file;
 pub mod slurm;
 pub mod summary;
+pub mod validate;
 
 pub use case::{is_finished, run_case, write_case_deck, Case, Plan, Status, Variant};
 pub use file::{Change, Study, Variation, WindSource};

@@ -1,5 +1,5 @@
-//! `curvefast check DECK.fst`: reads and validates a deck and every file it names, then prints
-//! a short summary. Exit status 0 when the deck is good; bad input is returned as an error
+//! `curvefast check DECK.fst`: builds the deck's run as the run does (`sim::prepare`), takes its
+//! first step into memory (nothing written), then prints a short summary. Exit status 0 when the deck is good; bad input is returned as an error
 //! (main prints it and exits non-zero).
 
 use std::path::PathBuf;
@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use curvefast::input::deck::Deck;
 use curvefast::input::ff_wind::WindFileKind;
+use curvefast::sim::prepare::{check, PreparedRun};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -59,11 +60,9 @@ fn wind_kind_name(k: &WindFileKind) -> &'static str {
     }
 }
 
-/// The summary lines printed for a good deck.
-pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
-    // Building the turbine runs the checks that span files (CurveFAST FE nodes against
-    // AeroDyn's, TorsDOF against the blade files), which a run would otherwise refuse later.
-    curvefast::model::Turbine::from_deck(d)?;
+/// The summary lines printed for a good deck, from its prepared run.
+pub fn summary(run: &PreparedRun) -> curvefast::Result<Vec<String>> {
+    let d = &run.deck;
     let p = &d.primary;
     let dof = dofs(d);
     let mut out = vec![
@@ -81,7 +80,7 @@ pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
             None => format!("  nodes:      TwrNodes {}", p.TwrNodes),
         },
         {
-            let outs = d.resolve_outputs()?;
+            let outs = &run.channels;
             let invalid = outs.iter().filter(|o| o.invalid).count();
             if invalid > 0 {
                 format!("  outputs:    {} channels ({invalid} invalid for this turbine, written as zero)", outs.len())
@@ -109,8 +108,11 @@ pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
 }
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
-    let deck = Deck::load(&args.deck)?;
-    for l in summary(&deck)? {
+    // The run's own preparation (every file, controller, AeroDyn element, airfoil table and
+    // wind file, the turbine's consistency checks) and its first step into memory: a deck
+    // this accepts is a deck whose run starts.
+    let run = check(&args.deck)?;
+    for l in summary(&run)? {
         println!("{l}");
     }
     Ok(ExitCode::SUCCESS)

@@ -44,6 +44,11 @@ pub struct Args {
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let s = Study::read(&args.file)?;
     let plan = Plan::new(&s);
+    // Everything a case needs, checked before any runs (a single --case checks itself, and
+    // --collect runs nothing).
+    if args.case.is_none() && !args.collect {
+        study::validate::validate(&s, &plan)?;
+    }
     if args.list {
         for c in &plan.cases {
             let done = if study::is_finished(&s, &plan, c) { "done" } else { "" };
