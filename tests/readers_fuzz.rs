@@ -229,7 +229,41 @@ proptest! {
         std::fs::create_dir_all(&tmp).unwrap();
         let f = tmp.join(name);
         std::fs::write(&f, &b).unwrap();
-        let _ = Deck::load(&f);
+        // And everything a run builds before its first step (curvefast check), which must
+        // refuse with an error or accept, never panic.
+        if Deck::load(&f).is_ok() {
+            let _ = curvefast::sim::prepare::check(&f);
+        }
         std::fs::remove_dir_all(&tmp).ok();
+    }
+}
+
+fn example(rel: &str) -> Vec<u8> {
+    std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    /// The controllers' files (PitchCntrl_ACH's pitch.ipt, UserVSCont_KP's spd_trq.dat).
+    #[test]
+    fn controller_files_mutated(e in edits(), k in keep()) {
+        let _ = curvefast::input::pitch_ipt::PitchIpt::parse(&src("Pitch.ipt", &mutate(&bytes("Pitch.ipt"), &e, k)));
+        let _ = curvefast::input::spd_trq::SpdTrq::parse(&src("Spd_Trq.dat", &mutate(&bytes("Spd_Trq.dat"), &e, k)));
+    }
+
+    /// CurveFEM's input file (the straight WindPACT and the swept Curve1500 blades).
+    #[test]
+    fn curvefem_input_mutated(which in 0usize..2, e in edits(), k in keep()) {
+        let rel = ["examples/study/WP_Baseline_AD.fem", "examples/curve1500/Curve1500_Swept.fem"][which];
+        let _ = curvefast::fem::io::parse_input(&src("blade.fem", &mutate(&example(rel), &e, k)));
+    }
+
+    /// Study files: a TOML error or a study, never a panic.
+    #[test]
+    fn study_file_mutated(e in edits(), k in keep()) {
+        let b = mutate(&example("examples/study/windpact_gj.toml"), &e, k);
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/study/fuzz.toml");
+        let _ = curvefast::study::Study::parse(&p, &String::from_utf8_lossy(&b));
     }
 }
