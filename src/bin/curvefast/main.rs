@@ -26,7 +26,7 @@ struct Cli {
 enum Command {
     /// Run a deck (the same as `curvefast DECK.fst`).
     Run(run::Args),
-    /// Read and validate a deck and every file it names; print a summary.
+    /// Build the deck's run as the run does and take its first step in memory; print a summary.
     Check(check::Args),
     /// Compare two FAST `.out` files channel by channel.
     Compare(compare::Args),
