@@ -371,6 +371,11 @@ impl BladedInterface {
         &self.lib.path
     }
 
+    /// The input file handed to the controller as accINFILE (empty when none is given).
+    pub fn in_file(&self) -> String {
+        String::from_utf8_lossy(&self.in_file).trim_end_matches('\0').to_string()
+    }
+
     /// The demands held now.
     pub fn demands(&self) -> &Demands {
         &self.held

@@ -1,5 +1,5 @@
-//! `curvefast check DECK.fst`: reads and validates a deck and every file it names, then prints
-//! a short summary. Exit status 0 when the deck is good; bad input is returned as an error
+//! `curvefast check DECK.fst`: builds the deck's run as the run does (`sim::prepare`), takes its
+//! first step into memory (nothing written), then prints a short summary. Exit status 0 when the deck is good; bad input is returned as an error
 //! (main prints it and exits non-zero).
 
 use std::path::PathBuf;
@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use curvefast::input::deck::Deck;
 use curvefast::input::ff_wind::WindFileKind;
+use curvefast::sim::prepare::{check, PreparedRun};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -62,11 +63,9 @@ fn wind_kind_name(k: &WindFileKind) -> &'static str {
     }
 }
 
-/// The summary lines printed for a good deck.
-pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
-    // Building the turbine runs the checks that span files (CurveFAST FE nodes against
-    // AeroDyn's, TorsDOF against the blade files), which a run would otherwise refuse later.
-    curvefast::model::Turbine::from_deck(d)?;
+/// The summary lines printed for a good deck, from its prepared run.
+pub fn summary(run: &PreparedRun) -> curvefast::Result<Vec<String>> {
+    let d = &run.deck;
     let p = &d.primary;
     let dof = dofs(d);
     let mut out = vec![
@@ -85,7 +84,7 @@ pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
             None => format!("  nodes:      TwrNodes {}", p.TwrNodes),
         },
         {
-            let outs = d.resolve_outputs()?;
+            let outs = &run.channels;
             let invalid = outs.iter().filter(|o| o.invalid).count();
             if invalid > 0 {
                 format!("  outputs:    {} channels ({invalid} invalid for this turbine, written as zero)", outs.len())
@@ -113,31 +112,31 @@ pub fn summary(d: &Deck) -> curvefast::Result<Vec<String>> {
 }
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
-    let deck = Deck::load(&args.deck)?;
-    let mut lines = summary(&deck)?;
-    lines.extend(controller_line(&deck, args.controller.as_deref())?);
+    // The run's own preparation (every file, controller, AeroDyn element, airfoil table and
+    // wind file, the turbine's consistency checks) and its first step into memory: a deck
+    // this accepts is a deck whose run starts.
+    use curvefast::control::bladed::ControllerSpec;
+    let spec = args.controller.as_deref().map(ControllerSpec::from_arg);
+    let run = check(&args.deck, spec.as_ref())?;
+    let mut lines = summary(&run)?;
+    lines.extend(controller_line(&run));
     for l in lines {
         println!("{l}");
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// With a controller library (deck lines or `--controller`): loads it as a run would, so that
-/// a missing library, entry point or input file is reported here.
-fn controller_line(d: &Deck, arg: Option<&str>) -> curvefast::Result<Option<String>> {
-    use curvefast::control::bladed::ControllerSpec;
-    let spec = arg.map(ControllerSpec::from_arg).or_else(|| ControllerSpec::from_primary(&d.primary));
-    let Some(spec) = spec else { return Ok(None) };
-    let furl = d.furl.as_ref().filter(|_| d.primary.Furling).map(curvefast::control::params::DeckFurl::from_furl_file);
-    let servo = curvefast::control::ServoDyn::from_primary_with(&d.primary, furl, Some(&spec))?;
-    let b = servo.bladed.as_ref().expect("a library was given").borrow();
-    Ok(Some(format!(
+/// With a controller library (deck lines or `--controller`), loaded by the run's own
+/// preparation: which library, which entry point, which input file.
+fn controller_line(run: &PreparedRun) -> Option<String> {
+    let b = run.forcing.servo.bladed.as_ref()?.borrow();
+    Some(format!(
         "  controller: {} ({}){}",
         b.library().display(),
         match b.convention() {
             curvefast::control::bladed::Convention::C => "DISCON, C binding",
             curvefast::control::bladed::Convention::Gfortran => "discon_, gfortran",
         },
-        if spec.in_file.is_empty() { String::new() } else { format!(", input file {}", spec.in_file) }
-    )))
+        if b.in_file().is_empty() { String::new() } else { format!(", input file {}", b.in_file()) }
+    ))
 }

@@ -46,6 +46,11 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let plan = Plan::new(&s);
     // Derived decks are written before any case needs them (array tasks find them written).
     let derivations = if args.collect { study::decks::reports(&s) } else if args.case.is_none() { study::decks::prepare(&s)? } else { Vec::new() };
+    // Everything a case needs, checked before any runs (a single --case checks itself, and
+    // --collect runs nothing).
+    if args.case.is_none() && !args.collect {
+        study::validate::validate(&s, &plan)?;
+    }
     if args.list {
         for c in &plan.cases {
             let done = if study::is_finished(&s, &plan, c) { "done" } else { "" };
