@@ -424,17 +424,19 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
     let mut failed = false;
     for (case, _) in nrel5mw::CASES {
         let name = format!("5MW_{case}");
-        let mut s = TestScore { test: name.clone(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None };
+        let mut s = TestScore { test: name.clone(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None, loosened: Vec::new(), failing: Vec::new() };
         let dir = scratch.join(&name);
         let run = nrel5mw::prepare(&deck, &refs.join("inputs"), case, &dir).and_then(|fst| run_deck(&fst, &RunOptions::default()));
         match run.map_err(|e| e.to_string()).and_then(|o| {
             s.wall_s = Some(o.report.wall.as_secs_f64());
-            score(&refs.join(format!("{name}.out")), &o.out_file)
+            // Not a CertTest number: every channel is held to 1% RMS / 5% max.
+            score(&refs.join(format!("{name}.out")), &o.out_file, 0, &Classification::default())
         }) {
-            Ok((rms, rc, mx, mc, ch, pass)) => {
-                failed |= !pass;
-                s.status = if pass { "pass".into() } else { "fail".into() };
-                (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(rms), Some(rc), Some(mx), Some(mc), ch);
+            Ok(sc) => {
+                failed |= !sc.pass;
+                s.status = if sc.pass { "pass".into() } else { "fail".into() };
+                (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(sc.rms), Some(sc.rms_channel), Some(sc.max), Some(sc.max_channel), sc.channels);
+                (s.loosened, s.failing) = (sc.loosened, sc.failing);
             }
             Err(m) => {
                 failed = true;
