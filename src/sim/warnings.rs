@@ -102,11 +102,31 @@ pub fn warn_absurd(deck: &Deck, t: &Turbine) {
     }
 }
 
+/// |RotCp| beyond this at the end of a run is warned about (Betz: 0.593).
+#[allow(non_upper_case_globals)]
+pub const RotCp_ABSURD: f64 = 5.0;
+
 /// The rotor power coefficient at the end of a run with induction on (wake model not NONE),
-/// warned about past the Betz limit's neighbourhood: above 1 the rotor extracts more than the
-/// wind's power, which only absurd inputs produce.
+/// warned about far past the Betz limit (HH = 1e30 gives RotCp 1.8e16), or when not finite.
 pub fn rotor_cp_warning(rot_cp: f64, time: f64) -> Option<String> {
-    (rot_cp.abs() > 1.0 || !rot_cp.is_finite()).then(|| {
-        format!("the rotor power coefficient RotCp = {rot_cp:.4e} at the end of the run (t = {time:.3} s) exceeds 1, more power than the wind carries: check the wind (HH, WindFile), the air density (AirDens) and the rotor's inputs")
+    // Transients (a gust, a direction change, a shut-down in low wind) can put the
+    // instantaneous RotCp above 1 for real (the rotor gives up kinetic energy; CertTest 16 ends
+    // at 1.35), so only a value no transient reaches is flagged.
+    (rot_cp.abs() > RotCp_ABSURD || !rot_cp.is_finite()).then(|| {
+        format!("the rotor power coefficient RotCp = {rot_cp:.4e} at the end of the run (t = {time:.3} s) is far beyond what any rotor reaches, even in a transient: check the wind (HH, WindFile), the air density (AirDens) and the rotor's inputs")
     })
+}
+
+#[cfg(test)]
+mod rotor_cp_tests {
+    use super::*;
+
+    #[test]
+    fn only_absurd_or_non_finite_rotcp_warns() {
+        assert!(rotor_cp_warning(0.48, 10.0).is_none());
+        // CertTest 16's last row (extreme direction change): a real transient, no warning.
+        assert!(rotor_cp_warning(1.3497, 20.0).is_none());
+        assert!(rotor_cp_warning(1.8e16, 20.0).unwrap().contains("RotCp = 1.8000e16"));
+        assert!(rotor_cp_warning(f64::NAN, 20.0).is_some());
+    }
 }
