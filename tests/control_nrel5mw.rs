@@ -149,10 +149,12 @@ fn nrel5mw_with_its_discon_matches_fast_v702_with_the_same_discon() {
     let Some(src) = find("legacy/fast-v7.02-nrel5mw") else { return };
     let Some(lib) = discon_lib(&src, "fast702") else { return };
     let refs = Path::new(env!("CARGO_MANIFEST_DIR")).join("regression/fast-v7.02-nrel5mw-discon");
+    let winds = Path::new(env!("CARGO_MANIFEST_DIR")).join("regression/fast-v7.02-nrel5mw/inputs");
     let mut report = Vec::new();
     let mut all = true;
     for case in ["steady12", "steady8", "gust"] {
-        let hh = std::fs::read_to_string(refs.join(format!("{case}.hh"))).unwrap();
+        // The wind files are the built-in-controller references' own (the same three cases).
+        let hh = std::fs::read_to_string(winds.join(format!("{case}.hh"))).unwrap();
         let deck = deck_with(&src, &format!("fast702_{case}"), &hh, 90.0);
         let mut new = run(&deck, ControllerSpec::from_arg(&lib.to_string_lossy()));
         let reference = OutFile::read(&refs.join(format!("{case}.out"))).unwrap();
