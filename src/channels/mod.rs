@@ -153,6 +153,34 @@ macro_rules! channel_table {
 mod table;
 pub use table::*;
 
+/// Whether `name` (sign prefix allowed) is one of the 453 output channels FAST v7.01 added
+/// (FAST_Mods.f90 of v7.01/v7.02 against v7.00): `Spn<1-9>{FL,TD,RD}<x,y,z>b<1-3>`,
+/// `TwHt<1-9>{FL,TD,RD}<x,y,z>t`, `TwHt<1-9>{TP,RP}<x,y,z>i` and `Q_`/`QD_`/`QD2_` of FAST's DOFs.
+pub fn is_v701_channel(name: &str) -> bool {
+    let u = name.to_ascii_uppercase();
+    let b = u.as_bytes();
+    let digit = |c: u8| (b'1'..=b'9').contains(&c);
+    let xyz = |c: u8| matches!(c, b'X' | b'Y' | b'Z');
+    let spn_twht = |u: &str, b: &[u8]| {
+        if u.len() == 9 && u.starts_with("SPN") {
+            digit(b[3]) && matches!(&u[4..6], "FL" | "TD" | "RD") && xyz(b[6]) && b[7] == b'B' && (b'1'..=b'3').contains(&b[8])
+        } else if u.len() == 9 && u.starts_with("TWHT") {
+            digit(b[4])
+                && xyz(b[7])
+                && ((matches!(&u[5..7], "FL" | "TD" | "RD") && b[8] == b'T') || (matches!(&u[5..7], "TP" | "RP") && b[8] == b'I'))
+        } else {
+            false
+        }
+    };
+    let dof = |d: &str| {
+        matches!(d, "TEET" | "DRTR" | "GEAZ" | "RFRL" | "TFRL" | "YAW" | "TFA1" | "TSS1" | "TFA2" | "TSS2" | "SG" | "SW" | "HV" | "R" | "P" | "Y")
+            || (d.len() == 4 && d.starts_with('B') && (b'1'..=b'3').contains(&d.as_bytes()[1]) && matches!(&d[2..], "E1" | "F1" | "F2"))
+    };
+    let q = |u: &str| ["QD2_", "QD_", "Q_"].iter().any(|p| u.strip_prefix(p).is_some_and(dof));
+    let bare = |u: &str| spn_twht(u, u.as_bytes()) || q(u);
+    bare(&u) || (matches!(b.first(), Some(b'-' | b'_' | b'M')) && bare(&u[1..]))
+}
+
 pub mod groups;
 
 /// The short name CalcOuts and the writers use: `outs[Ch::RotSpeed]`.
@@ -261,7 +289,12 @@ pub fn resolve(names: &[(String, usize)], spec: &OutChannelSpec, file: &Path) ->
                 _ => (1.0, name.as_str()),
             };
             let channel = Channel::lookup(bare).ok_or_else(|| {
-                InputError::invalid(file, Some(*line), "OutList", format!("{raw} is not an available output channel"))
+                let why = if is_v701_channel(raw) {
+                    "is an output channel that FAST v7.01 added; this port does not compute those yet"
+                } else {
+                    "is not an available output channel"
+                };
+                InputError::invalid(file, Some(*line), "OutList", format!("{raw} {why}"))
             })?;
             let invalid = channel.rule().invalid(spec);
             let (name, units) = match (invalid, channel) {
@@ -354,6 +387,11 @@ mod tests {
         let e = resolve(&names(&["RotSpeed", "Bogus"]), &OutChannelSpec::default(), Path::new("d.fst")).unwrap_err();
         assert_eq!(e.line, Some(101));
         assert_eq!(e.to_string(), "d.fst:101: OutList Bogus is not an available output channel");
+    }
+
+    #[test]
+    fn a_v701_channel_is_named_as_such() {
+        assert!(is_v701_channel("TwHt1TPxi") && is_v701_channel("-Spn2FLyb3") && !is_v701_channel("TipDxb1"));
         // Names are cut to FAST's 10 characters before the look-up.
         let p = resolve(&names(&["-HorWndDirXYZ"]), &OutChannelSpec::default(), Path::new("d.fst")).unwrap();
         assert_eq!((p[0].name.as_str(), p[0].channel), ("-HorWndDir", Channel::HorWndDir));
