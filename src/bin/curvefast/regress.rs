@@ -85,6 +85,43 @@ struct TestScore {
     failing: Vec<String>,
 }
 
+impl TestScore {
+    fn new(test: &str) -> TestScore {
+        TestScore { test: test.to_string(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None, loosened: Vec::new(), failing: Vec::new() }
+    }
+
+    /// Takes a [`Scored`] comparison; returns whether it passed.
+    fn take_score(&mut self, sc: Scored) -> bool {
+        self.status = if sc.pass { "pass".into() } else { "fail".into() };
+        (self.rms, self.rms_channel, self.max, self.max_channel, self.channels) = (Some(sc.rms), Some(sc.rms_channel), Some(sc.max), Some(sc.max_channel), sc.channels);
+        (self.loosened, self.failing) = (sc.loosened, sc.failing);
+        sc.pass
+    }
+
+    /// The scoreboard row (`label`: the test name as padded for the table), then the channels
+    /// held to the chaotic rule and those beyond their tolerance.
+    fn print(&self, label: &str) {
+        match (self.rms, self.max) {
+            (Some(r), Some(m)) => println!(
+                "{label} {:<5}  RMS {:>8.4}% ({})  max {:>8.4}% ({})  {} channels",
+                self.status,
+                100.0 * r,
+                self.rms_channel.as_deref().unwrap_or(""),
+                100.0 * m,
+                self.max_channel.as_deref().unwrap_or(""),
+                self.channels
+            ),
+            _ => println!("{}  {:<5}  {}", self.test, self.status, self.message.as_deref().unwrap_or("")),
+        }
+        if !self.loosened.is_empty() {
+            println!("        2% RMS / 10% max (chaotic): {}", self.loosened.join(", "));
+        }
+        if !self.failing.is_empty() {
+            println!("        beyond tolerance: {}", self.failing.join(", "));
+        }
+    }
+}
+
 /// A test's score with the tolerance rule applied.
 struct Scored {
     rms: f64,
@@ -200,7 +237,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     for n in tests {
         let name = format!("Test{n:02}");
         let deck = scratch.join(format!("{name}.fst"));
-        let mut s = TestScore { test: name.clone(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None, loosened: Vec::new(), failing: Vec::new() };
+        let mut s = TestScore::new(&name);
         match run_deck(&deck, &RunOptions::default()) {
             Err(e) => {
                 // Linearization (Test14) is reported, not counted as a failure.
@@ -213,10 +250,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
                 s.wall_s = Some(outcome.report.wall.as_secs_f64());
                 match score(&refs.join(format!("{name}.out")), &outcome.out_file, n, &rule) {
                     Ok(sc) => {
-                        failed |= !sc.pass;
-                        s.status = if sc.pass { "pass".into() } else { "fail".into() };
-                        (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(sc.rms), Some(sc.rms_channel), Some(sc.max), Some(sc.max_channel), sc.channels);
-                        (s.loosened, s.failing) = (sc.loosened, sc.failing);
+                        failed |= !s.take_score(sc);
                     }
                     Err(m) => {
                         failed = true;
@@ -227,24 +261,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             }
         }
         if !args.json {
-            match (s.rms, s.max) {
-                (Some(r), Some(m)) => println!(
-                    "{name}  {:<5}  RMS {:>8.4}% ({})  max {:>8.4}% ({})  {} channels",
-                    s.status,
-                    100.0 * r,
-                    s.rms_channel.as_deref().unwrap_or(""),
-                    100.0 * m,
-                    s.max_channel.as_deref().unwrap_or(""),
-                    s.channels
-                ),
-                _ => println!("{name}  {:<5}  {}", s.status, s.message.as_deref().unwrap_or("")),
-            }
-            if !s.loosened.is_empty() {
-                println!("        2% RMS / 10% max (chaotic): {}", s.loosened.join(", "));
-            }
-            if !s.failing.is_empty() {
-                println!("        beyond tolerance: {}", s.failing.join(", "));
-            }
+            s.print(&format!("{name} "));
         }
         scores.push(s);
     }
@@ -424,7 +441,7 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
     let mut failed = false;
     for (case, _) in nrel5mw::CASES {
         let name = format!("5MW_{case}");
-        let mut s = TestScore { test: name.clone(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None, loosened: Vec::new(), failing: Vec::new() };
+        let mut s = TestScore::new(&name);
         let dir = scratch.join(&name);
         let run = nrel5mw::prepare(&deck, &refs.join("inputs"), case, &dir).and_then(|fst| run_deck(&fst, &RunOptions::default()));
         match run.map_err(|e| e.to_string()).and_then(|o| {
@@ -433,10 +450,7 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
             score(&refs.join(format!("{name}.out")), &o.out_file, 0, &Classification::default())
         }) {
             Ok(sc) => {
-                failed |= !sc.pass;
-                s.status = if sc.pass { "pass".into() } else { "fail".into() };
-                (s.rms, s.rms_channel, s.max, s.max_channel, s.channels) = (Some(sc.rms), Some(sc.rms_channel), Some(sc.max), Some(sc.max_channel), sc.channels);
-                (s.loosened, s.failing) = (sc.loosened, sc.failing);
+                failed |= !s.take_score(sc);
             }
             Err(m) => {
                 failed = true;
@@ -445,18 +459,7 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
             }
         }
         if !json {
-            match (s.rms, s.max) {
-                (Some(r), Some(m)) => println!(
-                    "{name:<13} {:<5}  RMS {:>8.4}% ({})  max {:>8.4}% ({})  {} channels",
-                    s.status,
-                    100.0 * r,
-                    s.rms_channel.as_deref().unwrap_or(""),
-                    100.0 * m,
-                    s.max_channel.as_deref().unwrap_or(""),
-                    s.channels
-                ),
-                _ => println!("{name}  {:<5}  {}", s.status, s.message.as_deref().unwrap_or("")),
-            }
+            s.print(&format!("{name:<13}"));
         }
         std::fs::remove_dir_all(&dir).ok();
         scores.push(s);
