@@ -45,6 +45,21 @@ fn same_file(a: &File, path: &Path) -> bool {
     }
 }
 
+/// The holder's stamp. It writes it just after taking the lock, so a run that meets the
+/// lock in that instant waits briefly for it rather than naming an unknown process.
+fn read_holder(file: &mut File) -> String {
+    let mut holder = String::new();
+    for _ in 0..50 {
+        holder.clear();
+        let _ = file.rewind().and_then(|_| file.read_to_string(&mut holder));
+        if holder.ends_with('\n') {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    holder
+}
+
 impl RunLock {
     /// Takes the lock of `root` for a run of `deck`, or fails at once if another run holds it.
     pub fn acquire(root: &Path, deck: &Path) -> crate::Result<RunLock> {
@@ -56,8 +71,7 @@ impl RunLock {
             match file.try_lock() {
                 Ok(()) => {}
                 Err(std::fs::TryLockError::WouldBlock) => {
-                    let mut holder = String::new();
-                    let _ = file.read_to_string(&mut holder);
+                    let holder = read_holder(&mut file);
                     let holder = holder.trim();
                     let msg = format!(
                         "is being written by another run ({}); two runs of one output name at once would mix their rows. Wait for it, or write elsewhere with --out-dir (lock: {})",
