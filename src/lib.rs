@@ -25,6 +25,7 @@
 
 pub mod error;
 pub mod consts;
+pub mod counters;
 pub mod channels;
 pub mod input;
 pub mod model;

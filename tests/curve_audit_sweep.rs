@@ -29,7 +29,7 @@ fn sweep_angle_from_the_structure_frames_matches_preswpref() {
     let t = Turbine::from_deck(&deck).unwrap();
     let p = StructParams::from_turbine(&t);
     let mut r = RtHS::new(&p);
-    r.kinematics(&p, &[0.0; MAXDOF], &[0.0; MAXDOF]);
+    r.kinematics(&p, &[0.0; MAXDOF], &[0.0; MAXDOF], &[0.0; curvefast::structure::MAXBL]);
 
     // independent: PreswpRef at the nodes (linear in BlFract), central differences
     let bf = BladeFile::read(&dir.join("Curve1500_Swept_CurveFAST_Blade.dat")).unwrap();

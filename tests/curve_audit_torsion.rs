@@ -20,7 +20,7 @@ use curvefast::structure::rths::{Forcing, Loads, NoForcing, RtHS, StructInputs};
 /// A constant pitching moment per unit length (N m/m) on every element of every blade, nothing else.
 struct PitchingMoment(f64);
 impl Forcing for PitchingMoment {
-    fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &RtHS, i: &mut StructInputs, d: &mut Dofs) -> curvefast::Result<()> {
+    fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &curvefast::structure::OtherStates, i: &mut StructInputs, d: &mut Dofs) -> curvefast::Result<()> {
         NoForcing.control(t, q, qd, r, i, d)
     }
     fn loads(&mut self, t: f64, k: &RtHS, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], l: &mut Loads) -> curvefast::Result<()> {

@@ -7,11 +7,13 @@ mod curve_dyn_support;
 use curve_dyn_support::*;
 
 use curvefast::structure::params::{StructParams, MAXDOF};
-use curvefast::structure::rths::{NoForcing, RtHS};
+use curvefast::structure::rths::RtHS;
+use curvefast::structure::{eval, ContStates, Inputs, OtherStates};
 
 fn energy(p: &StructParams, dofs: &mut curvefast::structure::params::Dofs, q: &[f64; MAXDOF], qd: &[f64; MAXDOF]) -> (f64, f64) {
     let mut r = RtHS::new(p);
-    r.evaluate(p, dofs, 0.0, q, qd, &mut NoForcing).expect("RtHS");
+    let u = Inputs::new(p, Default::default());
+    eval(0.0, p, dofs, &ContStates::new(q, qd), &u, &OtherStates::default(), &mut r).expect("RtHS");
     let srt = r.sets.SrtPS.as_slice().to_vec();
     let mut kin = 0.0;
     for &i in &srt {

@@ -5,7 +5,8 @@
 #![allow(non_snake_case)]
 
 use curvefast::structure::params::*;
-use curvefast::structure::{Integrator, NoForcing, RtHS, StructParams};
+use curvefast::counters::Counters;
+use curvefast::structure::{eval, ContStates, Inputs, Integrator, NoForcing, OtherStates, RtHS, StructParams};
 
 /// A 2-bladed rotor: point masses along each blade, a hub, a nacelle that yaws.
 fn two_blader() -> StructParams {
@@ -88,17 +89,18 @@ fn free_teetering_flapping_yawing_rotor_conserves_energy() {
     let dt = 0.001;
     let mut integ = Integrator::new(dt, di.NDOF, &q0, &qd0);
     let mut rths = RtHS::new(&p);
+    let (mut u, mut other) = (Inputs::new(&p, Default::default()), OtherStates::default());
     let mut f = NoForcing;
-    rths.evaluate(&p, &mut dofs, 0.0, &q0, &qd0, &mut f).unwrap();
+    eval(0.0, &p, &dofs, &ContStates::new(&q0, &qd0), &Inputs::new(&p, Default::default()), &OtherStates::default(), &mut rths).unwrap();
     let e0 = energy(&rths, &p, &q0, &qd0);
     assert!(e0 > 0.0);
     let mut t = 0.0;
     let mut max_dev: f64 = 0.0;
     for _ in 0..2000 {
-        integ.step(&p, &mut dofs, &mut rths, &mut f, t).unwrap();
+        integ.step(&p, &mut dofs, &mut u, &mut other, &mut rths, &mut f, &mut Counters::off(), t).unwrap();
         t += dt;
         let (q, qd) = (*integ.q(), *integ.qd());
-        rths.evaluate(&p, &mut dofs, t, &q, &qd, &mut f).unwrap();
+        eval(t, &p, &dofs, &ContStates::new(&q, &qd), &Inputs::new(&p, Default::default()), &OtherStates::default(), &mut rths).unwrap();
         max_dev = max_dev.max((energy(&rths, &p, &q, &qd) - e0).abs() / e0);
     }
     // The motion is far from trivial: the blades flap and the rotor teeters and yaws.
@@ -116,7 +118,7 @@ fn rigid_rotor_generalized_inertia() {
     dofs.DOF_Flag[DOF_GeAz] = true;
     let mut rths = RtHS::new(&p);
     let q = [0.0; MAXDOF];
-    rths.evaluate(&p, &mut dofs, 0.0, &q, &q, &mut NoForcing).unwrap();
+    eval(0.0, &p, &dofs, &ContStates::new(&q, &q), &Inputs::new(&p, Default::default()), &OtherStates::default(), &mut rths).unwrap();
     // Generator inertia through the gearbox, hub inertia about the shaft, blade point masses
     // at their distance from the shaft axis (coned by PreCone).
     let mut expect = p.GenIner * p.GBRatio * p.GBRatio + p.Hubg1Iner;
@@ -151,17 +153,18 @@ fn tower_free_vibration_error(dt: f64, seed_start: bool) -> f64 {
     let qd0 = [0.0; MAXDOF];
     let mut integ = Integrator::new(dt, p.dof_index().NDOF, &q0, &qd0);
     let mut rths = RtHS::new(&p);
+    let (mut u, mut other) = (Inputs::new(&p, Default::default()), OtherStates::default());
     if seed_start {
-        rths.evaluate(&p, &mut dofs, 0.0, &q0, &qd0, &mut NoForcing).unwrap();
+        eval(0.0, &p, &dofs, &ContStates::new(&q0, &qd0), &Inputs::new(&p, Default::default()), &OtherStates::default(), &mut rths).unwrap();
         let i = integ.IC[0];
-        integ.QD2[i] = rths.QD2T;
+        integ.QD2[i] = rths.y.QD2T;
     }
     let w = (p.KTFA[0][0] / p.YawBrMass).sqrt();
     let steps = (10.0 / dt).round() as usize;
     let mut worst: f64 = 0.0;
     for n in 0..steps {
         let t = n as f64 * dt;
-        integ.step(&p, &mut dofs, &mut rths, &mut NoForcing, t).unwrap();
+        integ.step(&p, &mut dofs, &mut u, &mut other, &mut rths, &mut NoForcing, &mut Counters::off(), t).unwrap();
         worst = worst.max((integ.q()[DOF_TFA1] - 0.2 * (w * (t + dt)).cos()).abs());
     }
     worst
@@ -191,7 +194,7 @@ fn diverging_run_reports_the_dof() {
     dofs.DOF_Flag[DOF_TFA1] = true;
     let mut rths = RtHS::new(&p);
     let q = [0.0; MAXDOF];
-    let e = rths.evaluate(&p, &mut dofs, 1.5, &q, &q, &mut NoForcing).unwrap_err();
+    let e = eval(1.5, &p, &dofs, &ContStates::new(&q, &q), &Inputs::new(&p, Default::default()), &OtherStates::default(), &mut rths).unwrap_err();
     let msg = e.to_string();
     assert!(msg.contains("DOF_TFA1") && msg.contains("1.5"), "{msg}");
     p.YawBrMass = 1.0;

@@ -11,7 +11,8 @@ use crate::channels::groups as g;
 use crate::channels::{Ch, Channel};
 use crate::structure::coords::V3;
 use crate::structure::params::*;
-use crate::structure::rths::RtHS;
+use crate::structure::eom::ContStates;
+use crate::structure::rths::{RtHS, StructInputs};
 
 use crate::consts::{R2D, RPS2RPM};
 
@@ -129,11 +130,13 @@ struct Ctx<'a> {
     QDT: &'a [f64; MAXDOF],
     oi: &'a OutputInputs,
     a: &'a Acc,
+    cmd: &'a StructInputs,
 }
 
-/// FAST's CalcOuts: fills `out` from the RtHS workspace `r` (its last evaluation, at the
-/// state `QT`, `QDT`), the structural parameters `p`, the output parameters `op` and the
-/// aerodynamic and drivetrain values `oi`.
+/// FAST's CalcOuts: fills `out` from the last evaluation of the equations of motion
+/// (`structure::eval`, at the state `x` with the commands `cmd`): its outputs `r.y` and the
+/// kinematics and partial loads its workspace `r` keeps; the structural parameters `p`, the
+/// output parameters `op` and the aerodynamic and drivetrain values `oi`.
 #[allow(clippy::too_many_arguments)]
 pub fn calc_outs(
     out: &mut AllOuts,
@@ -141,15 +144,16 @@ pub fn calc_outs(
     p: &StructParams,
     op: &OutputParams,
     r: &RtHS,
-    QT: &[f64; MAXDOF],
-    QDT: &[f64; MAXDOF],
+    x: &ContStates,
+    cmd: &StructInputs,
     oi: &OutputInputs,
 ) {
+    let (QT, QDT) = (&x.q, &x.qd);
     out.values.fill(0.0);
     out.time = time;
     out[Ch::Time] = time;
     let a = accelerations(p, r);
-    let c = Ctx { p, op, r, QT, QDT, oi, a: &a };
+    let c = Ctx { p, op, r, QT, QDT, oi, a: &a, cmd };
     wind_and_blade_motions(out, &c);
     rotor_nacelle_tower_motions(out, &c);
     blade_loads(out, &c);
@@ -158,7 +162,7 @@ pub fn calc_outs(
 
 /// The QD2T terms added to RtHS's accelerations and loads (CalcOuts's first part).
 fn accelerations(p: &StructParams, r: &RtHS) -> Acc {
-    let QD2T = &r.QD2T;
+    let QD2T = &r.y.QD2T;
     let srt = r.sets.SrtPS.as_slice();
 
     // Accelerations and loads including the QD2T terms.
@@ -264,11 +268,11 @@ fn accelerations(p: &StructParams, r: &RtHS) -> Acc {
 
 /// The wind, tail-fin, blade-motion and teeter channels.
 fn wind_and_blade_motions(out: &mut AllOuts, c: &Ctx) {
-    let Ctx { p, op, r, QT, QDT, oi, a } = *c;
+    let Ctx { p, op, r, QT, QDT, oi, a, .. } = *c;
     let (nb, tip) = (p.NumBl, p.BldNodes);
     let di = &r.di;
     let cs = &r.cs;
-    let QD2T = &r.QD2T;
+    let QD2T = &r.y.QD2T;
     let (d1, d2, d3) = (cs.d1, cs.d2, cs.d3);
 
     let LinAccES = &a.LinAccES;
@@ -351,7 +355,7 @@ fn wind_and_blade_motions(out: &mut AllOuts, c: &Ctx) {
                 }
             }
         }
-        out[g::PtchPMzc[k]] = r.inputs.BlPitch[k] * R2D;
+        out[g::PtchPMzc[k]] = c.cmd.BlPitch[k] * R2D;
     }
     if nb == 2 {
         out[Ch::TeetPya] = QT[di.DOF_Teet] * R2D;
@@ -363,9 +367,9 @@ fn wind_and_blade_motions(out: &mut AllOuts, c: &Ctx) {
 
 /// The shaft, nacelle IMU, furl, yaw, tower-top, tower-gage and platform motions.
 fn rotor_nacelle_tower_motions(out: &mut AllOuts, c: &Ctx) {
-    let Ctx { p, op, r, QT, QDT, oi, a } = *c;
+    let Ctx { p, op, r, QT, QDT, oi, a, .. } = *c;
     let cs = &r.cs;
-    let QD2T = &r.QD2T;
+    let QD2T = &r.y.QD2T;
     let (a1, a2, a3) = (cs.a1, cs.a2, cs.a3);
     let (b1, b2, b3) = (cs.b1, cs.b2, cs.b3);
     let (c1, c2, c3) = (cs.c1, cs.c2, cs.c3);
@@ -604,7 +608,7 @@ fn shaft_and_tower_loads(out: &mut AllOuts, c: &Ctx) {
     out[Ch::LSSGagMza] = out[Ch::LSSTipMza] - op.ShftGagL * out[Ch::LSShftFya];
     out[Ch::LSSGagMys] = out[Ch::LSSTipMys] + op.ShftGagL * out[Ch::LSShftFzs];
     out[Ch::LSSGagMzs] = out[Ch::LSSTipMzs] - op.ShftGagL * out[Ch::LSShftFys];
-    out[Ch::HSShftTq] = mxa * r.GBoxEffFac / p.GBRatio;
+    out[Ch::HSShftTq] = mxa * r.y.GBoxEffFac / p.GBRatio;
     out[Ch::HSShftPwr] = out[Ch::HSShftTq] * p.GBRatio * QDT[DOF_GeAz];
     out[Ch::HSSBrTq] = 0.001 * oi.HSSBrTrq;
     out[Ch::GenTq] = 0.001 * oi.GenTrq;
@@ -660,6 +664,7 @@ fn shaft_and_tower_loads(out: &mut AllOuts, c: &Ctx) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::structure::eom::{Inputs, OtherStates};
 
     #[test]
     fn slots_follow_fast_allouts_indices() {
@@ -705,11 +710,12 @@ mod tests {
             let p = loaded_turbine(nb);
             p.validate().unwrap();
             let mut r = RtHS::new(&p);
-            let mut dofs = Dofs::default();
+            let dofs = Dofs::default();
             let q = [0.0; MAXDOF];
             let mut qd = [0.0; MAXDOF];
             qd[DOF_GeAz] = 2.0;
-            r.evaluate(&p, &mut dofs, 0.0, &q, &qd, &mut crate::structure::NoForcing).unwrap();
+            let (x, u) = (ContStates::new(&q, &qd), Inputs::new(&p, StructInputs::default()));
+            crate::structure::eval(0.0, &p, &dofs, &x, &u, &OtherStates::default(), &mut r).unwrap();
             let op = OutputParams {
                 TwrFlexL: 30.0,
                 AvgNrmTpRd: 11.0,
@@ -722,7 +728,7 @@ mod tests {
             let oi = OutputInputs { HHWndVec: Some([8.0, 0.0, 0.0]), ..Default::default() };
             let mut out = AllOuts::new();
             // Debug builds assert that every name set is a FAST channel.
-            calc_outs(&mut out, 1.0, &p, &op, &r, &q, &qd, &oi);
+            calc_outs(&mut out, 1.0, &p, &op, &r, &x, &u.cmd, &oi);
             let m_total = p.NacMass + p.HubMass + p.YawBrMass + 6.0 * 1000.0 + nb as f64 * (3.0 + 5.0 * 40.0);
             let fz = out.get("TwrBsFzt").unwrap();
             assert!((fz + m_total * p.Gravity / 1000.0).abs() < 1e-9, "{fz} vs {}", -m_total * p.Gravity / 1000.0);

@@ -11,6 +11,7 @@ use crate::control::{ControlInput, ServoDyn};
 use crate::output::calcouts::OutputInputs;
 use crate::structure::coords::V3;
 use crate::structure::params::*;
+use crate::structure::eom::OtherStates;
 use crate::structure::rths::{Forcing, Loads, RtHS, StructInputs};
 
 use super::SimForcing;
@@ -144,7 +145,7 @@ impl DeckForcing {
 }
 
 impl Forcing for DeckForcing {
-    fn control(&mut self, time: f64, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], prev: &RtHS, inputs: &mut StructInputs, dofs: &mut Dofs) -> crate::Result<()> {
+    fn control(&mut self, time: f64, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], other: &OtherStates, inputs: &mut StructInputs, dofs: &mut Dofs) -> crate::Result<()> {
         let hh = self.hub_wind(time);
         let nb = self.NumBl;
         let u = ControlInput {
@@ -156,7 +157,7 @@ impl Forcing for DeckForcing {
             HHWndVec: hh,
             BlPitch: &inputs.BlPitch[..nb],
             QDT_GeAz: QDT[DOF_GeAz],
-            TwrAccel: prev.TwrAccel,
+            TwrAccel: other.TwrAccel,
         };
         let o = self.servo.control(&u)?;
         inputs.BlPitch[..nb].copy_from_slice(&o.BlPitch[..nb]);

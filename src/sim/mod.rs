@@ -1,8 +1,9 @@
 //! The glue: owns time stepping and calls inflow, aero, control and structure in order.
 //!
-//! [`Simulation`] is FAST v7's TimeMarch: it owns the reusable workspaces (the RtHS
-//! workspace, the integrator history, the output buffer) and nothing else; one
-//! [`Simulation::step`] runs the stages of a time step in order and times each:
+//! [`Simulation`] is FAST v7's TimeMarch: it owns the structure's parameters, continuous
+//! states (in the integrator, with their history), inputs, other states and workspace, and
+//! the output buffer; one [`Simulation::step`] runs the stages of a time step in order and
+//! times each in its [`Counters`]:
 //!
 //! 1. **integrate** (FAST's Solver): Runge-Kutta start-up then Adams-Bashforth-Moulton; each
 //!    right-hand-side evaluation runs *control*, *kinematics*, *loads* (aerodynamics and the
@@ -24,10 +25,12 @@ pub mod warnings;
 
 use std::time::{Duration, Instant};
 
+use crate::counters::{Counters, Stage};
 use crate::error::SimError;
 use crate::output::calcouts::{calc_outs, AllOuts, OutputInputs, OutputParams};
 use crate::channels::OutParam;
 use crate::structure::params::*;
+use crate::structure::eom::{ContStates, Inputs, OtherStates};
 use crate::structure::rths::{Forcing, RtHS, StructInputs};
 use crate::structure::solver::Integrator;
 
@@ -114,20 +117,6 @@ pub struct RunConfig {
     pub SttsTime: f64,
 }
 
-/// Wall time per stage over a run.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct StageTimes {
-    pub control: Duration,
-    pub kinematics: Duration,
-    pub loads: Duration,
-    pub assembly: Duration,
-    pub solve: Duration,
-    /// Integrator bookkeeping outside RtHS.
-    pub integrate: Duration,
-    pub outputs: Duration,
-    pub rths_evaluations: u64,
-}
-
 /// FAST's closing run-time report.
 #[derive(Debug, Clone, Copy)]
 pub struct RunReport {
@@ -135,7 +124,8 @@ pub struct RunReport {
     pub wall: Duration,
     pub steps: u64,
     pub rows: u64,
-    pub stages: StageTimes,
+    /// Wall time per stage and the number of RtHS evaluations.
+    pub stages: Counters,
 }
 
 impl RunReport {
@@ -158,19 +148,27 @@ impl RunReport {
     }
 }
 
-/// The time loop and its workspaces.
+/// The time loop, the structure's states and inputs, and the workspaces.
 pub struct Simulation {
+    /// The structure's parameters.
     pub p: StructParams,
     pub op: OutputParams,
+    /// The enabled DOFs (a controller may switch them).
     pub dofs: Dofs,
+    /// The continuous states and their history.
     pub integ: Integrator,
+    /// The structure's inputs (commands and loads) as the last evaluation had them.
+    pub u: Inputs,
+    /// What one evaluation hands the next.
+    pub other: OtherStates,
+    /// The workspace of the evaluations (the last one's kinematics and outputs).
     pub rths: RtHS,
     pub outs: AllOuts,
     pub cfg: RunConfig,
+    /// Stage timers (on by default; `counters.enabled = false` reads no clock).
+    pub counters: Counters,
     /// Time of the last status message (TiLstPrn).
     last_status: f64,
-    integrate_time: Duration,
-    output_time: Duration,
     rows: u64,
 }
 
@@ -183,19 +181,18 @@ impl Simulation {
             return Err(crate::Error::Unsupported(format!("invalid time step DT = {} or DecFact = {}", cfg.DT, cfg.DecFact)));
         }
         let di = p.dof_index();
-        let mut rths = RtHS::new(&p);
-        rths.inputs = inputs;
         Ok(Simulation {
             integ: Integrator::new(cfg.DT, di.NDOF, q0, qd0),
-            rths,
+            u: Inputs::new(&p, inputs),
+            other: OtherStates::default(),
+            rths: RtHS::new(&p),
             outs: AllOuts::new(),
             p,
             op,
             dofs,
             cfg,
+            counters: Counters::default(),
             last_status: 0.0,
-            integrate_time: Duration::ZERO,
-            output_time: Duration::ZERO,
             rows: 0,
         })
     }
@@ -208,12 +205,13 @@ impl Simulation {
     /// One time step: integrate, wrap the azimuth, check for divergence, and write the
     /// outputs of the new time when it is an output row. Returns the new time.
     pub fn step(&mut self, forcing: &mut dyn SimForcing, sink: &mut dyn OutputSink) -> crate::Result<f64> {
-        let t0 = Instant::now();
         let time = self.time();
-        let before = self.rths.timing;
-        self.integ.step(&self.p, &mut self.dofs, &mut self.rths, forcing, time)?;
-        let rths_dt = (self.rths.timing.control + self.rths.timing.kinematics + self.rths.timing.loads + self.rths.timing.assembly + self.rths.timing.solve)
-            - (before.control + before.kinematics + before.loads + before.assembly + before.solve);
+        self.counters.start(Stage::Integrate);
+        let r = self.integ.step(&self.p, &mut self.dofs, &mut self.u, &mut self.other, &mut self.rths, forcing, &mut self.counters, time);
+        if r.is_err() {
+            self.counters.pause(Stage::Integrate);
+        }
+        r?;
         {
             let q = self.integ.q_mut();
             if q[DOF_GeAz] + q[DOF_DrTr] >= std::f64::consts::TAU {
@@ -221,25 +219,27 @@ impl Simulation {
             }
         }
         let time = self.time();
-        self.check_bounds(time)?;
-        self.integrate_time += t0.elapsed().saturating_sub(rths_dt);
+        let r = self.check_bounds(time);
+        self.counters.pause(Stage::Integrate);
+        r?;
 
         let write = time >= self.cfg.TStart && self.integ.Step % self.cfg.DecFact == 0;
         let every = forcing.measures_every_step();
         if write || every {
-            let t1 = Instant::now();
+            self.counters.start(Stage::Outputs);
             let oi = forcing.output_inputs(time, &self.rths);
-            let (q, qd) = (*self.integ.q(), *self.integ.qd());
-            calc_outs(&mut self.outs, time, &self.p, &self.op, &self.rths, &q, &qd, &oi);
+            let x = ContStates::new(self.integ.q(), self.integ.qd());
+            calc_outs(&mut self.outs, time, &self.p, &self.op, &self.rths, &x, &self.u.cmd, &oi);
             if every {
                 forcing.measured(&self.outs);
             }
-            if write {
-                sink.row(time, &self.outs)?;
-                forcing.after_output(time)?;
-                self.rows += 1;
-            }
-            self.output_time += t1.elapsed();
+            let r = if write {
+                sink.row(time, &self.outs).and_then(|_| forcing.after_output(time)).map(|_| self.rows += 1)
+            } else {
+                Ok(())
+            };
+            self.counters.pause(Stage::Outputs);
+            r?;
         }
         Ok(time)
     }
@@ -345,23 +345,7 @@ impl Simulation {
     }
 
     fn report(&self, wall: Duration, simulated: f64) -> RunReport {
-        let t = self.rths.timing;
-        RunReport {
-            simulated,
-            wall,
-            steps: self.integ.Step,
-            rows: self.rows,
-            stages: StageTimes {
-                control: t.control,
-                kinematics: t.kinematics,
-                loads: t.loads,
-                assembly: t.assembly,
-                solve: t.solve,
-                integrate: self.integrate_time,
-                outputs: self.output_time,
-                rths_evaluations: t.evaluations,
-            },
-        }
+        RunReport { simulated, wall, steps: self.integ.Step, rows: self.rows, stages: self.counters }
     }
 }
 
@@ -395,7 +379,7 @@ mod tests {
 
     struct Quiet;
     impl Forcing for Quiet {
-        fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &RtHS, i: &mut StructInputs, d: &mut Dofs) -> crate::Result<()> {
+        fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &OtherStates, i: &mut StructInputs, d: &mut Dofs) -> crate::Result<()> {
             NoForcing.control(t, q, qd, r, i, d)
         }
         fn loads(&mut self, t: f64, k: &RtHS, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], l: &mut Loads) -> crate::Result<()> {

@@ -1,12 +1,14 @@
 //! FAST v7 structural dynamics by Kane's method: coordinate systems (SetCoordSy), kinematics,
 //! the mass matrix and forcing vector (RtHS), the Gauss solve and the integrator (Solver).
 //!
-//! [`params::StructParams`] holds the parameters under their FAST_Mods names; [`rths::RtHS`]
-//! is the reusable workspace of one right-hand-side evaluation; [`solver::Integrator`] is
-//! FAST's fourth-order Runge-Kutta start-up followed by the Adams-Bashforth-Moulton
-//! predictor-corrector.
+//! [`params::StructParams`] holds the parameters under their FAST_Mods names; [`eom`] the
+//! states, inputs and outputs and the one evaluation of the equations of motion,
+//! [`eom::eval`]; [`rths::RtHS`] is its reusable workspace; [`solver::Integrator`] is FAST's
+//! fourth-order Runge-Kutta start-up followed by the Adams-Bashforth-Moulton
+//! predictor-corrector, which keeps the history of the continuous states.
 
 pub mod coords;
+pub mod eom;
 pub mod from_model;
 pub mod params;
 pub mod rths;
@@ -14,5 +16,6 @@ pub mod solver;
 
 pub use coords::{smll_rot_trans, CoordSys, V3};
 pub use params::{DofIndex, Dofs, StructParams, MAXBL, MAXDOF};
-pub use rths::{Forcing, Loads, NoForcing, RtHS, StructInputs};
+pub use eom::{eval, motions, rths_call, ContStates, Inputs, OtherStates};
+pub use rths::{Forcing, Loads, NoForcing, Outputs, RtHS, StructInputs};
 pub use solver::Integrator;

@@ -5,8 +5,10 @@
 
 #![allow(non_snake_case)]
 
+use super::eom::{rths_call, ContStates, Inputs, OtherStates};
 use super::params::*;
 use super::rths::{gauss, Forcing, RtHS};
+use crate::counters::{Counters, Stage as Timed};
 
 /// Number of stored time levels (FAST's NMX).
 pub const NMX: usize = 4;
@@ -70,9 +72,31 @@ impl Integrator {
     }
 
     /// One FAST Solver call: advances from `time` (= Step*DT) by DT. RtHS is evaluated at
-    /// `time` for every stage, as in FAST. On return `rths` holds the evaluation at the new
-    /// state (what CalcOuts reads).
-    pub fn step(&mut self, p: &StructParams, dofs: &mut Dofs, rths: &mut RtHS, forcing: &mut dyn Forcing, time: f64) -> crate::Result<()> {
+    /// `time` for every stage ([`rths_call`]: control into `u`, loads, the equations of
+    /// motion, `other` updated), as in FAST. On return `rths` holds the evaluation at the new
+    /// state (what CalcOuts reads). `counters` times the integrator's own work as
+    /// *integrate* (the caller starts it) and the evaluations by their stages.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step(
+        &mut self,
+        p: &StructParams,
+        dofs: &mut Dofs,
+        u: &mut Inputs,
+        other: &mut OtherStates,
+        rths: &mut RtHS,
+        forcing: &mut dyn Forcing,
+        counters: &mut Counters,
+        time: f64,
+    ) -> crate::Result<()> {
+        // One RtHS call at (q, qd): its accelerations.
+        macro_rules! rhs {
+            ($q:expr, $qd:expr) => {{
+                counters.pause(Timed::Integrate);
+                let r = rths_call(time, p, dofs, &ContStates::new($q, $qd), u, other, rths, forcing, counters).map(|y| y.QD2T);
+                counters.start(Timed::Integrate);
+                r?
+            }};
+        }
         let n = self.NDOF;
         let dt = self.DT;
         let dt24 = dt / 24.0;
@@ -83,37 +107,37 @@ impl Integrator {
             let qd0 = self.QD[i1];
             let mut qt = q0;
             let mut qdt = qd0;
-            rths.evaluate(p, dofs, time, &qt, &qdt, forcing)?;
+            let qd2t = rhs!(&qt, &qdt);
             let mut k1 = [0.0; MAXDOF];
             let mut k1d = [0.0; MAXDOF];
             for i in 0..n {
                 k1[i] = dt * qd0[i];
-                k1d[i] = dt * rths.QD2T[i];
+                k1d[i] = dt * qd2t[i];
                 qt[i] = q0[i] + 0.5 * k1[i];
                 qdt[i] = qd0[i] + 0.5 * k1d[i];
             }
-            rths.evaluate(p, dofs, time, &qt, &qdt, forcing)?;
+            let qd2t = rhs!(&qt, &qdt);
             let mut k2 = [0.0; MAXDOF];
             let mut k2d = [0.0; MAXDOF];
             for i in 0..n {
                 k2[i] = dt * (qd0[i] + 0.5 * k1d[i]);
-                k2d[i] = dt * rths.QD2T[i];
+                k2d[i] = dt * qd2t[i];
                 qt[i] = q0[i] + 0.5 * k2[i];
                 qdt[i] = qd0[i] + 0.5 * k2d[i];
             }
-            rths.evaluate(p, dofs, time, &qt, &qdt, forcing)?;
+            let qd2t = rhs!(&qt, &qdt);
             let mut k3 = [0.0; MAXDOF];
             let mut k3d = [0.0; MAXDOF];
             for i in 0..n {
                 k3[i] = dt * (qd0[i] + 0.5 * k2d[i]);
-                k3d[i] = dt * rths.QD2T[i];
+                k3d[i] = dt * qd2t[i];
                 qt[i] = q0[i] + k3[i];
                 qdt[i] = qd0[i] + k3d[i];
             }
-            rths.evaluate(p, dofs, time, &qt, &qdt, forcing)?;
+            let qd2t = rhs!(&qt, &qdt);
             for i in 0..n {
                 let k4 = dt * (qd0[i] + k3d[i]);
-                let k4d = dt * rths.QD2T[i];
+                let k4d = dt * qd2t[i];
                 self.Q[inx][i] = q0[i] + (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4) / 6.0;
                 self.QD[inx][i] = qd0[i] + (k1d[i] + 2.0 * k2d[i] + 2.0 * k3d[i] + k4d) / 6.0;
             }
@@ -126,8 +150,8 @@ impl Integrator {
                 self.QD[inx][i] = qdp;
             }
             let (qt, qdt) = (self.Q[inx], self.QD[inx]);
-            rths.evaluate(p, dofs, time, &qt, &qdt, forcing)?;
-            self.QD2[inx] = rths.QD2T;
+            let qd2t = rhs!(&qt, &qdt);
+            self.QD2[inx] = qd2t;
             for i in 0..n {
                 self.Q[inx][i] = self.Q[i1][i] + dt24 * (9.0 * self.QD[inx][i] + 19.0 * self.QD[i1][i] - 5.0 * self.QD[i2][i] + self.QD[i3][i]);
                 self.QD[inx][i] = self.QD[i1][i] + dt24 * (9.0 * self.QD2[inx][i] + 19.0 * self.QD2[i1][i] - 5.0 * self.QD2[i2][i] + self.QD2[i3][i]);
@@ -137,8 +161,7 @@ impl Integrator {
             }
         }
         let (qt, qdt) = (self.Q[inx], self.QD[inx]);
-        rths.evaluate(p, dofs, time, &qt, &qdt, forcing)?;
-        self.QD2[inx] = rths.QD2T;
+        self.QD2[inx] = rhs!(&qt, &qdt);
 
         // Rotate the ring: the level just written becomes the current one.
         let mut nic = [0usize; NMX];
@@ -163,7 +186,7 @@ impl Integrator {
         let ic = self.IC;
         let dt24 = self.DT / 24.0;
         let g = DOF_GeAz;
-        let qd2tc = rths.QD2T;
+        let qd2tc = rths.y.QD2T;
         let rqd = match stage {
             Stage::Corrector => (-self.QD[ic[0]][g] / dt24 - 19.0 * self.QD2[ic[0]][g] + 5.0 * self.QD2[ic[1]][g] - self.QD2[ic[2]][g]) / 9.0,
             Stage::Predictor => (-self.QD[ic[0]][g] / dt24 + 59.0 * self.QD2[ic[1]][g] - 37.0 * self.QD2[ic[2]][g] + 9.0 * self.QD2[ic[3]][g]) / 55.0,
@@ -196,12 +219,12 @@ impl Integrator {
         }
         let full = forcing.hss_brake_torque_applied();
         // GBRatio enters through the caller's parameters; FAST: HSSBrTrqC + (f - Rqd)*GBoxEffFac/GBRatio.
-        let trq = full + (rths.OgnlGeAzRo[MAXDOF] - rqd_frc) * rths.GBoxEffFac / rths.GBRatio;
+        let trq = full + (rths.OgnlGeAzRo[MAXDOF] - rqd_frc) * rths.y.GBoxEffFac / rths.GBRatio;
         if trq.abs() > full.abs() {
             forcing.set_hss_brake_torque(full, false);
-            rths.QD2T = qd2tc;
+            rths.y.QD2T = qd2tc;
         } else {
-            rths.QD2T = qd2t;
+            rths.y.QD2T = qd2t;
             match stage {
                 Stage::Corrector => {
                     let inx = ic[NMX - 1];

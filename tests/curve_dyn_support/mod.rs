@@ -66,7 +66,7 @@ pub fn turbine_with_blade(deck: &Deck, bf: &BladeFile, p: PrimaryFile) -> curvef
 /// No loads at all (NoForcing) as a SimForcing.
 pub struct Quiet;
 impl Forcing for Quiet {
-    fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &RtHS, i: &mut StructInputs, d: &mut Dofs) -> curvefast::Result<()> {
+    fn control(&mut self, t: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], r: &curvefast::structure::OtherStates, i: &mut StructInputs, d: &mut Dofs) -> curvefast::Result<()> {
         NoForcing.control(t, q, qd, r, i, d)
     }
     fn loads(&mut self, t: f64, k: &RtHS, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], l: &mut Loads) -> curvefast::Result<()> {

@@ -11,6 +11,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use curvefast::counters::Stage;
 use curvefast::sim::driver::{run_deck, RunOptions};
 
 #[derive(clap::Args)]
@@ -96,16 +97,8 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
                     r.steps,
                     s.rths_evaluations
                 );
-                println!(
-                    "        control {:.3} s, kinematics {:.3} s, loads {:.3} s, assembly {:.3} s, solve {:.3} s, integrate {:.3} s, outputs {:.3} s",
-                    s.control.as_secs_f64(),
-                    s.kinematics.as_secs_f64(),
-                    s.loads.as_secs_f64(),
-                    s.assembly.as_secs_f64(),
-                    s.solve.as_secs_f64(),
-                    s.integrate.as_secs_f64(),
-                    s.outputs.as_secs_f64()
-                );
+                let stages: Vec<String> = Stage::ALL.iter().map(|&st| format!("{} {:.3} s", st.name(), s.time(st).as_secs_f64())).collect();
+                println!("        {}", stages.join(", "));
             }
             Err(e) => {
                 println!("Test{n:02}: {e}");

@@ -98,15 +98,16 @@ impl BladeLists {
 
 impl RtHS {
     /// Generalized active and inertia forces and the augmented matrix (RtHS after the
-    /// kinematics), with the loads of `self.loads`: body by body, then DOF by DOF.
-    pub(super) fn assemble(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF]) {
+    /// kinematics), with the loads and yaw commands of `u` and the shaft-torque sign of the
+    /// previous evaluation `SgnPrvLSTQ`: body by body, then DOF by DOF.
+    pub(in crate::structure) fn assemble(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
         self.hub_loads(p);
         for k in 0..p.NumBl {
-            self.blade_loads(p, dofs, QT, QDT, k);
+            self.blade_loads(p, dofs, QT, QDT, &u.loads, k);
         }
-        self.nacelle_loads(p, dofs);
+        self.nacelle_loads(p, dofs, &u.loads);
         self.tower_platform_loads(p, dofs, QT, QDT);
-        self.generalized_forces(p, dofs, QT, QDT);
+        self.generalized_forces(p, dofs, QT, QDT, u, SgnPrvLSTQ);
     }
 
     /// Clears the enabled rows of AugMat and starts the rotor's partial forces and moments at
@@ -149,8 +150,8 @@ impl RtHS {
     /// loads summed into PFrcS0B, PMomH0B, FrcS0Bt, MomH0Bt and onto the rotor's, the blade
     /// modes' generalized mass and force (eq. 3.24's twist inertia on CurveFAST blades), and
     /// the blade's elastic and damping terms.
-    fn blade_loads(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], k: usize) {
-        let (di, sets, cs, loads) = (&self.di, &self.sets, &self.cs, &self.loads);
+    fn blade_loads(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], loads: &Loads, k: usize) {
+        let (di, sets, cs) = (&self.di, &self.sets, &self.cs);
         let f = &dofs.DOF_Flag;
         let (z2, g, naug) = (cs.z2, p.Gravity, MAXDOF);
         let am = &mut self.AugMat;
@@ -358,8 +359,8 @@ impl RtHS {
 
     /// The rotor-furl structure and generator, the tail and the nacelle (RtHS's PFrcVGnRt,
     /// PMomNGnRt, PFrcWTail, PMomNTail, PFrcONcRt, PMomBNcRt and their QD2T-independent parts).
-    fn nacelle_loads(&mut self, p: &StructParams, dofs: &Dofs) {
-        let (sets, cs, loads) = (&self.sets, &self.cs, &self.loads);
+    fn nacelle_loads(&mut self, p: &StructParams, dofs: &Dofs, loads: &Loads) {
+        let (sets, cs) = (&self.sets, &self.cs);
         let f = &dofs.DOF_Flag;
         let (z2, g) = (cs.z2, p.Gravity);
         let srt = sets.SrtPS.as_slice();
@@ -544,8 +545,8 @@ impl RtHS {
     /// The generalized active and inertia forces DOF by DOF (RtHS's AugMat rows: platform,
     /// tower, yaw, furl, drivetrain, teeter), the symmetric upper triangle and the gearbox
     /// friction on the generator-azimuth row (OgnlGeAzRo).
-    fn generalized_forces(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF]) {
-        let (di, sets, cs, loads) = (&self.di, &self.sets, &self.cs, &self.loads);
+    fn generalized_forces(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
+        let (di, sets, cs, loads) = (&self.di, &self.sets, &self.cs, &u.loads);
         let f = &dofs.DOF_Flag;
         let naug = MAXDOF;
         let srt = sets.SrtPS.as_slice();
@@ -590,7 +591,7 @@ impl RtHS {
             for &i in lower(DOF_Yaw) {
                 am[i][DOF_Yaw] = -pw.dot(&PMomBNcRt[i]);
             }
-            am[DOF_Yaw][naug] = pw.dot(&MomBNcRtt) - p.YawSpr * (QT[DOF_Yaw] - self.inputs.YawNeut) - p.YawDamp * (QDT[DOF_Yaw] - self.inputs.YawRateNeut);
+            am[DOF_Yaw][naug] = pw.dot(&MomBNcRtt) - p.YawSpr * (QT[DOF_Yaw] - u.cmd.YawNeut) - p.YawDamp * (QDT[DOF_Yaw] - u.cmd.YawRateNeut);
         }
         if f[DOF_RFrl] {
             let pw = self.PAngVelER[DOF_RFrl][0];
@@ -635,10 +636,11 @@ impl RtHS {
         }
         // Gearbox friction: the efficiency acts on the torque through the shaft, whose sign
         // is taken from the previous evaluation.
-        if self.GBoxEffSgn != Some(self.SgnPrvLSTQ.to_bits()) {
-            self.GBoxEffSgn = Some(self.SgnPrvLSTQ.to_bits());
-            self.GBoxEffFac = p.GBoxEff.powf(self.SgnPrvLSTQ);
+        if self.GBoxEffSgn != Some(SgnPrvLSTQ.to_bits()) {
+            self.GBoxEffSgn = Some(SgnPrvLSTQ.to_bits());
+            self.GBoxEffFac = p.GBoxEff.powf(SgnPrvLSTQ);
         }
+        self.y.GBoxEffFac = self.GBoxEffFac;
         let fac2 = 1.0 / self.GBoxEffFac - 1.0;
         for &i in srt {
             am[DOF_GeAz][i] += fac2 * self.PAngVelEG[i][0].dot(&gen_h);

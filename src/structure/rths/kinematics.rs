@@ -99,8 +99,9 @@ impl RtHS {
     /// DOFs; the other entries stay zero from [`RtHS::new`]), and of those only the live ones
     /// (see below) are refreshed: the entries of a DOF that is off and not moving are left as
     /// they were, since nothing reads them.
-    pub fn kinematics(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF]) {
-        self.positions(p, QT);
+    pub fn kinematics(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
+        self.kin_key = None;
+        self.positions(p, QT, BlPitch);
         let b = BodyDofs::new(p, &self.di);
         self.angular_velocities(p, QT, QDT, &b);
         let live = self.live(QDT, &b);
@@ -110,14 +111,14 @@ impl RtHS {
     }
 
     /// FAST's SetCoordSy and RtHS's position vectors of the points (the teeter angle first).
-    fn positions(&mut self, p: &StructParams, QT: &[f64; MAXDOF]) {
+    fn positions(&mut self, p: &StructParams, QT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
         let di = &self.di;
         if p.NumBl == 2 {
             self.TeetAng = QT[di.DOF_Teet];
         } else {
             self.TeetAng = 0.0;
         }
-        self.cs.set(p, di, QT, &self.inputs.BlPitch, self.TeetAng);
+        self.cs.set(p, di, QT, BlPitch, self.TeetAng);
         let cs = &self.cs;
         let (z1, z2, z3) = (cs.z1, cs.z2, cs.z3);
         let (a1, a2, a3) = (cs.a1, cs.a2, cs.a3);

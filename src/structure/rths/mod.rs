@@ -16,15 +16,18 @@
 //! J tail-fin CM, K tail-fin centre of pressure. Frames: X platform, F tower node, B tower top,
 //! N nacelle, R rotor-furl, L low-speed shaft, H hub, G generator, A tail, M blade element.
 //!
-//! Aerodynamics and the control torques enter through the [`Forcing`] trait, called between
-//! the kinematics and the assembly exactly where FAST calls AD_CalculateLoads, Control,
-//! Teeter, RFurling, TFurling, TFinAero and DrvTrTrq.
+//! [`RtHS`] is the workspace of [`super::eom::eval`], which takes the parameters, states and
+//! inputs as arguments. Aerodynamics and the control torques enter through the [`Forcing`]
+//! trait, which [`super::eom::rths_call`] calls between the kinematics and the assembly
+//! exactly where FAST calls AD_CalculateLoads, Control, Teeter, RFurling, TFurling, TFinAero
+//! and DrvTrTrq.
 
 #![allow(non_snake_case)]
 
 use nalgebra::Matrix3;
 
 use super::coords::{CoordSys, V3};
+use super::eom::{Inputs, OtherStates};
 use super::params::*;
 use crate::error::SimError;
 
@@ -87,9 +90,9 @@ impl Loads {
 /// What the structure needs from aerodynamics and control at each RtHS evaluation.
 pub trait Forcing {
     /// FAST's Control, called first in RtHS when time > 0: may change pitch, yaw neutral
-    /// angle and rate, and switch DOFs. `prev` holds the previous evaluation (FAST's module
-    /// variables at that moment: e.g. the tower-top acceleration PitchCntrl reads).
-    fn control(&mut self, time: f64, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], prev: &RtHS, inputs: &mut StructInputs, dofs: &mut Dofs) -> crate::Result<()>;
+    /// angle and rate, and switch DOFs. `other` holds what the previous evaluation left
+    /// (e.g. the tower-top acceleration PitchCntrl reads).
+    fn control(&mut self, time: f64, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], other: &OtherStates, inputs: &mut StructInputs, dofs: &mut Dofs) -> crate::Result<()>;
     /// Aerodynamic and control loads from the kinematics just computed (`kin`): blade loads
     /// (AD_CalculateLoads), tip-brake drag, tail-fin aerodynamics, teeter, furl and drivetrain
     /// torques.
@@ -113,7 +116,7 @@ pub trait Forcing {
 pub struct NoForcing;
 
 impl Forcing for NoForcing {
-    fn control(&mut self, _: f64, _: &[f64; MAXDOF], _: &[f64; MAXDOF], _: &RtHS, _: &mut StructInputs, _: &mut Dofs) -> crate::Result<()> {
+    fn control(&mut self, _: f64, _: &[f64; MAXDOF], _: &[f64; MAXDOF], _: &OtherStates, _: &mut StructInputs, _: &mut Dofs) -> crate::Result<()> {
         Ok(())
     }
     fn loads(&mut self, _: f64, _: &RtHS, _: &[f64; MAXDOF], _: &[f64; MAXDOF], l: &mut Loads) -> crate::Result<()> {
@@ -324,15 +327,15 @@ impl Default for TowerNodeKin {
     }
 }
 
-/// The RtHS workspace: every quantity FAST keeps in its RtHndSid module that CalcOuts and
-/// AeroDyn's markers read afterwards. Allocated once; an evaluation allocates nothing. A
+/// The RtHS workspace of [`super::eom::eval`]: the kinematics, partial loads and augmented
+/// matrix of the last evaluation (FAST's RtHndSid module), which CalcOuts and AeroDyn's
+/// markers read afterwards, and its outputs `y`. Holds no state: the parameters, states and
+/// inputs are the evaluation's arguments. Allocated once; an evaluation allocates nothing. A
 /// workspace serves the one `StructParams` it was made for (it keeps what did not change).
 pub struct RtHS {
     pub di: DofIndex,
     pub cs: CoordSys,
     pub sets: DofSets,
-    pub inputs: StructInputs,
-    pub loads: Loads,
     pub TeetAng: f64,
     pub TeetAngVel: f64,
 
@@ -469,21 +472,21 @@ pub struct RtHS {
     pub AugMat: [[f64; MAXDOF + 1]; MAXDOF],
     /// The generator-azimuth row before the known-acceleration adjustments (OgnlGeAzRo).
     pub OgnlGeAzRo: [f64; MAXDOF + 1],
-    pub QD2T: [f64; MAXDOF],
-    /// Sign of the low-speed shaft torque at the previous evaluation (for gearbox losses).
-    pub SgnPrvLSTQ: f64,
-    /// The current gearbox-efficiency factor in use.
-    pub GBoxEffFac: f64,
-    /// The shaft-torque sign GBoxEffFac was computed for.
+    /// The outputs of the last [`super::eom::eval`]: the accelerations and the values the
+    /// next evaluation, the integrator and CalcOuts read.
+    pub y: Outputs,
+    /// The gearbox-efficiency factor for the shaft-torque sign `GBoxEffSgn` (a cache of
+    /// `GBoxEff^SgnPrvLSTQ`).
+    GBoxEffFac: f64,
     GBoxEffSgn: Option<u64>,
-    /// Tower-top acceleration along b1 at the end of the last evaluation (PitchCntrl's
-    /// TwrAccel: FAST sums the enabled tower and platform DOFs' terms).
-    pub TwrAccel: f64,
     /// Set once a small-angle violation has been reported.
     pub warned_large_rotation: bool,
     /// The DOF flags `sets` was built from (SetEnabledDOFIndexArrays reruns only when a
     /// controller switches a DOF).
     sets_flags: Option<[bool; MAXDOF]>,
+    /// The state, blade pitch and DOF flags the kinematics in this workspace were computed
+    /// for ([`super::eom::motions`]); `eval` recomputes them when they differ.
+    kin_key: Option<KinKey>,
     /// The platform and tower QT, QDT and liveness the tower nodes were last computed for.
     twr_key: Option<[u64; 3 * DOF_Yaw]>,
     /// The compacted `[M | f]` of the enabled DOFs that Gauss solves (only the first
@@ -491,19 +494,42 @@ pub struct RtHS {
     sys: [[f64; MAXDOF + 1]; MAXDOF],
     /// The gearbox ratio (FixHSSBrTq needs it with the AugMat it modifies).
     pub GBRatio: f64,
-    /// Wall time spent in each stage of the evaluations so far.
-    pub timing: RtHSTiming,
 }
 
-/// Accumulated wall time of the RtHS stages and the number of evaluations.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct RtHSTiming {
-    pub evaluations: u64,
-    pub control: std::time::Duration,
-    pub kinematics: std::time::Duration,
-    pub loads: std::time::Duration,
-    pub assembly: std::time::Duration,
-    pub solve: std::time::Duration,
+/// What the kinematics of a workspace were computed from, compared bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) struct KinKey {
+    q: [u64; MAXDOF],
+    qd: [u64; MAXDOF],
+    pitch: [u64; MAXBL],
+    flags: [bool; MAXDOF],
+}
+
+impl KinKey {
+    pub(super) fn new(q: &[f64; MAXDOF], qd: &[f64; MAXDOF], pitch: &[f64; MAXBL], flags: &[bool; MAXDOF]) -> Self {
+        KinKey { q: q.map(f64::to_bits), qd: qd.map(f64::to_bits), pitch: pitch.map(f64::to_bits), flags: *flags }
+    }
+}
+
+/// The outputs of one evaluation of the equations of motion ([`super::eom::eval`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Outputs {
+    /// DOF accelerations (FAST's QD2T; zero for the disabled DOFs).
+    pub QD2T: [f64; MAXDOF],
+    /// Sign of the low-speed-shaft torque about e1 (+1 or -1): the next evaluation's
+    /// SgnPrvLSTQ, once the caller updates its other states.
+    pub SgnLSTQ: f64,
+    /// Tower-top acceleration along b1 (FAST sums the enabled tower and platform DOFs'
+    /// terms): what PitchCntrl reads as TwrAccel at the next control call.
+    pub TwrAccel: f64,
+    /// The gearbox-efficiency factor this evaluation used (`GBoxEff^SgnPrvLSTQ`).
+    pub GBoxEffFac: f64,
+}
+
+impl Default for Outputs {
+    fn default() -> Self {
+        Outputs { QD2T: [0.0; MAXDOF], SgnLSTQ: 1.0, TwrAccel: 0.0, GBoxEffFac: 1.0 }
+    }
 }
 
 mod forces;
@@ -539,8 +565,6 @@ impl RtHS {
             di: p.dof_index(),
             cs: CoordSys::new(p),
             sets: DofSets::default(),
-            inputs: StructInputs::default(),
-            loads: Loads::new(p),
             TeetAng: 0.0,
             TeetAngVel: 0.0,
             rZ: Z3,
@@ -661,44 +685,30 @@ impl RtHS {
             MomLPRot: Z3,
             AugMat: [[0.0; MAXDOF + 1]; MAXDOF],
             OgnlGeAzRo: [0.0; MAXDOF + 1],
-            QD2T: [0.0; MAXDOF],
-            SgnPrvLSTQ: 1.0,
+            y: Outputs::default(),
             GBoxEffFac: 1.0,
             GBoxEffSgn: None,
             warned_large_rotation: false,
             sets_flags: None,
+            kin_key: None,
             twr_key: None,
             sys: [[0.0; MAXDOF + 1]; MAXDOF],
             GBRatio: p.GBRatio,
-            TwrAccel: 0.0,
-            timing: RtHSTiming::default(),
         }
     }
 
-    /// One full RtHS evaluation at `time`: control, kinematics, loads, assembly and solve.
-    /// Leaves the accelerations in `self.QD2T`.
-    pub fn evaluate(
-        &mut self,
-        p: &StructParams,
-        dofs: &mut Dofs,
-        time: f64,
-        QT: &[f64; MAXDOF],
-        QDT: &[f64; MAXDOF],
-        forcing: &mut dyn Forcing,
-    ) -> crate::Result<()> {
-        use std::time::Instant;
-        let t0 = Instant::now();
-        if time > 0.0 {
-            let mut inputs = self.inputs;
-            forcing.control(time, QT, QDT, self, &mut inputs, dofs)?;
-            self.inputs = inputs;
+    /// SetEnabledDOFIndexArrays when the DOF flags changed, then the kinematics at (`QT`,
+    /// `QDT`) with blade pitch `BlPitch`, unless this workspace already holds exactly those.
+    pub(super) fn motions(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL], time: f64) {
+        let key = KinKey::new(QT, QDT, BlPitch, &dofs.DOF_Flag);
+        if self.kin_key == Some(key) {
+            return;
         }
-        let t1 = Instant::now();
         if self.sets_flags != Some(dofs.DOF_Flag) {
             self.sets.set(p, &self.di, dofs);
             self.sets_flags = Some(dofs.DOF_Flag);
         }
-        self.kinematics(p, QT, QDT);
+        self.kinematics(p, QT, QDT, BlPitch);
         if let Some(what) = self.cs.large_rotation {
             if !self.warned_large_rotation {
                 self.warned_large_rotation = true;
@@ -708,47 +718,13 @@ impl RtHS {
                 );
             }
         }
-        let t2 = Instant::now();
-        let mut loads = std::mem::replace(&mut self.loads, Loads::new_empty());
-        let r = forcing.loads(time, self, QT, QDT, &mut loads);
-        self.loads = loads;
-        r?;
-        let t3 = Instant::now();
-        self.assemble(p, dofs, QT, QDT);
-        let t4 = Instant::now();
-        let r = self.solve(time);
-        let t5 = Instant::now();
-        let tm = &mut self.timing;
-        tm.evaluations += 1;
-        tm.control += t1 - t0;
-        tm.kinematics += t2 - t1;
-        tm.loads += t3 - t2;
-        tm.assembly += t4 - t3;
-        tm.solve += t5 - t4;
-        r
+        self.kin_key = Some(key);
     }
+
     /// The partial angular velocity of blade element (k, j) for DOF `i` (FAST's PAngVelEM).
     #[inline]
     pub fn pangvel_em(&self, k: usize, j: usize, i: usize) -> V3 {
         pangvel_em(&self.di, &self.blade[k][j], &self.PAngVelEH, k, i)
-    }
-}
-
-impl Loads {
-    /// A placeholder used while the real loads are lent to the forcing.
-    fn new_empty() -> Self {
-        Loads {
-            CompAero: false,
-            blade: Vec::new(),
-            TBDrCon: [0.0; MAXBL],
-            TFinKFx: 0.0,
-            TFinKFy: 0.0,
-            TFinKMz: 0.0,
-            TeetMom: 0.0,
-            RFrlMom: 0.0,
-            TFrlMom: 0.0,
-            GBoxTrq: 0.0,
-        }
     }
 }
 
@@ -852,10 +828,10 @@ mod tests {
         let mut r = RtHS::new(&p);
         let q = [0.0; MAXDOF];
         let mut qd = [0.0; MAXDOF];
-        r.kinematics(&p, &q, &qd);
+        r.kinematics(&p, &q, &qd, &[0.0; MAXBL]);
         assert_eq!(r.blade[0][p.BldNodes].LinVelES.norm(), 0.0);
         qd[DOF_GeAz] = 2.0;
-        r.kinematics(&p, &q, &qd);
+        r.kinematics(&p, &q, &qd, &[0.0; MAXBL]);
         let tip = &r.blade[0][p.BldNodes];
         let speed = tip.LinVelES.norm();
         assert!((speed - 2.0 * (p.BldFlexL + p.HubRad)).abs() < 1e-9, "tip speed {speed}");

@@ -75,8 +75,9 @@ pub fn ldlt(a: &mut [[f64; MAXDOF + 1]; MAXDOF], n: usize) -> bool {
 }
 
 impl RtHS {
-    /// Solves the enabled rows of `AugMat` for QD2T, updates the shaft-torque sign.
-    pub(super) fn solve(&mut self, time: f64) -> crate::Result<()> {
+    /// Solves the enabled rows of `AugMat` for QD2T into `self.y`, with the shaft-torque
+    /// sign and tower-top acceleration of the solution.
+    pub(in crate::structure) fn solve(&mut self, p: &StructParams, time: f64) -> crate::Result<()> {
         let srt = self.sets.SrtPS;
         let n = srt.n;
         let sys = &mut self.sys;
@@ -92,7 +93,7 @@ impl RtHS {
             if !(sys[r][r].is_finite() && sys[r][r] > 0.0) {
                 return Err(SimError {
                     time,
-                    dof: self.di.name(self.loads.blade.len(), i),
+                    dof: self.di.name(p.NumBl, i),
                     reason: format!("non-positive or non-finite generalized mass {:e}", sys[r][r]),
                 }
                 .into());
@@ -100,7 +101,7 @@ impl RtHS {
         }
         // The mass matrix is symmetric unless gearbox losses add their row terms to the
         // generator-azimuth row: then (or if LDL^T meets a non-positive pivot) FAST's Gauss.
-        let symmetric = self.GBoxEffFac == 1.0;
+        let symmetric = self.y.GBoxEffFac == 1.0;
         if !(symmetric && ldlt(sys, n)) {
             for (r, &i) in srt.as_slice().iter().enumerate() {
                 let (row, arow) = (&mut sys[r], &self.AugMat[i]);
@@ -111,30 +112,31 @@ impl RtHS {
             }
             gauss(sys, n);
         }
-        self.QD2T = [0.0; MAXDOF];
+        let QD2T = &mut self.y.QD2T;
+        *QD2T = [0.0; MAXDOF];
         for (r, &i) in srt.as_slice().iter().enumerate() {
             let a = sys[r][n];
             if !a.is_finite() {
                 return Err(SimError {
                     time,
-                    dof: self.di.name(self.loads.blade.len(), i),
+                    dof: self.di.name(p.NumBl, i),
                     reason: "the acceleration is not finite (the system diverged)".to_string(),
                 }
                 .into());
             }
-            self.QD2T[i] = a;
+            QD2T[i] = a;
         }
         let mut m = self.MomLPRott;
         for &i in srt.as_slice() {
-            m += self.PMomLPRot[i] * self.QD2T[i];
+            m += self.PMomLPRot[i] * QD2T[i];
         }
         self.MomLPRot = m;
-        self.SgnPrvLSTQ = if m.dot(&self.cs.e1) >= 0.0 { 1.0 } else { -1.0 };
+        self.y.SgnLSTQ = if m.dot(&self.cs.e1) >= 0.0 { 1.0 } else { -1.0 };
         let mut a = self.LinAccEOt;
         for &i in self.sets.PTE.as_slice() {
-            a += self.PLinVelEO[i][0] * self.QD2T[i];
+            a += self.PLinVelEO[i][0] * self.y.QD2T[i];
         }
-        self.TwrAccel = a.dot(&self.cs.b1);
+        self.y.TwrAccel = a.dot(&self.cs.b1);
         Ok(())
     }
 }
