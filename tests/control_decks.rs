@@ -5,31 +5,39 @@
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
-use curvefast::control::params::{DeckFurl, D2R};
+use curvefast::control::params::D2R;
 use curvefast::control::*;
+use curvefast::input::deck::Deck;
 use curvefast::input::fst::PrimaryFile;
-use curvefast::input::furl::FurlFile;
+use curvefast::model::Turbine;
 
 fn certtest() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/fast-v7.00.01a-certtest")
 }
 
-fn deck(n: usize) -> (PrimaryFile, Option<DeckFurl>) {
-    let pf = PrimaryFile::read(&certtest().join(format!("Test{n:02}.fst"))).unwrap();
-    let furl = pf.Furling.then(|| DeckFurl::from_furl_file(&FurlFile::read(&certtest().join(&pf.FurlFile)).unwrap()));
-    (pf, furl)
+/// CertTest deck `n`'s primary file and validated turbine.
+fn deck(n: usize) -> (PrimaryFile, Turbine) {
+    let d = Deck::load(&certtest().join(format!("Test{n:02}.fst"))).unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
+    let t = Turbine::from_deck(&d).unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
+    (d.primary, t)
 }
 
 #[test]
 fn every_certtest_deck_builds_its_controllers() {
     for n in 1..=17 {
-        let (pf, furl) = deck(n);
-        let s = ServoDyn::from_primary(&pf, furl).unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
+        let (pf, t) = deck(n);
+        let s = ServoDyn::from_turbine(&t, &pf).unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
         // The same through the whole-deck loader.
         let d = curvefast::input::deck::Deck::load(&certtest().join(format!("Test{n:02}.fst")))
             .unwrap_or_else(|e| panic!("Test{n:02}: {e}"));
         let s2 = ServoDyn::from_loaded_deck(&d).unwrap();
         assert_eq!(s.p, s2.p);
+        // The validated turbine passes the deck's values through unchanged.
+        assert_eq!((s.p.gen.GBRatio, s.p.yaw.YawNeut, s.p.brake.THSSBrDp, s.p.DT), (pf.GBRatio, pf.YawNeut, pf.THSSBrDp, pf.DT), "Test{n:02}");
+        assert_eq!(s.p.pitch.BlPitchInit, pf.BlPitch[..pf.NumBl].to_vec(), "Test{n:02}");
+        if let Some(vs) = &s.p.gen.vs {
+            assert_eq!((vs.VS_RtGnSp, vs.VS_RtTq, vs.VS_SlPc), (pf.VS_RtGnSp, pf.VS_RtTq, pf.VS_SlPc), "Test{n:02}");
+        }
         assert_eq!(s.user.pitch_cntrl.is_some(), pf.PCMode == 1, "Test{n:02}");
         assert_eq!(s.user.user_vs_cont.is_some(), pf.VSContrl == 2, "Test{n:02}");
         if n >= 15 {
@@ -52,7 +60,8 @@ fn missing_controller_file_names_the_deck_line() {
     let dst = dir.join("Test13.fst");
     std::fs::copy(&src, &dst).unwrap();
     let pf = PrimaryFile::read(&dst).unwrap();
-    let e = ServoDyn::from_primary(&pf, None).unwrap_err().to_string();
+    let (_, t) = deck(13);
+    let e = ServoDyn::from_turbine(&t, &pf).unwrap_err().to_string();
     assert!(e.contains("Test13.fst:15: PCMode names file \"pitch.ipt\""), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -74,8 +83,8 @@ fn rk4_linear(a: f64, b: f64, x: f64, u: f64, h: f64) -> f64 {
 /// 5 s, anti-windup gain 0.3, limits 2.6°..90°, TF3 and TF4 off; initial states as the
 /// controller's TFINIT sets them.
 fn ach_step_response(rpm: f64) -> (Vec<f64>, Vec<f64>) {
-    let (pf, _) = deck(13);
-    let mut p = ServoParams::from_primary(&pf, None).unwrap();
+    let (pf, t) = deck(13);
+    let mut p = ServoParams::from_turbine(&t, &pf).unwrap();
     // A binary time step makes the control instants exact: every 4 steps (0.03125 s >= 0.025 s).
     let dt = 1.0 / 128.0;
     p.DT = dt;
@@ -166,8 +175,8 @@ fn ach_pitch_controller_step_responses() {
 fn ach_control_interval_in_single_precision() {
     // With DT = 0.005 and a 0.025 s interval the check is decided by rounding, as in FAST's
     // single-precision build: the controller acts every 5 or 6 steps, never sooner.
-    let (pf, _) = deck(13);
-    let mut s = ServoDyn::from_primary(&pf, None).unwrap();
+    let (pf, t) = deck(13);
+    let mut s = ServoDyn::from_turbine(&t, &pf).unwrap();
     let mut pitch = pf.BlPitch.clone();
     let mut acted = Vec::new();
     let mut last = 0.0f32;
@@ -204,8 +213,8 @@ fn ach_control_interval_in_single_precision() {
 
 #[test]
 fn kp_torque_controller_table_and_lag() {
-    let (pf, furl) = deck(15);
-    let mut s = ServoDyn::from_primary(&pf, furl).unwrap();
+    let (pf, t) = deck(15);
+    let mut s = ServoDyn::from_turbine(&t, &pf).unwrap();
     let dt = pf.DT;
     assert_eq!(pf.GBRatio, 1.0);
     // Spd_Trq.dat: 10-rpm rows from 0 to 500, then 504.75 and 1000.
@@ -247,10 +256,10 @@ fn kp_torque_controller_table_and_lag() {
 
 #[test]
 fn kp_table_end_points_and_clamping() {
-    let (pf, furl) = deck(15);
+    let (pf, t) = deck(15);
     // Steady torque after 3 s at a constant speed: the table value at that speed.
     for (rpm, want) in [(40.0, 0.0), (502.375, 9.2), (504.75, 0.0), (2000.0, 0.0), (195.0, (191.69 + 207.0) / 2.0)] {
-        let mut s = ServoDyn::from_primary(&pf, furl.clone()).unwrap();
+        let mut s = ServoDyn::from_turbine(&t, &pf).unwrap();
         let w = rpm * PI / 30.0;
         let mut o = None;
         for n in 0..=3000usize {
@@ -265,8 +274,8 @@ fn kp_table_end_points_and_clamping() {
 fn pitch_failure_of_test11_overrides_one_blade() {
     // Test11: the ACH controller runs from 5 s; blade 1 is driven to 45° between 13 and 15 s
     // and stays there while blades 2 and 3 follow the controller.
-    let (pf, _) = deck(11);
-    let mut s = ServoDyn::from_primary(&pf, None).unwrap();
+    let (pf, t) = deck(11);
+    let mut s = ServoDyn::from_turbine(&t, &pf).unwrap();
     let mut pitch = pf.BlPitch.clone();
     let mut at_13 = None;
     for n in 1..=(18.0 / pf.DT) as usize {
@@ -305,8 +314,8 @@ fn pitch_failure_of_test11_overrides_one_blade() {
 fn ach_with_tpcon_zero_starts_from_the_initial_pitch() {
     // FAST v7 leaves the command unset on the controller's first call (memory garbage with
     // TPCOn = 0); here it stays at the initial BlPitch.
-    let (pf, _) = deck(13);
-    let mut p = ServoParams::from_primary(&pf, None).unwrap();
+    let (pf, t) = deck(13);
+    let mut p = ServoParams::from_turbine(&t, &pf).unwrap();
     p.pitch.TPCOn = 0.0;
     let mut s = ServoDyn::for_deck(p, &ControllerFiles::from_primary(&pf)).unwrap();
     let pitch = pf.BlPitch.clone();

@@ -60,7 +60,7 @@ fn base() -> ServoParams {
             THSSBrDp: 9999.9,
             HSSBrDT: 0.5,
             HSSBrTqF: 6000.0,
-            TiDynBrk: None,
+            TiDynBrk: 0.0,
             TTpBrDp: vec![9999.9; nb],
             TBDepISp: vec![9999.9 * RPM; nb],
             TBDrConN: 0.007,

@@ -187,7 +187,9 @@ fn pitch_maneuver_of_test11_with_fasts_call_time() {
     let out = Out::read("Test11");
     let row13 = out.rows.iter().find(|r| (out.get(r, "Time") - 13.0).abs() < 1e-9).unwrap();
     let p13 = out.get(row13, "BldPitch1") * D2R;
-    let mut p = ServoParams::from_primary(&pf, None).unwrap();
+    let d = curvefast::input::deck::Deck::load(&root().join("legacy_inputs/fast-v7.00.01a-certtest/Test11.fst")).unwrap();
+    let t = curvefast::model::Turbine::from_deck(&d).unwrap();
+    let mut p = ServoParams::from_turbine(&t, &pf).unwrap();
     p.pitch.PCMode = 0;
     p.pitch.BlPitchInit = vec![p13; 3];
     let mut s = ServoDyn::new(p, UserRoutines::default(), PathBuf::from("Test11")).unwrap();

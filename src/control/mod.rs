@@ -344,16 +344,17 @@ impl ServoDyn {
         Ok(s)
     }
 
-    /// Builds the module for a primary file (and its furl-file inputs) with the FAST v7
-    /// user routines, reading the controllers' files next to the deck.
-    pub fn from_primary(pf: &crate::input::fst::PrimaryFile, furl: Option<params::DeckFurl>) -> Result<Self> {
-        Self::from_primary_with(pf, furl, None)
+    /// Builds the module for the validated turbine `t` with the FAST v7 user routines, reading
+    /// the controllers' files next to the deck's primary file `pf` (whose lines the messages
+    /// name).
+    pub fn from_turbine(t: &crate::model::Turbine, pf: &crate::input::fst::PrimaryFile) -> Result<Self> {
+        Self::from_turbine_with(t, pf, None)
     }
 
-    /// As [`Self::from_primary`], with a controller library that replaces the deck's
+    /// As [`Self::from_turbine`], with a controller library that replaces the deck's
     /// `DLL_FileName` / `DLL_InFile` lines (the command line's `--controller`).
-    pub fn from_primary_with(pf: &crate::input::fst::PrimaryFile, furl: Option<params::DeckFurl>, controller: Option<&bladed::ControllerSpec>) -> Result<Self> {
-        let p = ServoParams::from_primary(pf, furl)?;
+    pub fn from_turbine_with(t: &crate::model::Turbine, pf: &crate::input::fst::PrimaryFile, controller: Option<&bladed::ControllerSpec>) -> Result<Self> {
+        let p = ServoParams::from_turbine(t, pf)?;
         let mut files = ControllerFiles::from_primary(pf);
         if let Some(c) = controller {
             files.library = Some(c.clone());
@@ -361,11 +362,10 @@ impl ServoDyn {
         Self::for_deck(p, &files)
     }
 
-    /// Builds the module for a loaded deck (primary file and furl file) with the FAST v7 user
+    /// Builds the module for a loaded deck (its validated turbine) with the FAST v7 user
     /// routines.
     pub fn from_loaded_deck(deck: &crate::input::deck::Deck) -> Result<Self> {
-        let furl = deck.furl.as_ref().map(params::DeckFurl::from_furl_file);
-        Self::from_primary(&deck.primary, furl)
+        Self::from_turbine(&crate::model::Turbine::from_deck(deck)?, &deck.primary)
     }
 
     /// FAST's `Control`: yaw control and the override yaw maneuver, pitch control and the

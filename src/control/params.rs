@@ -228,7 +228,7 @@ pub struct BrakeParams {
     /// Fully deployed HSS-brake torque (N·m).
     pub HSSBrTqF: f64,
     /// Dynamic-brake time: read but ignored by FAST v7 (and here).
-    pub TiDynBrk: Option<f64>,
+    pub TiDynBrk: f64,
     /// Per blade: time to deploy the tip brake (s) and deployment-initiation rotor speed (rad/s).
     pub TTpBrDp: Vec<f64>,
     pub TBDepISp: Vec<f64>,
@@ -350,88 +350,102 @@ pub struct DeckFurl {
 }
 
 impl ServoParams {
-    /// FAST_IO.f90's derived constants for the control inputs of a primary file (and of the
-    /// furl file when the deck furls), with the checks that guard this module's divisions;
-    /// messages name the primary file's lines.
-    pub fn from_primary(
-        d: &crate::input::fst::PrimaryFile,
-        furl: Option<DeckFurl>,
-    ) -> Result<Self, crate::error::InputError> {
+    /// FAST_IO.f90's derived constants for the control inputs of the validated turbine `t`
+    /// (the variable-speed and induction-generator constants as the model derived them), with
+    /// the checks that guard this module's divisions; messages name the lines of the primary
+    /// file `d` the turbine was built from.
+    pub fn from_turbine(t: &crate::model::Turbine, d: &crate::input::fst::PrimaryFile) -> Result<Self, crate::error::InputError> {
+        let furl = t.general.Furling.then(|| DeckFurl::from_turbine(t));
         use crate::error::InputError;
         let (deck, line_of) = (&d.path, |v: &str| d.line_of(v));
         let bad = |var: &str, msg: String| Err(InputError::invalid(deck, line_of(var), var, msg));
-        let nb = d.NumBl;
+        let nb = t.conf.NumBl;
         for (name, v) in [
-            ("TTpBrDp", &d.TTpBrDp),
-            ("TBDepISp", &d.TBDepISp),
-            ("TPitManS", &d.TPitManS),
-            ("TPitManE", &d.TPitManE),
-            ("BlPitch", &d.BlPitch),
-            ("BlPitchF", &d.BlPitchF),
+            ("TTpBrDp", &t.cont.TTpBrDp),
+            ("TBDepISp", &t.cont.TBDepISp),
+            ("TPitManS", &t.cont.TPitManS),
+            ("TPitManE", &t.cont.TPitManE),
+            ("BlPitch", &t.cont.BlPitch),
+            ("BlPitchF", &t.cont.BlPitchF),
         ] {
             if v.len() < nb {
                 return bad(name, format!("has {} values for NumBl = {nb}", v.len()));
             }
         }
-        if d.TYawManE < d.TYawManS {
-            return bad("TYawManE", format!("({}) must not be less than TYawManS ({})", d.TYawManE, d.TYawManS));
+        if t.cont.TYawManE < t.cont.TYawManS {
+            return bad("TYawManE", format!("({}) must not be less than TYawManS ({})", t.cont.TYawManE, t.cont.TYawManS));
         }
         for k in 0..nb {
-            if d.TPitManE[k] < d.TPitManS[k] {
+            if t.cont.TPitManE[k] < t.cont.TPitManS[k] {
                 return bad(&format!("TPitManE({})", k + 1), format!("must not be less than TPitManS({})", k + 1));
             }
         }
-        let vs = if d.VSContrl == 1 {
-            if d.VS_RtGnSp <= 0.0 {
-                return bad("VS_RtGnSp", format!("must be greater than zero, found {}", d.VS_RtGnSp));
+        let vs = if t.cont.VSContrl == 1 {
+            if t.cont.VS_RtGnSp <= 0.0 {
+                return bad("VS_RtGnSp", format!("must be greater than zero, found {}", t.cont.VS_RtGnSp));
             }
-            if d.VS_SlPc <= 0.0 {
-                return bad("VS_SlPc", format!("must be greater than zero, found {}", d.VS_SlPc));
+            if t.cont.VS_SlPc <= 0.0 {
+                return bad("VS_SlPc", format!("must be greater than zero, found {}", t.cont.VS_SlPc));
             }
-            if d.VS_Rgn2K * d.VS_RtGnSp * d.VS_RtGnSp > d.VS_RtTq {
+            if t.cont.VS_Rgn2K * t.cont.VS_RtGnSp * t.cont.VS_RtGnSp > t.cont.VS_RtTq {
                 return bad("VS_Rgn2K", "VS_Rgn2K*VS_RtGnSp^2 must not be greater than VS_RtTq".into());
             }
-            Some(SimpleVs::new(d.VS_RtGnSp, d.VS_RtTq, d.VS_Rgn2K, d.VS_SlPc))
+            {
+                let c = &t.cont;
+                Some(SimpleVs { VS_RtGnSp: c.VS_RtGnSp, VS_RtTq: c.VS_RtTq, VS_Rgn2K: c.VS_Rgn2K, VS_SlPc: c.VS_SlPc, VS_SySp: c.VS_SySp, VS_Slope: c.VS_Slope, VS_TrGnSp: c.VS_TrGnSp })
+            }
         } else {
             None
         };
-        let sig = if d.VSContrl != 1 && d.GenModel == 1 {
-            if d.SIG_SlPc <= 0.0 {
-                return bad("SIG_SlPc", format!("must be greater than zero, found {}", d.SIG_SlPc));
+        let sig = if t.cont.VSContrl != 1 && t.cont.GenModel == 1 {
+            if t.drivetrain.SIG_SlPc <= 0.0 {
+                return bad("SIG_SlPc", format!("must be greater than zero, found {}", t.drivetrain.SIG_SlPc));
             }
-            if d.SIG_SySp <= 0.0 {
-                return bad("SIG_SySp", format!("must be greater than zero, found {}", d.SIG_SySp));
+            if t.drivetrain.SIG_SySp <= 0.0 {
+                return bad("SIG_SySp", format!("must be greater than zero, found {}", t.drivetrain.SIG_SySp));
             }
-            Some(SimpleInductionGen::new(d.SIG_SlPc, d.SIG_SySp, d.SIG_RtTq, d.SIG_PORt))
+            {
+                let g = &t.drivetrain;
+                Some(SimpleInductionGen {
+                    SIG_SlPc: g.SIG_SlPc,
+                    SIG_SySp: g.SIG_SySp,
+                    SIG_RtTq: g.SIG_RtTq,
+                    SIG_PORt: g.SIG_PORt,
+                    SIG_RtSp: g.SIG_RtSp,
+                    SIG_POSl: g.SIG_POSl,
+                    SIG_POTq: g.SIG_POTq,
+                    SIG_Slop: g.SIG_Slop,
+                })
+            }
         } else {
             None
         };
-        let tec = if d.VSContrl != 1 && d.GenModel == 2 {
-            if d.TEC_NPol <= 0 || d.TEC_NPol % 2 != 0 {
-                return bad("TEC_NPol", format!("must be an even number greater than zero, found {}", d.TEC_NPol));
+        let tec = if t.cont.VSContrl != 1 && t.cont.GenModel == 2 {
+            if t.drivetrain.TEC_NPol <= 0 || t.drivetrain.TEC_NPol % 2 != 0 {
+                return bad("TEC_NPol", format!("must be an even number greater than zero, found {}", t.drivetrain.TEC_NPol));
             }
-            if d.TEC_Freq <= 0.0 || d.TEC_RRes <= 0.0 || d.TEC_MR <= 0.0 {
+            if t.drivetrain.TEC_Freq <= 0.0 || t.drivetrain.TEC_RRes <= 0.0 || t.drivetrain.TEC_MR <= 0.0 {
                 return bad("TEC_Freq", "TEC_Freq, TEC_RRes and TEC_MR must be greater than zero".into());
             }
             Some(TheveninGen::from_deck(
-                d.TEC_Freq, d.TEC_NPol, d.TEC_SRes, d.TEC_RRes, d.TEC_VLL, d.TEC_SLR, d.TEC_RLR, d.TEC_MR,
+                t.drivetrain.TEC_Freq, t.drivetrain.TEC_NPol, t.drivetrain.TEC_SRes, t.drivetrain.TEC_RRes, t.drivetrain.TEC_VLL, t.drivetrain.TEC_SLR, t.drivetrain.TEC_RLR, t.drivetrain.TEC_MR,
             ))
         } else {
             None
         };
-        if (d.VSContrl == 0 || d.VSContrl == 2) && d.GenEff <= 0.0 && !(d.VSContrl == 0 && d.GenModel == 2) {
-            return bad("GenEff", format!("must be greater than zero, found {}", d.GenEff));
+        if (t.cont.VSContrl == 0 || t.cont.VSContrl == 2) && t.drivetrain.GenEff <= 0.0 && !(t.cont.VSContrl == 0 && t.cont.GenModel == 2) {
+            return bad("GenEff", format!("must be greater than zero, found {}", t.drivetrain.GenEff));
         }
         let teeter = if nb == 2 {
             TeeterParams {
-                TeetMod: d.TeetMod,
-                TeetDmpP: d.TeetDmpP,
-                TeetDmp: d.TeetDmp,
-                TeetCDmp: d.TeetCDmp,
-                TeetSStP: d.TeetSStP,
-                TeetHStP: d.TeetHStP,
-                TeetSSSp: d.TeetSSSp,
-                TeetHSSp: d.TeetHSSp,
+                TeetMod: t.teeter.TeetMod,
+                TeetDmpP: t.teeter.TeetDmpP,
+                TeetDmp: t.teeter.TeetDmp,
+                TeetCDmp: t.teeter.TeetCDmp,
+                TeetSStP: t.teeter.TeetSStP,
+                TeetHStP: t.teeter.TeetHStP,
+                TeetSSSp: t.teeter.TeetSSSp,
+                TeetHSSp: t.teeter.TeetHSSp,
             }
         } else {
             TeeterParams::default()
@@ -447,53 +461,53 @@ impl ServoParams {
         
         Ok(ServoParams {
             NumBl: nb,
-            DT: d.DT,
+            DT: t.sim.DT,
             yaw: YawParams {
-                YCMode: d.YCMode,
-                TYCOn: d.TYCOn,
-                NacYaw: d.NacYaw,
-                YawSpr: d.YawSpr,
-                YawDamp: d.YawDamp,
-                YawNeut: d.YawNeut,
-                TYawManS: d.TYawManS,
-                TYawManE: d.TYawManE,
-                NacYawF: d.NacYawF,
+                YCMode: t.cont.YCMode,
+                TYCOn: t.cont.TYCOn,
+                NacYaw: t.init.NacYaw,
+                YawSpr: t.yaw.YawSpr,
+                YawDamp: t.yaw.YawDamp,
+                YawNeut: t.yaw.YawNeut,
+                TYawManS: t.cont.TYawManS,
+                TYawManE: t.cont.TYawManE,
+                NacYawF: t.cont.NacYawF,
             },
             pitch: PitchParams {
-                PCMode: d.PCMode,
-                TPCOn: d.TPCOn,
-                BlPitchInit: d.BlPitch[..nb].to_vec(),
-                TPitManS: d.TPitManS[..nb].to_vec(),
-                TPitManE: d.TPitManE[..nb].to_vec(),
-                BlPitchF: d.BlPitchF[..nb].to_vec(),
+                PCMode: t.cont.PCMode,
+                TPCOn: t.cont.TPCOn,
+                BlPitchInit: t.cont.BlPitch[..nb].to_vec(),
+                TPitManS: t.cont.TPitManS[..nb].to_vec(),
+                TPitManE: t.cont.TPitManE[..nb].to_vec(),
+                BlPitchF: t.cont.BlPitchF[..nb].to_vec(),
             },
             gen: GeneratorParams {
-                VSContrl: d.VSContrl,
-                GenModel: d.GenModel,
-                GenTiStr: d.GenTiStr,
-                GenTiStp: d.GenTiStp,
-                SpdGenOn: d.SpdGenOn,
-                TimGenOn: d.TimGenOn,
-                TimGenOf: d.TimGenOf,
-                GenEff: d.GenEff,
-                GBoxEff: d.GBoxEff,
-                GBRatio: d.GBRatio,
-                GBRevers: d.GBRevers,
+                VSContrl: t.cont.VSContrl,
+                GenModel: t.cont.GenModel,
+                GenTiStr: t.cont.GenTiStr,
+                GenTiStp: t.cont.GenTiStp,
+                SpdGenOn: t.cont.SpdGenOn,
+                TimGenOn: t.cont.TimGenOn,
+                TimGenOf: t.cont.TimGenOf,
+                GenEff: t.drivetrain.GenEff,
+                GBoxEff: t.drivetrain.GBoxEff,
+                GBRatio: t.drivetrain.GBRatio,
+                GBRevers: t.drivetrain.GBRevers,
                 vs,
                 sig,
                 tec,
             },
             brake: BrakeParams {
-                HSSBrMode: d.HSSBrMode,
-                THSSBrDp: d.THSSBrDp,
-                HSSBrDT: d.HSSBrDT,
-                HSSBrTqF: d.HSSBrTqF,
-                TiDynBrk: d.TiDynBrk,
-                TTpBrDp: d.TTpBrDp[..nb].to_vec(),
-                TBDepISp: d.TBDepISp[..nb].to_vec(),
-                TBDrConN: d.TBDrConN,
-                TBDrConD: d.TBDrConD,
-                TpBrDT: d.TpBrDT,
+                HSSBrMode: t.cont.HSSBrMode,
+                THSSBrDp: t.cont.THSSBrDp,
+                HSSBrDT: t.drivetrain.HSSBrDT,
+                HSSBrTqF: t.drivetrain.HSSBrTqF,
+                TiDynBrk: t.cont.TiDynBrk,
+                TTpBrDp: t.cont.TTpBrDp[..nb].to_vec(),
+                TBDepISp: t.cont.TBDepISp[..nb].to_vec(),
+                TBDrConN: t.tipbrakes.TBDrConN,
+                TBDrConD: t.tipbrakes.TBDrConD,
+                TpBrDT: t.tipbrakes.TpBrDT,
             },
             teeter,
             rfrl,
@@ -504,22 +518,23 @@ impl ServoParams {
 }
 
 impl DeckFurl {
-    /// The spring/damper and tail-fin inputs of a furl file.
-    pub fn from_furl_file(f: &crate::input::furl::FurlFile) -> Self {
+    /// The spring/damper and tail-fin parameters of a furling turbine.
+    pub fn from_turbine(t: &crate::model::Turbine) -> Self {
+        let (r, f, a) = (&t.rfurl, &t.tfurl, &t.tailaero);
         DeckFurl {
             rfrl: FurlSpring {
-                Mod: f.RFrlMod,
-                Spr: f.RFrlSpr,
-                Dmp: f.RFrlDmp,
-                CDmp: f.RFrlCDmp,
-                USSP: f.RFrlUSSP,
-                DSSP: f.RFrlDSSP,
-                USSpr: f.RFrlUSSpr,
-                DSSpr: f.RFrlDSSpr,
-                USDP: f.RFrlUSDP,
-                DSDP: f.RFrlDSDP,
-                USDmp: f.RFrlUSDmp,
-                DSDmp: f.RFrlDSDmp,
+                Mod: r.RFrlMod,
+                Spr: r.RFrlSpr,
+                Dmp: r.RFrlDmp,
+                CDmp: r.RFrlCDmp,
+                USSP: r.RFrlUSSP,
+                DSSP: r.RFrlDSSP,
+                USSpr: r.RFrlUSSpr,
+                DSSpr: r.RFrlDSSpr,
+                USDP: r.RFrlUSDP,
+                DSDP: r.RFrlDSDP,
+                USDmp: r.RFrlUSDmp,
+                DSDmp: r.RFrlDSDmp,
             },
             tfrl: FurlSpring {
                 Mod: f.TFrlMod,
@@ -535,10 +550,10 @@ impl DeckFurl {
                 USDmp: f.TFrlUSDmp,
                 DSDmp: f.TFrlDSDmp,
             },
-            TFinMod: f.TFinMod,
-            TFinNFoil: f.TFinNFoil,
-            TFinArea: f.TFinArea,
-            SubAxInd: f.SubAxInd,
+            TFinMod: a.TFinMod,
+            TFinNFoil: i32::try_from(a.TFinNFoil).unwrap_or(i32::MAX),
+            TFinArea: a.TFinArea,
+            SubAxInd: a.SubAxInd,
         }
     }
 }

@@ -137,13 +137,10 @@ fn build_parts(deck: &Deck, perturbation: &Perturbation, controller: Option<&Con
     init.perturb(perturbation);
     let InitialState { q0, qd0, dofs, inputs } = init;
 
-    let furl = if fst.Furling {
-        let f = deck.furl.as_ref().ok_or_else(|| crate::Error::Input(fst.error("FurlFile", "names no furl file, and Furling = True needs one".to_string())))?;
-        Some(crate::control::params::DeckFurl::from_furl_file(f))
-    } else {
-        None
-    };
-    let servo = ServoDyn::from_primary_with(fst, furl, controller)?;
+    if fst.Furling && deck.furl.is_none() {
+        return Err(crate::Error::Input(fst.error("FurlFile", "names no furl file, and Furling = True needs one".to_string())));
+    }
+    let servo = ServoDyn::from_turbine_with(&turbine, fst, controller)?;
     let aero = if fst.CompAero {
         let mut cfg = AeroConfig::fast_initial(&turbine.conf.PreCone, turbine.conf.HubRad, turbine.conf.TipRad);
         cfg.sweep_aero = sweep_aero_flags(deck)?;
