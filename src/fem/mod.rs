@@ -7,12 +7,14 @@
 //! | [`geometry`] | nodes, elements, [Λ1]/[Λ2] of section 2.2.1, pitch/precone rotation vector |
 //! | [`assembly`] | global matrices in the pitched j system, axial force, load vectors |
 //! | [`solve`] | static deflection (eq. 2.38), real eigenproblem (eq. 2.63), Meirovitch 2n form (eqs. 2.60-2.62) |
+//! | [`subspace`] | the lowest modes of large banded models: subspace iteration with a Sturm check |
 //! | [`classify`] | strain-energy classification and CurveFAST normalisation of modes |
 
 pub mod elements;
 pub mod geometry;
 pub mod assembly;
 pub mod solve;
+pub mod subspace;
 pub mod classify;
 
 pub use classify::{modes, Mode, ModeKind};

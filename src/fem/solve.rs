@@ -78,7 +78,8 @@ pub fn symmetric_generalized(a: &DMatrix<f64>, b: &DMatrix<f64>, what: &str) -> 
     Ok(pairs)
 }
 
-/// Free DOF counts up to this are solved densely (the dense solve is exact and quick there).
+/// Free DOF counts up to this are solved densely (the dense solve is exact and quick there,
+/// and the examples' outputs stay as they were).
 pub const DENSE_LIMIT: usize = 240;
 
 /// Which path [`lowest_modes`] took.
@@ -86,7 +87,7 @@ pub const DENSE_LIMIT: usize = 240;
 pub enum Path {
     /// The dense [`symmetric_generalized`] solve of every mode.
     Dense,
-    /// Subspace iteration; the number of iterations it took.
+    /// Subspace iteration ([`super::subspace`]); the number of iterations it took.
     Subspace(usize),
 }
 
@@ -95,192 +96,29 @@ fn lowest_real(k: &DMatrix<f64>, m: &DMatrix<f64>, p: usize) -> Result<Vec<(f64,
 }
 
 /// The `p` lowest eigenpairs of K x = λ M x (K, M symmetric, M positive definite), sorted by
-/// λ and M-normalised like [`symmetric_generalized`]'s. Large banded problems with K positive
-/// definite use Bathe's subspace iteration (banded LDLᵀ of K factored once, a block of
-/// q = min(2p, p + 8) vectors, Rayleigh-Ritz on the projected pair with the dense solver,
-/// iterated until every wanted residual is at round-off), then a Sturm-sequence count on
-/// K - σM between the p-th and the next Ritz value checks that no mode was missed. Small
-/// problems, an indefinite K (a divergent spinning blade), or a failed check use the dense solve.
+/// λ and M-normalised like [`symmetric_generalized`]'s. Above [`DENSE_LIMIT`] free DOFs a
+/// banded K that is positive definite goes to the subspace iteration of [`super::subspace`]
+/// (Sturm-checked); an indefinite K (a spinning blade past divergence), a wide band or a
+/// block too large for the model use the dense solve. A subspace iteration that fails (NaN,
+/// no convergence, a skipped mode it cannot recover) is an error, never a silent answer.
 pub fn lowest_modes(k: &DMatrix<f64>, m: &DMatrix<f64>, p: usize) -> Result<(Vec<(f64, DVector<f64>)>, Path)> {
+    use super::subspace::{subspace, Failure, Options};
     let n = k.nrows();
     let p = p.min(n);
-    if n > DENSE_LIMIT && p >= 1 && 2 * (p + 8) < n {
-        if let Some(pairs) = subspace(k, m, p) {
-            return Ok(pairs);
+    if n > DENSE_LIMIT && p >= 1 {
+        match subspace(k, m, p, &Options::default()) {
+            Ok(sol) => return Ok((sol.pairs, Path::Subspace(sol.iterations))),
+            Err(Failure::Declined(why)) => log::debug!("dense eigen-solve of {n} DOFs: {why}"),
+            Err(Failure::Failed(why)) => {
+                return Err(Error::Unsupported(format!(
+                    "the eigen-solution of {n} degrees of freedom for the lowest {p} modes failed: {why}"
+                )))
+            }
         }
     }
     let mut pairs = symmetric_generalized(k, m, "the mass matrix")?;
     pairs.truncate(p);
     Ok((pairs, Path::Dense))
-}
-
-/// Half bandwidth of the symmetric matrices (largest |i - j| with a non-zero entry).
-fn half_bandwidth(mats: &[&DMatrix<f64>]) -> usize {
-    let n = mats[0].nrows();
-    let mut b = 0;
-    for a in mats {
-        for j in 0..n {
-            for i in (j + b + 1)..n {
-                if a[(i, j)] != 0.0 {
-                    b = i - j;
-                }
-            }
-        }
-    }
-    b
-}
-
-/// Banded LDLᵀ factor (no pivoting) of a symmetric matrix of half bandwidth `b`.
-struct BandLdl {
-    n: usize,
-    b: usize,
-    /// l[i * (b + 1) + (i - j)] = L_ij for i - b ≤ j < i.
-    l: Vec<f64>,
-    d: Vec<f64>,
-}
-
-impl BandLdl {
-    fn new(a: &DMatrix<f64>, b: usize) -> Option<Self> {
-        let n = a.nrows();
-        let w = b + 1;
-        let mut l = vec![0.0; n * w];
-        let mut d = vec![0.0; n];
-        let scale = (0..n).map(|i| a[(i, i)].abs()).fold(0.0, f64::max);
-        for j in 0..n {
-            let j0 = j.saturating_sub(b);
-            let mut dj = a[(j, j)];
-            for kk in j0..j {
-                let ljk = l[j * w + (j - kk)];
-                dj -= ljk * ljk * d[kk];
-            }
-            if !dj.is_finite() || dj.abs() <= 1e-14 * scale {
-                return None;
-            }
-            d[j] = dj;
-            for i in (j + 1)..n.min(j + b + 1) {
-                let i0 = i.saturating_sub(b).max(j0);
-                let mut s = a[(i, j)];
-                for kk in i0..j {
-                    s -= l[i * w + (i - kk)] * l[j * w + (j - kk)] * d[kk];
-                }
-                l[i * w + (i - j)] = s / dj;
-            }
-        }
-        Some(BandLdl { n, b, l, d })
-    }
-
-    /// Negative pivots: by Sylvester's law, the eigenvalues of (K - σM, M) below zero.
-    fn negatives(&self) -> usize {
-        self.d.iter().filter(|&&x| x < 0.0).count()
-    }
-
-    fn solve_in_place(&self, x: &mut [f64]) {
-        let (n, b, w) = (self.n, self.b, self.b + 1);
-        for i in 0..n {
-            let mut s = x[i];
-            for kk in i.saturating_sub(b)..i {
-                s -= self.l[i * w + (i - kk)] * x[kk];
-            }
-            x[i] = s;
-        }
-        for i in 0..n {
-            x[i] /= self.d[i];
-        }
-        for i in (0..n).rev() {
-            let mut s = x[i];
-            for r in (i + 1)..n.min(i + b + 1) {
-                s -= self.l[r * w + (r - i)] * x[r];
-            }
-            x[i] = s;
-        }
-    }
-}
-
-/// Deterministic starting block: the mass diagonal, then pseudo-random vectors.
-fn start_block(m: &DMatrix<f64>, q: usize) -> DMatrix<f64> {
-    let n = m.nrows();
-    let mut seed: u64 = 0x2545_f491_4f6c_dd1d;
-    DMatrix::from_fn(n, q, |i, j| {
-        if j == 0 {
-            m[(i, i)]
-        } else {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        }
-    })
-}
-
-/// The subspace path alone (None where it declines or its checks fail); [`lowest_modes`] uses it
-/// above [`DENSE_LIMIT`] free DOFs.
-pub fn subspace(k: &DMatrix<f64>, m: &DMatrix<f64>, p: usize) -> Option<(Vec<(f64, DVector<f64>)>, Path)> {
-    let n = k.nrows();
-    let b = half_bandwidth(&[k, m]);
-    if b * 4 > n {
-        return None;
-    }
-    let fac = BandLdl::new(k, b)?;
-    if fac.negatives() > 0 {
-        return None; // K indefinite: leave it to the dense solve
-    }
-    let q = (2 * p).min(p + 8).max(p + 1).min(n);
-    let mut x = start_block(m, q);
-    let mut ritz: Vec<(f64, DVector<f64>)> = Vec::new();
-    let mut converged_at = None;
-    let mut prev_dx = f64::INFINITY;
-    for it in 1..=300 {
-        let mut xb = m * &x;
-        for c in 0..q {
-            fac.solve_in_place(xb.column_mut(c).as_mut_slice());
-        }
-        let kx = k * &xb;
-        let mx = m * &xb;
-        let kr = xb.transpose() * &kx;
-        let mr = xb.transpose() * &mx;
-        let kr = (&kr + kr.transpose()) * 0.5;
-        let mr = (&mr + mr.transpose()) * 0.5;
-        let small = symmetric_generalized(&kr, &mr, "the projected mass matrix").ok()?;
-        let qm = DMatrix::from_fn(q, q, |i, j| small[j].1[i]);
-        x = &xb * &qm;
-        let x_old = std::mem::replace(&mut x, &xb * &qm);
-        let new_ritz: Vec<(f64, DVector<f64>)> = small.iter().enumerate().map(|(j, s)| (s.0, x.column(j).into_owned())).collect();
-        // Largest relative change of a wanted eigenvalue and of a wanted vector (up to sign).
-        let (mut dl, mut dx) = (0.0f64, 0.0f64);
-        if it > 1 {
-            for j in 0..p {
-                let (l_new, l_old) = (new_ritz[j].0, ritz[j].0);
-                let xo = x_old.column(j);
-                let xn = x.column(j);
-                let sgn = if xn.dot(&xo) < 0.0 { -1.0 } else { 1.0 };
-                dl = dl.max((l_new - l_old).abs() / l_new.abs());
-                dx = dx.max((xn - xo * sgn).norm() / xn.norm());
-            }
-        }
-        // Converged at 1e-12 in the vectors, or at the round-off floor (no longer shrinking).
-        let done = it > 1 && dl <= 1e-13 && (dx <= 1e-12 || (it > 20 && dx <= 1e-9 && dx >= 0.7 * prev_dx));
-        if std::env::var_os("FEMDBG").is_some() && it < 4 { eprintln!("it {it} dl {dl:e} dx {dx:e} l0 {:e} lp {:e}", new_ritz[0].0, new_ritz[p-1].0); }
-        prev_dx = dx;
-        ritz = new_ritz;
-        if done {
-            converged_at = Some(it);
-            break;
-        }
-    }
-    if std::env::var_os("FEMDBG").is_some() { eprintln!("subspace conv {converged_at:?} n {n} b {b} dx {prev_dx:e}"); }
-    let it = converged_at?;
-    // Sturm check: exactly the Ritz values below σ lie below σ.
-    let (lp, lq) = (ritz[p - 1].0, ritz[p].0);
-    let sigma = if lq > lp * (1.0 + 1e-9) { 0.5 * (lp + lq) } else { lp * (1.0 + 1e-9) };
-    let below = ritz.iter().filter(|r| r.0 < sigma).count();
-    let shifted = k - m * sigma;
-    let sturm = BandLdl::new(&shifted, b)?;
-    if std::env::var_os("FEMDBG").is_some() { eprintln!("sturm {} below {below}", sturm.negatives()); }
-    if sturm.negatives() != below || below < p {
-        return None;
-    }
-    ritz.truncate(p);
-    Some((ritz, Path::Subspace(it)))
 }
 
 /// Static deflection under centrifugal load plus `load` (eq. 2.38):

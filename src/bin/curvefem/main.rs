@@ -106,7 +106,7 @@ fn bench(file: Option<&std::path::Path>) -> curvefast::Result<ExitCode> {
         None => (None, None),
     };
     emit(&format!("{:>10} {:>8} {:>14} {:>14} {:>14}\n", "elements", "DOFs", "assemble (s)", "eigen (s)", "gyro 2n (s)"));
-    for n in [50usize, 200] {
+    for n in [50usize, 200, 300, 500] {
         let model = match (&input, &blade) {
             (Some(i), Some(b)) => fem::blade::blade_model(b, i.HubRad, i.TipRad, &fem::blade::Stations::Equal(n))?,
             _ => builtin_blade(n),
