@@ -133,3 +133,24 @@ fn echo_file_written_by_runs() {
     std::fs::remove_dir_all(&dir).ok();
     assert!(ech.contains("TMax") && ech.contains("DT"), "{ech}");
 }
+
+/// The echo is staged like the other outputs (`Test10.ech.partial`, renamed into place), so
+/// the final name is replaced whole: a hard link to the previous echo keeps the previous text,
+/// where a write in place would have changed both names.
+#[test]
+fn echo_file_is_replaced_whole_not_rewritten_in_place() {
+    let dir = scratch("echo-staged");
+    let deck = dir.join("Test10.fst");
+    let text: String = std::fs::read(&deck).unwrap().iter().map(|&b| b as char).collect();
+    let edited = text.replacen("False       Echo", "True        Echo", 1);
+    std::fs::write(&deck, edited.chars().map(|c| c as u8).collect::<Vec<u8>>()).unwrap();
+    std::fs::write(dir.join("previous.ech"), "previous run").unwrap();
+    std::fs::hard_link(dir.join("previous.ech"), dir.join("Test10.ech")).unwrap();
+    run_deck(&deck, &RunOptions { max_steps: Some(2), ..Default::default() }).unwrap();
+    let previous = std::fs::read_to_string(dir.join("previous.ech")).unwrap();
+    let ech: String = std::fs::read(dir.join("Test10.ech")).unwrap().iter().map(|&b| b as char).collect();
+    let partial = dir.join("Test10.ech.partial").exists();
+    std::fs::remove_dir_all(&dir).ok();
+    assert_eq!(previous, "previous run");
+    assert!(ech.contains("TMax") && !partial, "{ech}");
+}

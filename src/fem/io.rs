@@ -49,8 +49,9 @@ pub struct FemInput {
     pub n_modes_line: usize,
 }
 
-/// The most elements CurveFEM takes (NElem): the eigen-solve is dense, and 500 elements
-/// (3000 DOFs) already take minutes.
+/// The most elements CurveFEM takes (NElem). The eigen-solve is banded (500 elements take
+/// about 4 s), but the matrices are assembled dense: 500 elements hold about 400 MB, 1000
+/// would hold 1.5 GB, and the modes converge as h⁴, so finer meshes change nothing a user sees.
 pub const MAX_NELEM: i64 = 500;
 /// The largest rotor speed CurveFEM takes (rpm): past it centrifugal stiffening swamps the
 /// blade's own stiffness and no turbine turns that fast.

@@ -362,9 +362,14 @@ impl Deck {
             return Ok(None);
         }
         let path = self.echo_path();
-        let bytes: Vec<u8> = self.echo_text().chars().map(|c| if (c as u32) < 256 { c as u8 } else { b'?' }).collect();
-        std::fs::write(&path, bytes).map_err(|e| crate::Error::io(&path, e))?;
+        self.write_echo_to(&path)?;
         Ok(Some(path))
+    }
+
+    /// Writes the echo text to `path` (a run passes its staged `NAME.partial`).
+    pub fn write_echo_to(&self, path: &Path) -> crate::Result<()> {
+        let bytes: Vec<u8> = self.echo_text().chars().map(|c| if (c as u32) < 256 { c as u8 } else { b'?' }).collect();
+        std::fs::write(path, bytes).map_err(|e| crate::Error::io(path, e))
     }
 
     /// `<RootName>.ech`, where FAST writes the echo file (RootName is the primary file's path

@@ -201,11 +201,6 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     use crate::output::out_file::{OutColumn, OutHeader, OutWriter};
 
     let deck = Deck::load(deck_path)?;
-    // FAST writes DECK.ech while it reads, so it exists even for a deck the run then refuses.
-    deck.write_echo()?;
-    let super::prepare::PreparedRun { deck, turbine: t, mut sim, mut forcing, channels: params, out_format: fmt } =
-        super::prepare::prepare_deck(deck, &opts.perturbation, opts.controller.as_ref())?;
-    let fst = &deck.primary;
     let root = output_root(deck_path, opts);
     if let Some(dir) = root.parent() {
         if !dir.as_os_str().is_empty() {
@@ -213,8 +208,18 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         }
     }
     // One run per output root at a time; every output goes to NAME.partial and is renamed
-    // into place at the end (output::guard).
+    // into place (output::guard). The lock comes first so that the echo is covered too.
     let _lock = RunLock::acquire(&root, deck_path)?;
+    // FAST writes DECK.ech while it reads, so it exists even for a deck the run then refuses;
+    // it is complete once read, so it is renamed into place at once.
+    if deck.primary.Echo {
+        let ech = Staged::new(&deck.echo_path());
+        deck.write_echo_to(ech.partial())?;
+        ech.commit()?;
+    }
+    let super::prepare::PreparedRun { deck, turbine: t, mut sim, mut forcing, channels: params, out_format: fmt } =
+        super::prepare::prepare_deck(deck, &opts.perturbation, opts.controller.as_ref())?;
+    let fst = &deck.primary;
     let mut staged: Vec<Staged> = Vec::new();
     if fst.SumPrint {
         let fsm = Staged::new(&root.with_extension("fsm"));

@@ -18,7 +18,7 @@ struct Args {
     /// Print {"cases":[{"rotor_speed_rpm":..,"modes":[{"frequency_hz":..,"kind":..}]}]} to stdout.
     #[arg(long)]
     json: bool,
-    /// Report solve times for 50 and 200 elements (FILE's blade, or a built-in tapered blade).
+    /// Report solve times for 50, 200, 300 and 500 elements (FILE's blade, or a built-in tapered blade).
     #[arg(long)]
     bench: bool,
 }
