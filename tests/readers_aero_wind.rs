@@ -424,3 +424,28 @@ fn test15_16_hub_wind_matches_fast_output() {
         assert!(rows > 500, "{rows}");
     }
 }
+
+/// A `.wnd` is read as far as its header's grid declares: a copy of a CertTest file followed by
+/// 5 GiB of (sparse) trailing bytes reads as the original (the flat 4 GiB bound refused it),
+/// and the declared length is the header plus one more step than declared.
+#[test]
+fn bladed_file_read_as_far_as_its_header_declares() {
+    use curvefast::input::ff_wind::bladed_declared_len;
+    let d = tmp("wnd_declared");
+    for ext in ["wnd", "sum"] {
+        std::fs::copy(wind(&format!("AWT27/42m_12mps.{ext}")), d.join(format!("big.{ext}"))).unwrap();
+    }
+    let raw = std::fs::read(wind("AWT27/42m_12mps.wnd")).unwrap();
+    // 104 header bytes, 6 x 6 points of 3 components, 1454 steps declared (+1 read).
+    assert_eq!(bladed_declared_len(&raw[..512]), Some(104 + 1455 * 6 * 6 * 3 * 2));
+    assert_eq!(bladed_declared_len(&raw[..40]), None);
+    let f = std::fs::OpenOptions::new().write(true).open(d.join("big.wnd")).unwrap();
+    f.set_len(raw.len() as u64 + (5u64 << 30)).unwrap();
+    drop(f);
+    let big = FullFieldWind::read(&d.join("big.wnd"));
+    std::fs::remove_dir_all(&d).ok();
+    let big = big.unwrap_or_else(|e| panic!("{e}"));
+    let orig = FullFieldWind::read(&wind("AWT27/42m_12mps.wnd")).unwrap();
+    assert_eq!((big.NFFSteps, big.NYGrids, big.NZGrids), (orig.NFFSteps, orig.NYGrids, orig.NZGrids));
+    assert_eq!(big.data, orig.data);
+}

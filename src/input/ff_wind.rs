@@ -297,12 +297,28 @@ impl<'a> Bin<'a> {
     }
 }
 
-/// The largest Bladed-style `.wnd`/`.twr` file read (4 GiB); TurbSim files are bounded by
-/// what their header declares ([`turbsim_declared_len`]).
+/// The largest Bladed-style `.twr` file read, and `.wnd` file whose header cannot tell its
+/// size (4 GiB); a `.wnd` is read as far as its header declares ([`bladed_declared_len`]), a
+/// TurbSim file likewise ([`turbsim_declared_len`]).
 pub const MAX_BLADED_FILE: u64 = 4 << 30;
 
 fn read_bytes(path: &Path) -> Result<Vec<u8>, InputError> {
     crate::input::grammar::read_limited(path, MAX_BLADED_FILE)
+}
+
+/// A `.wnd` read up to the length its header declares (a longer file only so far, as AeroDyn
+/// reads it; a shorter one is reported truncated by the parser). A header that cannot tell
+/// falls back to the 4 GiB bound, and the parser then names what is wrong with it.
+fn read_wnd_bytes(path: &Path) -> Result<Vec<u8>, InputError> {
+    use std::io::Read;
+    let head = crate::input::grammar::read_prefix(path, 512)?;
+    let Some(limit) = bladed_declared_len(&head) else {
+        return read_bytes(path);
+    };
+    let f = std::fs::File::open(path).map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+    let mut bytes = Vec::new();
+    f.take(limit).read_to_end(&mut bytes).map_err(|e| InputError::invalid(path, None, "file", format!("cannot be read: {e}")))?;
+    Ok(bytes)
 }
 
 /// The length a TurbSim `.bts` header declares: 70 header bytes, the description, then
@@ -486,7 +502,7 @@ impl BladedSummary {
 /// (Read_Bladed_Grids), tower file (Read_FF_Tower).
 fn read_bladed(wnd: &Path, sum_path: &Path, twr: Option<&Path>) -> Result<FullFieldWind, InputError> {
     let sum = BladedSummary::read(sum_path)?;
-    let bytes = read_bytes(wnd)?;
+    let bytes = read_wnd_bytes(wnd)?;
     let mut ff = FullFieldWind::parse_bladed(wnd, &bytes, &sum, sum_path)?;
     if let Some(t) = twr {
         let tb = read_bytes(t)?;
@@ -514,10 +530,24 @@ impl FullFieldWind {
     }
 }
 
-fn parse_bladed_impl(wnd: &Path, bytes: &[u8], sum: &BladedSummary, sum_path: &Path) -> Result<FullFieldWind, InputError> {
-    let mut bin = Bin { path: wnd, b: bytes, pos: 0 };
+/// The header of a Bladed-style `.wnd` (Read_Bladed_FF_Header0/1), as read.
+struct BladedHeader {
+    ncomp: i64,
+    dz: f64,
+    dy: f64,
+    dx: f64,
+    nsteps: i64,
+    mean: f64,
+    nz: i64,
+    ny: i64,
+    turb_type: Option<i32>,
+    /// Header bytes (where the grid data start).
+    len: usize,
+}
+
+/// Reads the header at the start of `bin`; `ti` takes the binary TIs where the file has them.
+fn bladed_header(bin: &mut Bin, ti: &mut [f64; 3]) -> Result<BladedHeader, InputError> {
     let id = bin.i16("file ID")?;
-    let mut ti = sum.TI;
     let (ncomp, dz, dy, dx, nsteps, mean, nz, ny, turb_type);
     if id == -99 {
         // Read_Bladed_FF_Header1.
@@ -610,6 +640,26 @@ fn parse_bladed_impl(wnd: &Path, bytes: &[u8], sum: &BladedSummary, sum_path: &P
         ncomp = nc;
         turb_type = None;
     }
+    Ok(BladedHeader { ncomp, dz, dy, dx, nsteps, mean, nz, ny, turb_type, len: bin.pos })
+}
+
+/// The bytes AeroDyn reads of a Bladed-style `.wnd`: the header, then one more time step than
+/// it declares (the odd-count rule of the grid reader) of NZ x NY points of NComp 2-byte values;
+/// None when the header is short, unreadable or declares a non-positive or overflowing grid.
+pub fn bladed_declared_len(head: &[u8]) -> Option<u64> {
+    let mut bin = Bin { path: Path::new(""), b: head, pos: 0 };
+    let h = bladed_header(&mut bin, &mut [0.0; 3]).ok()?;
+    if h.ncomp < 1 || h.nz < 1 || h.ny < 1 || h.nsteps < 0 {
+        return None;
+    }
+    let step = (h.nz as u64).checked_mul(h.ny as u64)?.checked_mul(h.ncomp as u64)?.checked_mul(2)?;
+    step.checked_mul(h.nsteps as u64 + 1)?.checked_add(h.len as u64)
+}
+
+fn parse_bladed_impl(wnd: &Path, bytes: &[u8], sum: &BladedSummary, sum_path: &Path) -> Result<FullFieldWind, InputError> {
+    let mut bin = Bin { path: wnd, b: bytes, pos: 0 };
+    let mut ti = sum.TI;
+    let BladedHeader { ncomp, dz, dy, dx, nsteps, mean, nz, ny, turb_type, .. } = bladed_header(&mut bin, &mut ti)?;
     if ncomp != 1 && ncomp != 3 {
         return Err(bin.err("number of components", format!("must be 1 or 3, found {ncomp}")));
     }
