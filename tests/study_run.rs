@@ -293,3 +293,83 @@ fn tracked_t1_keeps_the_unit_tip_twist() {
     let twist = f[k].axis().dot(&nalgebra::Vector3::new(tip[22], tip[23], tip[24]));
     assert!((twist - 1.0).abs() < 1e-5, "T1 tip twist {twist} rad, tip row {:?}", &tip[19..]);
 }
+
+/// `--case N` (a job-array task) checks only its own case: a task must not fail, nor pay for
+/// checking every case, because of another task's input. The whole study is checked once, by
+/// the run of all cases and by `--slurm` before it writes the scripts.
+#[test]
+fn a_single_case_checks_only_itself() {
+    let dir = scratch("study_case_own");
+    let text = format!(
+        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\n[set]\nADAMSPrep = 1\nTMax = 1.0\nTStart = 0.0\n[wind]\nspeeds = [12, 14]\nfiles = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Wind/WP_Baseline/84m_{{speed}}mps\"\n"
+    );
+    let file = write_study(&dir, &text);
+    // Case 0 (12 m/s) has its wind file: it runs although case 1's is missing.
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--case", "0"]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("s-runs/cases/baseline/ws12/case.json").exists());
+    // Case 1 fails on its own missing file, naming it.
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--case", "1"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("case 1 failed") && err.contains("84m_14mps"), "{err}");
+    // --slurm checks the whole study first and writes no scripts.
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--slurm"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("84m_14mps"), "{err}");
+    assert!(!dir.join("s-runs/slurm/cases.sbatch").exists());
+}
+
+/// SIGTERM stops a study as it stops a single run: the running case stops after its step with
+/// its whole rows renamed into place and is recorded as unfinished, no other case starts, a
+/// message says what happened, and the exit status is 143.
+#[test]
+fn sigterm_stops_a_study_cleanly() {
+    use std::process::Stdio;
+    use std::time::{Duration, Instant};
+    let dir = scratch("study_sigterm");
+    let text = study_text("").replace("TMax = 6.0", "TMax = 400.0");
+    let file = write_study(&dir, &text);
+    let child = Command::new(EXE).args(["study", file.to_str().unwrap(), "-j", "1", "-q"]).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    let cases = dir.join("s-runs/cases");
+    let t0 = Instant::now();
+    let running = loop {
+        let found = walk(&cases).into_iter().find(|p| p.to_string_lossy().ends_with(".out.partial") && std::fs::metadata(p).is_ok_and(|m| m.len() > 4000));
+        if let Some(p) = found {
+            break p;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(120), "no case started");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(Command::new("kill").arg("-TERM").arg(child.id().to_string()).status().unwrap().success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(143), "{err}");
+    assert!(err.contains("study stopped by SIGTERM") && err.contains("1 stopped part-way") && err.contains("3 not started"), "{err}");
+    assert!(err.contains("interrupted by SIGTERM") && err.contains("rows kept in"), "{err}");
+    // The stopped case: whole rows under the final name, no partial file, not finished.
+    let out = PathBuf::from(running.to_string_lossy().trim_end_matches(".partial"));
+    let body = std::fs::read(&out).unwrap();
+    assert!(body.len() > 4000 && body.ends_with(b"\n") && !running.exists(), "{}", out.display());
+    let s = Study::read(&file).unwrap();
+    let plan = Plan::new(&s);
+    assert!(plan.cases.iter().all(|c| !study::is_finished(&s, &plan, c)));
+    let status = std::fs::read_to_string(out.parent().unwrap().join("case.json")).unwrap();
+    assert!(status.contains("interrupted by SIGTERM"), "{status}");
+    assert!(walk(&cases).iter().filter(|p| p.extension().is_some_and(|e| e == "out")).count() == 1, "other cases started");
+    assert!(!dir.join("s-runs/summary.csv").exists());
+}
+
+fn walk(d: &Path) -> Vec<PathBuf> {
+    let mut v = Vec::new();
+    if let Ok(rd) = std::fs::read_dir(d) {
+        for e in rd.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                v.extend(walk(&p));
+            } else {
+                v.push(p);
+            }
+        }
+    }
+    v
+}

@@ -485,12 +485,19 @@ pub fn replace_mode_shapes(text: &str, p: &[[f64; 5]; 3]) -> std::result::Result
 /// Writes the case's deck and runs it, recording the outcome in the case's status file. A
 /// panic inside the run is caught and recorded as a failure like an error.
 pub fn run_case(study: &Study, plan: &Plan, case: &Case) -> Status {
+    run_case_until(study, plan, case, None)
+}
+
+/// [`run_case`] with a stop flag the time loop polls (set to a signal's number by SIGINT or
+/// SIGTERM): a stopped case keeps its whole rows, renamed into place, and is recorded as not
+/// finished with the reason, so that the next run of the study runs it again.
+pub fn run_case_until(study: &Study, plan: &Plan, case: &Case, stop: Option<std::sync::Arc<std::sync::atomic::AtomicUsize>>) -> Status {
     let t0 = std::time::Instant::now();
     let fp = fingerprint(study, plan, case);
     let _ = std::fs::remove_file(case.dir.join(STATUS_FILE));
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| -> Result<PathBuf> {
         let fst = write_case_deck(study, plan, case)?;
-        let out = crate::sim::driver::run_deck(&fst, &Default::default())?;
+        let out = crate::sim::driver::run_deck(&fst, &crate::sim::driver::RunOptions { stop: stop.clone(), ..Default::default() })?;
         Ok(out.out_file)
     }));
     let result = match result {

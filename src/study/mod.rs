@@ -22,6 +22,6 @@ pub mod slurm;
 pub mod summary;
 pub mod validate;
 
-pub use case::{is_finished, run_case, write_case_deck, Case, Plan, Status, Variant};
+pub use case::{is_finished, run_case, run_case_until, write_case_deck, Case, Plan, Status, Variant};
 pub use file::{Change, Study, Variation, WindSource};
 pub use summary::{collect, Summary};

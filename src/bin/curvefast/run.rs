@@ -26,7 +26,7 @@ pub struct Args {
 }
 
 /// The flag the time loop polls: set to the number of the signal received.
-fn stop_on_signals() -> Option<Arc<AtomicUsize>> {
+pub(crate) fn stop_on_signals() -> Option<Arc<AtomicUsize>> {
     use signal_hook::consts::{SIGINT, SIGTERM, SIGXFSZ};
     let stop = Arc::new(AtomicUsize::new(0));
     let twice = Arc::new(AtomicBool::new(false));

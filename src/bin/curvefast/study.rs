@@ -4,7 +4,8 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 use curvefast::study::{self, slurm, Plan, Study};
 
@@ -83,7 +84,12 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             println!("case {n} ({}) already finished", case.dir.display());
             return Ok(ExitCode::SUCCESS);
         }
-        let st = study::run_case(&s, &plan, case);
+        let stop = crate::run::stop_on_signals();
+        let st = study::run_case_until(&s, &plan, case, stop.clone());
+        if let Some(sig) = signal_of(&stop) {
+            eprintln!("case {n} stopped by {}: {}", signal_name(sig), st.reason.unwrap_or_default());
+            return Ok(ExitCode::from((128 + sig).min(255) as u8));
+        }
         return Ok(if st.ok {
             println!("case {n} finished in {:.1} s: {}", st.seconds, case.dir.display());
             ExitCode::SUCCESS
@@ -93,7 +99,9 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         });
     }
     if !args.collect {
-        run_all(&s, &plan, &args)?;
+        if let Some(code) = run_all(&s, &plan, &args)? {
+            return Ok(code);
+        }
     }
     let summary = study::collect(&s, &plan);
     let files = summary.write(&s, &plan)?;
@@ -127,8 +135,24 @@ fn quiet_logs() {
     }
 }
 
-/// Runs every unfinished case on a pool of `--jobs` threads with a progress bar.
-fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
+/// The signal that set the stop flag, if any.
+fn signal_of(stop: &Option<Arc<AtomicUsize>>) -> Option<usize> {
+    stop.as_ref().map(|s| s.load(Ordering::Relaxed)).filter(|&s| s != 0)
+}
+
+fn signal_name(sig: usize) -> &'static str {
+    match sig as i32 {
+        signal_hook::consts::SIGINT => "SIGINT",
+        signal_hook::consts::SIGTERM => "SIGTERM",
+        _ => "a signal",
+    }
+}
+
+/// Runs every unfinished case on a pool of `--jobs` threads with a progress bar. SIGINT or
+/// SIGTERM stops it as a single run stops: the running cases stop after their current step
+/// (whole rows kept, recorded as not finished), no new case starts, and the exit status is
+/// 130/143 (returned as `Some`); a second signal ends the program at once.
+fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<Option<ExitCode>> {
     use rayon::prelude::*;
     let pending: Vec<&study::Case> = plan.cases.iter().filter(|c| args.force || !study::is_finished(s, plan, c)).collect();
     let skipped = plan.cases.len() - pending.len();
@@ -136,8 +160,9 @@ fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
         eprintln!("{skipped} of {} cases already finished", plan.cases.len());
     }
     if pending.is_empty() {
-        return Ok(());
+        return Ok(None);
     }
+    let stop = crate::run::stop_on_signals();
     let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).max(1);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
@@ -153,10 +178,20 @@ fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
     );
     quiet_logs();
     let failed = Mutex::new(0usize);
+    let (finished, stopped) = (AtomicUsize::new(0), AtomicUsize::new(0));
     bar.set_message("0 failed");
     pool.install(|| {
         pending.par_iter().for_each(|c| {
-            let st = study::run_case(s, plan, c);
+            if signal_of(&stop).is_some() {
+                return; // not started
+            }
+            let st = study::run_case_until(s, plan, c, stop.clone());
+            if signal_of(&stop).is_some() && !st.ok {
+                stopped.fetch_add(1, Ordering::Relaxed);
+                bar.suspend(|| eprintln!("case {} stopped: {}", c.index, st.reason.as_deref().unwrap_or("")));
+                return;
+            }
+            finished.fetch_add(1, Ordering::Relaxed);
             if !st.ok {
                 let mut f = failed.lock().unwrap_or_else(|e| e.into_inner());
                 *f += 1;
@@ -167,5 +202,16 @@ fn run_all(s: &Study, plan: &Plan, args: &Args) -> curvefast::Result<()> {
         })
     });
     bar.finish();
-    Ok(())
+    if let Some(sig) = signal_of(&stop) {
+        let (done, part) = (finished.load(Ordering::Relaxed), stopped.load(Ordering::Relaxed));
+        eprintln!(
+            "study stopped by {}: {done} of {} pending cases ended, {part} stopped part-way (their rows are kept), {} not started; run the study again to finish the {} unfinished cases (no summary written)",
+            signal_name(sig),
+            pending.len(),
+            pending.len() - done - part,
+            pending.len() - done
+        );
+        return Ok(Some(ExitCode::from((128 + sig).min(255) as u8)));
+    }
+    Ok(None)
 }
