@@ -78,6 +78,49 @@ pub fn symmetric_generalized(a: &DMatrix<f64>, b: &DMatrix<f64>, what: &str) -> 
     Ok(pairs)
 }
 
+/// Free DOF counts up to this are solved densely (the dense solve is exact and quick there,
+/// and the examples' outputs stay as they were).
+pub const DENSE_LIMIT: usize = 240;
+
+/// Which path [`lowest_modes`] took.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Path {
+    /// The dense [`symmetric_generalized`] solve of every mode.
+    Dense,
+    /// Subspace iteration ([`super::subspace`]); the number of iterations it took.
+    Subspace(usize),
+}
+
+fn lowest_real(k: &DMatrix<f64>, m: &DMatrix<f64>, p: usize) -> Result<Vec<(f64, DVector<f64>)>> {
+    Ok(lowest_modes(k, m, p)?.0)
+}
+
+/// The `p` lowest eigenpairs of K x = λ M x (K, M symmetric, M positive definite), sorted by
+/// λ and M-normalised like [`symmetric_generalized`]'s. Above [`DENSE_LIMIT`] free DOFs a
+/// banded K that is positive definite goes to the subspace iteration of [`super::subspace`]
+/// (Sturm-checked); an indefinite K (a spinning blade past divergence), a wide band or a
+/// block too large for the model use the dense solve. A subspace iteration that fails (NaN,
+/// no convergence, a skipped mode it cannot recover) is an error, never a silent answer.
+pub fn lowest_modes(k: &DMatrix<f64>, m: &DMatrix<f64>, p: usize) -> Result<(Vec<(f64, DVector<f64>)>, Path)> {
+    use super::subspace::{subspace, Failure, Options};
+    let n = k.nrows();
+    let p = p.min(n);
+    if n > DENSE_LIMIT && p >= 1 {
+        match subspace(k, m, p, &Options::default()) {
+            Ok(sol) => return Ok((sol.pairs, Path::Subspace(sol.iterations))),
+            Err(Failure::Declined(why)) => log::debug!("dense eigen-solve of {n} DOFs: {why}"),
+            Err(Failure::Failed(why)) => {
+                return Err(Error::Unsupported(format!(
+                    "the eigen-solution of {n} degrees of freedom for the lowest {p} modes failed: {why}"
+                )))
+            }
+        }
+    }
+    let mut pairs = symmetric_generalized(k, m, "the mass matrix")?;
+    pairs.truncate(p);
+    Ok((pairs, Path::Dense))
+}
+
 /// Static deflection under centrifugal load plus `load` (eq. 2.38):
 /// (K_e + K_g - K_Ω) q_s = F_Ω + F. Returns the full DOF vector (zeros at the clamps).
 pub fn static_deflection(model: &Model, sys: &System, load: &DVector<f64>, with_centrifugal: bool) -> Result<DVector<f64>> {
@@ -108,7 +151,7 @@ pub fn eigen(model: &Model, sys: &System, formulation: Formulation, n_modes: usi
     let m = reduce(&sys.m, &free);
     let k = reduce(&sys.stiffness(), &free);
     let out: Vec<Eigen> = match formulation {
-        Formulation::Real => symmetric_generalized(&k, &m, "the mass matrix")?
+        Formulation::Real => lowest_real(&k, &m, n_modes.min(n))?
             .into_iter()
             .take(n_modes)
             .map(|(l, x)| Eigen { eigenvalue: l, shape: expand(&x, &free, model.n_dof()) })
