@@ -8,12 +8,14 @@
 //! X = H·e^{iφ}, with H the lower Cholesky factor of the cross-spectral matrix
 //! S_ij = Coh_ij(f) sqrt(S_i S_j) (times Δf/2) and φ independent uniform phases. TurbSim factors
 //! the coherence matrix and scales rows and columns by sqrt(S) afterwards, which is the same
-//! factor. Frequencies are independent, so they are factored in parallel (rayon).
+//! factor. Frequencies are independent, so they are factored in parallel (rayon), each with
+//! the blocked, envelope-aware factorisation of [`super::cholesky`].
 
 use rayon::prelude::*;
 use realfft::RealFftPlanner;
 
 use super::params::{CohMod, Params, RngKind, SpecModel};
+use super::cholesky::{pptrf_envelope, CoherencePlan, Workspace};
 use super::rng::{FastRng, Ranlux};
 
 /// A generated field: velocities (m/s) along the mean flow without the mean, then with the
@@ -109,43 +111,11 @@ pub fn phases(p: &Params) -> (Vec<f64>, Harvest) {
     (ph, harvest)
 }
 
-/// LAPACK `xPPTRF('L')`: in-place Cholesky factor of a packed lower-triangular symmetric matrix
-/// (columns stacked), right-looking as LAPACK's unblocked code. Returns the failing column.
-pub fn pptrf_lower(ap: &mut [f64], n: usize) -> Result<(), usize> {
-    let mut jj = 0;
-    for j in 0..n {
-        let ajj = ap[jj];
-        if !(ajj > 0.0) {
-            return Err(j + 1);
-        }
-        let ajj = ajj.sqrt();
-        ap[jj] = ajj;
-        if j + 1 < n {
-            let m = n - j - 1;
-            let inv = 1.0 / ajj;
-            for x in &mut ap[jj + 1..jj + 1 + m] {
-                *x *= inv;
-            }
-            // SSPR: A(trailing) -= x x^T, packed lower.
-            let (col, rest) = ap[jj + 1..].split_at_mut(m);
-            let mut kk = 0;
-            for c in 0..m {
-                let xc = col[c];
-                if xc != 0.0 {
-                    for r in c..m {
-                        rest[kk + r - c] -= col[r] * xc;
-                    }
-                }
-                kk += m - c;
-            }
-            jj += n - j;
-        }
-    }
-    Ok(())
-}
+pub use super::cholesky::pptrf_lower;
 
 /// Fourier coefficients of component `c` at frequency index `k` for all points: Veers' H·e^{iφ}.
-fn coefficients(p: &Params, c: usize, k: usize, s: f64, dist: &[f64], ph: &[f64]) -> Result<Vec<(f64, f64)>, String> {
+/// `buf` is an all-zero packed buffer of the coherence matrix, left all zero again.
+fn coefficients(p: &Params, c: usize, k: usize, s: f64, plan: &CoherencePlan, ph: &[f64], buf: &mut [f64], ws: &mut Workspace) -> Result<Vec<(f64, f64)>, String> {
     let n = p.grid.npoints();
     let nf = p.grid.num_freq;
     let sq = s.abs().sqrt();
@@ -161,30 +131,30 @@ fn coefficients(p: &Params, c: usize, k: usize, s: f64, dist: &[f64], ph: &[f64]
         }
         CohMod::Iec => {
             let f = p.grid.freq[k];
-            let (a, b) = (p.incdec[c], p.incohb[c]);
-            let mut h: Vec<f64> = dist
-                .iter()
-                .map(|&r| (-a * ((f * r / p.uhub).powi(2) + (b * r).powi(2)).sqrt()).exp())
-                .collect();
-            pptrf_lower(&mut h, n).map_err(|col| {
-                format!(
+            let (first, last) = plan.fill(buf, f, p.uhub, p.incdec[c], p.incohb[c]);
+            let res = pptrf_envelope(buf, n, &first, &last, ws);
+            if let Err(col) = res {
+                plan.clear(buf, &last);
+                return Err(format!(
                     "Cholesky factorization failed at column {col} of the {}-component coherence matrix at frequency {} ({} Hz)",
                     ["u", "v", "w"][c],
                     k + 1,
                     f
-                )
-            })?;
-            // Uniform spectra: H·sqrt(S_i S_j)^(1/2) = H·sqrt(S).
+                ));
+            }
+            // Uniform spectra: H·sqrt(S_i S_j)^(1/2) = H·sqrt(S); H is zero below each
+            // column's envelope.
             let mut idx = 0;
             for j in 0..n {
                 let (cp, sp) = (phase(j).cos(), phase(j).sin());
-                for o in out.iter_mut().skip(j) {
-                    let hij = h[idx] * sq;
+                for (o, &h) in out[j..=last[j]].iter_mut().zip(&buf[idx..]) {
+                    let hij = h * sq;
                     o.0 += hij * cp;
                     o.1 += hij * sp;
-                    idx += 1;
                 }
+                idx += n - j;
             }
+            plan.clear(buf, &last);
         }
     }
     Ok(out)
@@ -218,13 +188,12 @@ pub fn generate_timed(p: &Params) -> Result<(Field, Harvest, Timing), String> {
     let t0 = std::time::Instant::now();
     let (ph, harvest) = phases(p);
     timing.phases_s = t0.elapsed().as_secs_f64();
-    // Packed distances |r_i - r_j|, column j from row j down.
-    let mut dist = Vec::with_capacity(n * (n + 1) / 2);
-    for j in 0..n {
-        for i in j..n {
-            dist.push(((g.y[i] - g.y[j]).powi(2) + (g.z[i] - g.z[j]).powi(2)).sqrt());
-        }
-    }
+    // What every frequency's coherence matrix shares (distances, envelopes' bisection).
+    let plan = if p.scmod.contains(&CohMod::Iec) && p.model != SpecModel::None {
+        CoherencePlan::new(&g.y, &g.z)
+    } else {
+        CoherencePlan::new(&[], &[])
+    };
     let mut field = Field { npoints: n, nsteps: nt, v: vec![0.0; 3 * n * nt] };
     if p.model == SpecModel::None {
         return Ok((field, harvest, timing));
@@ -237,7 +206,10 @@ pub fn generate_timed(p: &Params) -> Result<(Field, Harvest, Timing), String> {
         // The Nyquist term is dropped below, so its factorisation is skipped.
         let coeffs: Vec<Vec<(f64, f64)>> = (0..nf - 1)
             .into_par_iter()
-            .map(|k| coefficients(p, c, k, spectra[c][k] * half_df, &dist, &ph))
+            .map_init(
+                || (if p.scmod[c] == CohMod::Iec { vec![0.0; n * (n + 1) / 2] } else { Vec::new() }, Workspace::default()),
+                |(buf, ws), k| coefficients(p, c, k, spectra[c][k] * half_df, &plan, &ph, buf, ws),
+            )
             .collect::<Result<_, _>>()?;
         timing.cholesky_s += t0.elapsed().as_secs_f64();
         let t0 = std::time::Instant::now();
@@ -322,34 +294,5 @@ impl Field {
                 }
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn pptrf_matches_dense_cholesky() {
-        let n = 7;
-        let pts: Vec<f64> = (0..n).map(|i| i as f64 * 3.0).collect();
-        let mut ap = Vec::new();
-        for j in 0..n {
-            for i in j..n {
-                ap.push((-0.3 * (pts[i] - pts[j]).abs()).exp());
-            }
-        }
-        let full = nalgebra::DMatrix::from_fn(n, n, |i, j| (-0.3 * (pts[i] - pts[j]).abs()).exp());
-        let l = full.cholesky().unwrap().l();
-        pptrf_lower(&mut ap, n).unwrap();
-        let mut k = 0;
-        for j in 0..n {
-            for i in j..n {
-                assert!((ap[k] - l[(i, j)]).abs() < 1e-12);
-                k += 1;
-            }
-        }
-        let mut bad = vec![1.0, 2.0, 1.0];
-        assert_eq!(pptrf_lower(&mut bad, 2), Err(2));
     }
 }

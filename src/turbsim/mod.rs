@@ -4,6 +4,7 @@
 //! profile and grid; [`generate`] makes the field (Veers' method); [`summary`] and [`writers`]
 //! write TurbSim's files. [`run`] is the whole of TurbSim's main program for the ported models.
 
+pub mod cholesky;
 pub mod generate;
 pub mod params;
 pub mod rng;
