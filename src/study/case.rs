@@ -71,7 +71,7 @@ impl Plan {
             }
         }
         let seeds: Vec<String> = match &study.wind {
-            WindSource::Files { seeds, .. } => seeds.clone(),
+            WindSource::Files { seeds, .. } | WindSource::Turbulence { seeds, .. } => seeds.clone(),
             _ => vec![String::new()],
         };
         let mut cases = Vec::new();
@@ -312,6 +312,10 @@ pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBu
             let name = template.replace("{speed}", &label(case.speed)).replace("{seed}", &case.seed);
             let p = crate::input::paths::joined(&study.path, &name);
             Some(std::path::absolute(&p).unwrap_or(p).display().to_string())
+        }
+        WindSource::Turbulence { spec, .. } => {
+            let (bts, _) = super::turbulence::ensure(study, spec, case.speed, &case.seed)?;
+            Some(std::path::absolute(&bts).unwrap_or(bts).display().to_string())
         }
         WindSource::Base => None,
     };

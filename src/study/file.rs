@@ -44,6 +44,9 @@ pub enum WindSource {
     Files { template: String, seeds: Vec<String> },
     /// The base deck's own wind file at every speed (speeds then only label the runs).
     Base,
+    /// Full-field turbulence made by the built-in generator per speed and seed (RandSeed1
+    /// values), cached ([`super::turbulence`]).
+    Turbulence { spec: super::turbulence::Turbulence, seeds: Vec<String> },
 }
 
 /// A judged channel and its Wöhler exponent.
@@ -121,6 +124,24 @@ struct RawStudy {
     vary: Vec<Spanned<RawVary>>,
     #[serde(default)]
     deck: Vec<Spanned<super::decks::RawDeck>>,
+    turbulence: Option<Spanned<RawTurbulence>>,
+}
+
+/// `[turbulence]`: what the generator makes for every speed and seed (defaults: IEC Kaimal,
+/// edition 3, class A, NTM, 600 s at 0.05 s, the fast generator).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTurbulence {
+    model: Option<Spanned<String>>,
+    standard: Option<Spanned<String>>,
+    class: Option<Spanned<toml::Value>>,
+    wind_type: Option<Spanned<String>>,
+    grid: Option<Spanned<Vec<i64>>>,
+    size: Option<Spanned<toml::Value>>,
+    hub_height: Option<Spanned<f64>>,
+    time_step: Option<Spanned<f64>>,
+    duration: Option<Spanned<f64>>,
+    rng: Option<Spanned<String>>,
 }
 
 /// `speeds`: a list of speeds or a `{ from, to, step }` range, decoded by hand so that a wrong
@@ -202,6 +223,76 @@ fn key_on_line(text: &str, line: usize) -> String {
     }
 }
 
+/// `[turbulence]` checked key by key (the generator checks the combination, see
+/// [`super::validate`]).
+fn turbulence(
+    t: &Spanned<RawTurbulence>,
+    line: usize,
+    err: &dyn Fn(std::ops::Range<usize>, &str, String) -> InputError,
+) -> Result<super::turbulence::Turbulence, InputError> {
+    let r = t.get_ref();
+    let text = |v: &Option<Spanned<String>>, default: &str| v.as_ref().map(|s| s.get_ref().clone()).unwrap_or_else(|| default.into());
+    let pos = |v: &Option<Spanned<f64>>, key: &str, default: Option<f64>| -> Result<f64, InputError> {
+        match (v, default) {
+            (Some(s), _) if *s.get_ref() > 0.0 && s.get_ref().is_finite() => Ok(*s.get_ref()),
+            (Some(s), _) => Err(err(s.span(), key, format!("must be > 0, found {}", s.get_ref()))),
+            (None, Some(d)) => Ok(d),
+            (None, None) => Err(err(t.span(), key, format!("is missing: [turbulence] needs {key} (m)"))),
+        }
+    };
+    let class = match &r.class {
+        None => "A".to_string(),
+        Some(c) => match c.get_ref() {
+            toml::Value::String(s) => s.clone(),
+            toml::Value::Integer(i) => i.to_string(),
+            toml::Value::Float(f) => f.to_string(),
+            other => return Err(err(c.span(), "class", format!("must be \"A\", \"B\", \"C\" or a turbulence intensity in percent, found {other}"))),
+        },
+    };
+    let grid = match &r.grid {
+        None => [15, 15],
+        Some(g) => match g.get_ref().as_slice() {
+            &[z, y] if (2..=200).contains(&z) && (2..=200).contains(&y) => [z as usize, y as usize],
+            other => return Err(err(g.span(), "grid", format!("must be [points vertically, points across], each 2-200, found {other:?}"))),
+        },
+    };
+    let size = match &r.size {
+        None => return Err(err(t.span(), "size", "is missing: [turbulence] needs size = the grid's height and width in m (one number or [height, width]), covering the rotor".into())),
+        Some(s) => {
+            let v: Option<Vec<f64>> = match s.get_ref() {
+                toml::Value::Array(a) => a.iter().map(number).collect(),
+                x => number(x).map(|v| vec![v, v]),
+            };
+            match v.as_deref() {
+                Some(&[h, w]) if h > 0.0 && w > 0.0 && h.is_finite() && w.is_finite() => [h, w],
+                _ => return Err(err(s.span(), "size", format!("must be one number or [height, width] in m, each > 0, found {}", s.get_ref()))),
+            }
+        }
+    };
+    let rng = text(&r.rng, "RNSNLW").to_ascii_uppercase();
+    if rng != "RNSNLW" && rng != "RANLUX" {
+        return Err(err(r.rng.as_ref().unwrap().span(), "rng", format!("must be \"RNSNLW\" (fast) or \"RANLUX\" (TurbSim's), found \"{rng}\"")));
+    }
+    let hub_height = pos(&r.hub_height, "hub_height", None)?;
+    if hub_height <= size[0] / 2.0 {
+        let s = r.size.as_ref().unwrap();
+        return Err(err(s.span(), "size", format!("height {} m reaches below the ground at hub height {hub_height} m", size[0])));
+    }
+    Ok(super::turbulence::Turbulence {
+        model: text(&r.model, "IECKAI"),
+        standard: text(&r.standard, "1-ED3"),
+        class,
+        wind_type: text(&r.wind_type, "NTM"),
+        grid,
+        size,
+        hub_height,
+        time_step: pos(&r.time_step, "time_step", Some(0.05))?,
+        duration: pos(&r.duration, "duration", Some(600.0))?,
+        rng,
+        line,
+    })
+}
+
 impl Study {
     /// Reads a study file.
     pub fn read(path: &Path) -> Result<Study, InputError> {
@@ -281,6 +372,31 @@ impl Study {
                 WindSource::Files { template: t.clone(), seeds }
             }
             (false, None) => WindSource::Base,
+        };
+        let wind = match (&raw.turbulence, wind) {
+            (None, w) => w,
+            (Some(t), WindSource::Base) => {
+                let line = line_of(text, t.span().start);
+                let seeds: Vec<String> = match &w.seeds {
+                    None => {
+                        return Err(InputError::invalid(path, Some(line), "seeds", String::from("is missing: [turbulence] needs [wind] seeds = [...], the RandSeed1 of each field")));
+                    }
+                    Some(v) => v
+                        .iter()
+                        .map(|s| match s {
+                            toml::Value::Integer(i) if i.abs() < i32::MAX as i64 => Ok(i.to_string()),
+                            other => Err(err(raw_wind.span(), "seeds", format!("must be integers (TurbSim's RandSeed1), found {other}"))),
+                        })
+                        .collect::<Result<_, _>>()?,
+                };
+                if seeds.is_empty() {
+                    return Err(err(raw_wind.span(), "seeds", "is empty".into()));
+                }
+                WindSource::Turbulence { spec: turbulence(t, line, &err)?, seeds }
+            }
+            (Some(t), _) => {
+                return Err(err(t.span(), "turbulence", "makes the wind itself: leave steady and files out of [wind]".into()));
+            }
         };
         if w.shear.is_some() && !w.steady {
             return Err(err(raw_wind.span(), "shear", "applies to steady wind only".into()));

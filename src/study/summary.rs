@@ -44,6 +44,11 @@ pub struct VariantRow {
     pub aep: Option<f64>,
     pub del: Vec<Option<f64>>,
     pub max_tip: Option<f64>,
+    /// Seed scatter of the change from the baseline (percentage points), with several seeds:
+    /// the standard deviation over the seed sets (seed k at every speed, against the
+    /// baseline's seed k) divided by sqrt(number of sets), the standard error of the figure.
+    pub aep_sd: Option<f64>,
+    pub del_sd: Vec<Option<f64>>,
 }
 
 /// The whole summary.
@@ -115,40 +120,77 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
         }
     }
     let hours = crate::post::aep::bin_hours(&study.speeds, study.vave);
+    // AEP, DEL per channel and maximum tip of the cases of variant `vi` that `keep` selects;
+    // None unless all of them have results.
+    let metrics = |vi: usize, keep: &dyn Fn(&Case) -> bool| -> Option<(f64, Vec<f64>, f64)> {
+        let cases: Vec<&Case> = plan.cases.iter().filter(|c| c.variant == vi && keep(c)).collect();
+        let ok: Vec<&CaseResult> = cases.iter().filter_map(|c| results[c.index].as_ref()).collect();
+        if ok.len() != cases.len() || cases.is_empty() {
+            return None;
+        }
+        let by_speed = |si: usize| -> Vec<&CaseResult> { cases.iter().filter(|c| c.speed_index == si).filter_map(|c| results[c.index].as_ref()).collect() };
+        let points: Vec<crate::post::aep::PowerPoint> = (0..study.speeds.len())
+            .map(|si| {
+                let r = by_speed(si);
+                crate::post::aep::PowerPoint { wind_speed: study.speeds[si], power: r.iter().map(|x| x.mean_power).sum::<f64>() / r.len() as f64 }
+            })
+            .collect();
+        let aep = crate::post::aep::annual_energy(&points, study.vave, study.availability).total;
+        let del = (0..study.channels.len())
+            .map(|k| {
+                let groups: Vec<WeightedRuns<'_>> = (0..study.speeds.len())
+                    .map(|si| {
+                        let r = by_speed(si);
+                        WeightedRuns { runs: r.iter().map(|x| x.cycles[k].as_slice()).collect(), simulated_seconds: r.iter().map(|x| x.duration).sum(), hours: hours[si] }
+                    })
+                    .collect();
+                lifetime_del(&groups, study.channels[k].m, study.n_eq, None)
+            })
+            .collect();
+        Some((aep, del, ok.iter().map(|r| r.max_tip).fold(0.0, f64::max)))
+    };
+    let mut seeds: Vec<&String> = Vec::new();
+    for c in &plan.cases {
+        if !seeds.contains(&&c.seed) {
+            seeds.push(&c.seed);
+        }
+    }
+    let per_seed: Vec<Vec<Option<(f64, Vec<f64>, f64)>>> = if seeds.len() > 1 {
+        (0..plan.variants.len()).map(|vi| seeds.iter().map(|sd| metrics(vi, &|c: &Case| &c.seed == *sd)).collect()).collect()
+    } else {
+        Vec::new()
+    };
+    // Standard error over the seed sets of the change from the baseline.
+    let scatter = |vi: usize, get: &dyn Fn(&(f64, Vec<f64>, f64)) -> f64| -> Option<f64> {
+        let sets = per_seed.get(vi)?;
+        let changes: Vec<f64> = sets
+            .iter()
+            .zip(&per_seed[0])
+            .map(|(v, b)| match (v, b) {
+                (Some(v), Some(b)) if get(b) != 0.0 => Some(100.0 * (get(v) / get(b) - 1.0)),
+                _ => None,
+            })
+            .collect::<Option<_>>()?;
+        let k = changes.len() as f64;
+        let mean = changes.iter().sum::<f64>() / k;
+        let var = changes.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (k - 1.0);
+        Some((var / k).sqrt())
+    };
     let mut rows = Vec::new();
     for (vi, v) in plan.variants.iter().enumerate() {
         let cases: Vec<&Case> = plan.cases.iter().filter(|c| c.variant == vi).collect();
-        let ok: Vec<&CaseResult> = cases.iter().filter_map(|c| results[c.index].as_ref()).collect();
-        let complete = ok.len() == cases.len() && !cases.is_empty();
-        let by_speed = |si: usize| -> Vec<&CaseResult> { cases.iter().filter(|c| c.speed_index == si).filter_map(|c| results[c.index].as_ref()).collect() };
-        let (aep, del, max_tip) = if complete {
-            let points: Vec<crate::post::aep::PowerPoint> = (0..study.speeds.len())
-                .map(|si| {
-                    let r = by_speed(si);
-                    crate::post::aep::PowerPoint { wind_speed: study.speeds[si], power: r.iter().map(|x| x.mean_power).sum::<f64>() / r.len() as f64 }
-                })
-                .collect();
-            let aep = crate::post::aep::annual_energy(&points, study.vave, study.availability).total;
-            let del = (0..study.channels.len())
-                .map(|k| {
-                    let groups: Vec<WeightedRuns<'_>> = (0..study.speeds.len())
-                        .map(|si| {
-                            let r = by_speed(si);
-                            WeightedRuns { runs: r.iter().map(|x| x.cycles[k].as_slice()).collect(), simulated_seconds: r.iter().map(|x| x.duration).sum(), hours: hours[si] }
-                        })
-                        .collect();
-                    Some(lifetime_del(&groups, study.channels[k].m, study.n_eq, None))
-                })
-                .collect();
-            (Some(aep), del, Some(ok.iter().map(|r| r.max_tip).fold(0.0, f64::max)))
-        } else {
-            (None, vec![None; study.channels.len()], None)
+        let cases_ok = cases.iter().filter(|c| results[c.index].is_some()).count();
+        let (aep, del, max_tip) = match metrics(vi, &|_| true) {
+            Some((a, d, t)) => (Some(a), d.into_iter().map(Some).collect(), Some(t)),
+            None => (None, vec![None; study.channels.len()], None),
         };
         let parameter = match v.deck {
             Some(k) => format!("deck {}", study.decks[k].name),
             None => v.variation.map(|k| study.variations[k].name.clone()).unwrap_or_else(|| "baseline".into()),
         };
-        rows.push(VariantRow { id: v.id.clone(), parameter, factor: v.factor, cases_ok: ok.len(), cases: cases.len(), aep, del, max_tip });
+        let aep_sd = scatter(vi, &|m| m.0);
+        let del_sd = (0..study.channels.len()).map(|k| scatter(vi, &|m: &(f64, Vec<f64>, f64)| m.1[k])).collect();
+        rows.push(VariantRow { id: v.id.clone(), parameter, factor: v.factor, cases_ok, cases: cases.len(), aep, del, max_tip, aep_sd, del_sd });
     }
     Summary { channels: study.channels.iter().map(|c| c.name.clone()).collect(), wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, results }
 }
@@ -175,16 +217,35 @@ impl Summary {
         for c in &self.channels {
             let _ = write!(s, ",DEL_{c},DEL_{c}_change_pct");
         }
-        s.push_str(",max_tip,max_tip_change_pct\n");
+        s.push_str(",max_tip,max_tip_change_pct");
+        if self.has_scatter() {
+            s.push_str(",AEP_change_se");
+            for c in &self.channels {
+                let _ = write!(s, ",DEL_{c}_change_se");
+            }
+        }
+        s.push('\n');
         let b = &self.rows[0];
         for r in &self.rows {
             let _ = write!(s, "{},{},{},{},{},{},{}", r.id, r.parameter.replace(',', ";"), r.factor, r.cases_ok, r.cases, cell(r.aep), pct(rel(r.aep, b.aep)));
             for (k, d) in r.del.iter().enumerate() {
                 let _ = write!(s, ",{},{}", cell(*d), pct(rel(*d, b.del[k])));
             }
-            let _ = writeln!(s, ",{},{}", cell(r.max_tip), pct(rel(r.max_tip, b.max_tip)));
+            let _ = write!(s, ",{},{}", cell(r.max_tip), pct(rel(r.max_tip, b.max_tip)));
+            if self.has_scatter() {
+                let _ = write!(s, ",{}", pct(r.aep_sd));
+                for d in &r.del_sd {
+                    let _ = write!(s, ",{}", pct(*d));
+                }
+            }
+            s.push('\n');
         }
         s
+    }
+
+    /// True when the study ran several seeds (the rows carry their seed scatter).
+    pub fn has_scatter(&self) -> bool {
+        self.rows.iter().any(|r| r.aep_sd.is_some())
     }
 
     /// cases.csv: one row per case.
@@ -230,10 +291,15 @@ impl Summary {
         }
         let _ = writeln!(s, " {:>10}", "tip %");
         let f = |v: Option<f64>| v.map(|x| format!("{x:+.2}")).unwrap_or_else(|| "-".into());
+        // With several seeds: "change ± standard error over the seed sets".
+        let g = |v: Option<f64>, sd: Option<f64>| match sd {
+            Some(e) if v.is_some() => format!("{} ±{e:.2}", f(v)),
+            _ => f(v),
+        };
         for r in &self.rows {
-            let _ = write!(s, "{:<34} {:>7} {:>10}", r.id, format!("{}", r.factor), f(rel(r.aep, b.aep)));
+            let _ = write!(s, "{:<34} {:>7} {:>10}", r.id, format!("{}", r.factor), g(rel(r.aep, b.aep), r.aep_sd));
             for (k, d) in r.del.iter().enumerate() {
-                let _ = write!(s, " {:>12}", f(rel(*d, b.del[k])));
+                let _ = write!(s, " {:>12}", g(rel(*d, b.del[k]), r.del_sd[k]));
             }
             let _ = writeln!(s, " {:>10}", f(rel(r.max_tip, b.max_tip)));
         }
@@ -244,6 +310,9 @@ impl Summary {
             b.max_tip.map(|x| format!("{x:.3}")).unwrap_or_else(|| "-".into()),
             self.channels.iter().zip(&b.del).map(|(c, d)| format!(", DEL {c} {}", d.map(|x| format!("{x:.4e}")).unwrap_or_else(|| "-".into()))).collect::<String>()
         );
+        if self.has_scatter() {
+            let _ = writeln!(s, "±: standard error of the change over the seed sets (seed k at every speed against the baseline's seed k), percentage points");
+        }
         s
     }
 

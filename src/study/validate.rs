@@ -87,6 +87,26 @@ pub fn validate(study: &Study, plan: &Plan) -> Result<()> {
         }
     }
 
+    // Turbulence: each speed's TurbSim input as the generator reads it, then every field made
+    // (or found in the cache) before any case deck names it.
+    if let WindSource::Turbulence { spec, seeds } = &study.wind {
+        let tline = |key: &str| line_of_key(&text, Some("turbulence"), key).or(Some(spec.line));
+        for &speed in &study.speeds {
+            let dir = super::turbulence::wind_dir(study, speed, &seeds[0]);
+            let checked = spec.input(&dir, speed, &seeds[0]).and_then(|inp| crate::turbsim::params::Params::from_input(&inp).map(|_| ()));
+            if let Err(e) = checked {
+                let key = super::turbulence::key_of(&e.variable);
+                let line = match key {
+                    "seeds" | "speeds" => line_of_key(&text, Some("wind"), key),
+                    k => tline(k),
+                };
+                return Err(err(study, line, key, format!("makes a TurbSim input the generator refuses at {speed} m/s: {}: {}", e.variable, e.message)));
+            }
+        }
+        let (made, reused) = super::turbulence::prepare(study, spec, seeds)?;
+        log::info!("{}: {made} turbulent wind fields made, {reused} reused from the cache", study.path.display());
+    }
+
     // Each variant's first case, built and prepared as its run would be.
     let scratch = study.out_dir.join(".check");
     let result = check_cases(study, plan, &text, &scratch);
@@ -112,6 +132,16 @@ fn check_cases(study: &Study, plan: &Plan, text: &str, scratch: &Path) -> Result
         let fst = write_case_deck(study, plan, &c)?;
         let run = crate::sim::prepare::prepare(&fst, None).map_err(|e| blame(study, plan, text, case.variant, &what, e))?;
         let tmax = run.deck.primary.TMax;
+        if let WindSource::Turbulence { spec, .. } = &study.wind {
+            let tline = |key: &str| line_of_key(text, Some("turbulence"), key).or(Some(spec.line));
+            let r = run.deck.primary.TipRad;
+            if 2.0 * r > spec.size[0].min(spec.size[1]) {
+                return Err(err(study, tline("size"), "size", format!("{} x {} m does not cover the rotor of {what} (tip radius {r} m)", spec.size[0], spec.size[1])));
+            }
+            if spec.duration < tmax {
+                return Err(err(study, tline("duration"), "duration", format!("= {} s is shorter than the runs of {what} (TMax = {tmax} s)", spec.duration)));
+            }
+        }
         if study.discard >= tmax {
             return Err(err(
                 study,
