@@ -74,6 +74,9 @@ fn turbulent_study_end_to_end_with_cached_fields() {
     std::fs::remove_dir_all(bts[0].parent().unwrap()).unwrap();
     assert_eq!(turbulence::prepare(&s, spec, seeds).unwrap(), (1, 1));
     assert_eq!(std::fs::read(&bts[0]).unwrap(), first[0]);
+    // Moving the table in the file (the same input) keeps the cases finished.
+    let s3 = read(&dir, &format!("# a comment line\n{}", text(TURB)));
+    assert!(study::is_finished(&s3, &Plan::new(&s3), &plan.cases[0]));
     // A changed input makes both again, and the cases are no longer finished.
     let s2 = read(&dir, &text(&TURB.replace("\"A\"", "\"B\"")));
     let WindSource::Turbulence { spec: spec2, .. } = &s2.wind else { unreachable!() };

@@ -121,14 +121,19 @@ pub fn fingerprint(study: &Study, plan: &Plan, case: &Case) -> String {
     let v = &plan.variants[case.variant];
     let change = v.variation.map(|k| format!("{:?}", study.variations[k].change));
     let deck = v.deck.map(|k| format!("|deck={}:{:?}", study.decks[k].fst(study).display(), study.decks[k].source)).unwrap_or_default();
+    // A turbulent case depends on its field's TurbSim input, not on where the table sits.
+    let wind = match &study.wind {
+        WindSource::Turbulence { spec, .. } => format!("Turbulence({:?})", spec.input_text(case.speed, &case.seed)),
+        w => format!("{w:?}"),
+    };
     deck + &format!(
-        "v2|base={}|blade={:?}|fem={:?}/{}/{}|wind={:?}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
+        "v2|base={}|blade={:?}|fem={:?}/{}/{}|wind={}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
         study.base.display(),
         study.blade,
         study.fem,
         study.fem_polynomials,
         study.track_modes,
-        study.wind,
+        wind,
         study.set.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
         study.set_aerodyn.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
         change,

@@ -100,23 +100,6 @@ fn kernel_body(a: &[f64], b: &[f64], bs: usize, k: usize, acc: &mut [[f64; MR]; 
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn kernel_avx2(a: &[f64], b: &[f64], bs: usize, k: usize, acc: &mut [[f64; MR]; NR]) {
-    kernel_body(a, b, bs, k, acc)
-}
-
-/// The micro-kernel, with 256-bit vectors where the CPU has them: the same operations in the
-/// same order either way (no FMA), so the same bits.
-fn kernel(a: &[f64], b: &[f64], bs: usize, k: usize, acc: &mut [[f64; MR]; NR]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2 (checked just above).
-        return unsafe { kernel_avx2(a, b, bs, k, acc) };
-    }
-    kernel_body(a, b, bs, k, acc)
-}
-
 /// Reusable packing buffers of [`pptrf_envelope`].
 #[derive(Default)]
 pub struct Workspace {
@@ -127,7 +110,36 @@ pub struct Workspace {
 /// Blocked `xPPTRF('L')` of a packed lower matrix whose row i is zero left of column
 /// `first[i]` (`first[i] <= i`); `last` is [`column_envelope`] of `first`. Equal bit for bit
 /// to [`pptrf_lower`] on the same matrix (module doc). Returns the failing column.
+/// With 256-bit vectors where the CPU has them: the same operations in the same order either
+/// way (no FMA), so the same bits.
 pub fn pptrf_envelope(ap: &mut [f64], n: usize, first: &[usize], last: &[usize], ws: &mut Workspace) -> Result<(), usize> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked just above).
+        return unsafe { pptrf_avx2(ap, n, first, last, ws) };
+    }
+    pptrf_body(ap, n, first, last, ws)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn pptrf_avx2(ap: &mut [f64], n: usize, first: &[usize], last: &[usize], ws: &mut Workspace) -> Result<(), usize> {
+    pptrf_body(ap, n, first, last, ws)
+}
+
+/// `dst[..mr] = src[..mr]`, a fixed-size move in the usual full case.
+#[inline(always)]
+fn copy_rows(dst: &mut [f64; MR], src: &[f64], mr: usize) {
+    if mr == MR {
+        let s: &[f64; MR] = src[..MR].try_into().unwrap();
+        *dst = *s;
+    } else {
+        dst[..mr].copy_from_slice(&src[..mr]);
+    }
+}
+
+#[inline(always)]
+fn pptrf_body(ap: &mut [f64], n: usize, first: &[usize], last: &[usize], ws: &mut Workspace) -> Result<(), usize> {
     debug_assert!(ap.len() >= n * (n + 1) / 2 && first.len() == n && last.len() == n);
     let cs: Vec<usize> = (0..n).map(|j| col_start(n, j)).collect();
     let at = |i: usize, j: usize| cs[j] + i - j;
@@ -183,7 +195,7 @@ pub fn pptrf_envelope(ap: &mut [f64], n: usize, first: &[usize], last: &[usize],
                 ws.a.resize(kn * MR, 0.0);
                 for kk in 0..kn {
                     let base = at(i0, ks + kk);
-                    ws.a[kk * MR..kk * MR + mr].copy_from_slice(&ap[base..base + mr]);
+                    copy_rows((&mut ws.a[kk * MR..kk * MR + MR]).try_into().unwrap(), &ap[base..], mr);
                 }
                 let boff = (ks - ks0) * NB;
                 let mut jq = 0;
@@ -192,10 +204,10 @@ pub fn pptrf_envelope(ap: &mut [f64], n: usize, first: &[usize], last: &[usize],
                     let mut acc = [[0.0; MR]; NR];
                     for c in 0..nr {
                         let base = at(i0, p0 + jq + c);
-                        acc[c][..mr].copy_from_slice(&ap[base..base + mr]);
+                        copy_rows(&mut acc[c], &ap[base..], mr);
                     }
                     if nr == NR {
-                        kernel(&ws.a, &ws.b[boff + jq..], NB, kn, &mut acc);
+                        kernel_body(&ws.a, &ws.b[boff + jq..], NB, kn, &mut acc);
                     } else {
                         // Right edge of a short last panel: the same sums, scalar.
                         for kk in 0..kn {
@@ -216,7 +228,8 @@ pub fn pptrf_envelope(ap: &mut [f64], n: usize, first: &[usize], last: &[usize],
                 i0 += mr;
             }
         }
-        // Right-looking factorisation inside the panel.
+        // The panel's diagonal block, right-looking.
+        let mut inv = [0.0; NB];
         for j in p0..p1 {
             let jj = cs[j];
             let ajj = ap[jj];
@@ -225,21 +238,52 @@ pub fn pptrf_envelope(ap: &mut [f64], n: usize, first: &[usize], last: &[usize],
             }
             let d = ajj.sqrt();
             ap[jj] = d;
-            let inv = 1.0 / d;
-            let lj = last[j];
-            for x in &mut ap[jj + 1..jj + 1 + (lj - j)] {
-                *x *= inv;
+            let iv = 1.0 / d;
+            inv[j - p0] = iv;
+            let le = last[j].min(p1 - 1);
+            for x in &mut ap[jj + 1..jj + 1 + (le - j)] {
+                *x *= iv;
             }
-            for j2 in j + 1..p1.min(lj + 1) {
+            for j2 in j + 1..=le {
                 let s = ap[at(j2, j)];
                 if s != 0.0 {
                     let (src, dst) = ap.split_at_mut(cs[j2]);
-                    let col = &src[at(j2, j)..at(lj, j) + 1];
-                    for (d, &l) in dst[..lj - j2 + 1].iter_mut().zip(col) {
+                    let col = &src[at(j2, j)..at(le, j) + 1];
+                    for (d, &l) in dst[..le - j2 + 1].iter_mut().zip(col) {
                         *d -= l * s;
                     }
                 }
             }
+        }
+        // The rows below it, MR at a time: the same right-looking updates (k ascending, the
+        // products with L(j2, k) = 0 skipped as above), then the scaling, per entry.
+        let mut i0 = p1;
+        while i0 <= rlast {
+            let mr = MR.min(rlast + 1 - i0);
+            let mut blk = [[0.0; MR]; NB];
+            for c in 0..pw {
+                let base = at(i0, p0 + c);
+                copy_rows(&mut blk[c], &ap[base..], mr);
+            }
+            for c in 0..pw {
+                for k in 0..c {
+                    let l = ap[at(p0 + c, p0 + k)];
+                    if l != 0.0 {
+                        let (done, rest) = blk.split_at_mut(c);
+                        for (x, &y) in rest[0].iter_mut().zip(&done[k]) {
+                            *x -= y * l;
+                        }
+                    }
+                }
+                for x in &mut blk[c] {
+                    *x *= inv[c];
+                }
+            }
+            for c in 0..pw {
+                let base = at(i0, p0 + c);
+                ap[base..base + mr].copy_from_slice(&blk[c][..mr]);
+            }
+            i0 += mr;
         }
         p0 = p1;
     }
