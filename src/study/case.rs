@@ -71,7 +71,7 @@ impl Plan {
             }
         }
         let seeds: Vec<String> = match &study.wind {
-            WindSource::Files { seeds, .. } => seeds.clone(),
+            WindSource::Files { seeds, .. } | WindSource::Turbulence { seeds, .. } => seeds.clone(),
             _ => vec![String::new()],
         };
         let mut cases = Vec::new();
@@ -121,14 +121,19 @@ pub fn fingerprint(study: &Study, plan: &Plan, case: &Case) -> String {
     let v = &plan.variants[case.variant];
     let change = v.variation.map(|k| format!("{:?}", study.variations[k].change));
     let deck = v.deck.map(|k| format!("|deck={}:{:?}", study.decks[k].fst(study).display(), study.decks[k].source)).unwrap_or_default();
+    // A turbulent case depends on its field's TurbSim input, not on where the table sits.
+    let wind = match &study.wind {
+        WindSource::Turbulence { spec, .. } => format!("Turbulence({:?})", spec.input_text(case.speed, &case.seed)),
+        w => format!("{w:?}"),
+    };
     deck + &format!(
-        "v2|base={}|blade={:?}|fem={:?}/{}/{}|wind={:?}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
+        "v2|base={}|blade={:?}|fem={:?}/{}/{}|wind={}|set={:?}|set_ad={:?}|change={:?}x{}|speed={}|seed={}",
         study.base.display(),
         study.blade,
         study.fem,
         study.fem_polynomials,
         study.track_modes,
-        study.wind,
+        wind,
         study.set.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
         study.set_aerodyn.iter().map(|s| (&s.variable, &s.value)).collect::<Vec<_>>(),
         change,
@@ -312,6 +317,10 @@ pub fn write_case_deck(study: &Study, plan: &Plan, case: &Case) -> Result<PathBu
             let name = template.replace("{speed}", &label(case.speed)).replace("{seed}", &case.seed);
             let p = crate::input::paths::joined(&study.path, &name);
             Some(std::path::absolute(&p).unwrap_or(p).display().to_string())
+        }
+        WindSource::Turbulence { spec, .. } => {
+            let (bts, _) = super::turbulence::ensure(study, spec, case.speed, &case.seed)?;
+            Some(std::path::absolute(&bts).unwrap_or(bts).display().to_string())
         }
         WindSource::Base => None,
     };
