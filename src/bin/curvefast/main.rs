@@ -11,6 +11,7 @@ mod check;
 mod compare;
 mod crunch;
 mod design;
+mod eig;
 mod plot;
 mod regress;
 mod run;
@@ -56,11 +57,13 @@ enum Command {
     Perf(design::PerfArgs),
     /// Generate turbulent wind files from a TurbSim input file (TurbSim-compatible).
     Turbsim(turbsim::Args),
+    /// MBC3 eigenanalysis of a FAST `.lin` file: frequencies, damping, mode names.
+    Eig(eig::Args),
 }
 
 /// Subcommand names, so that `curvefast DECK.fst` can be told from `curvefast check ...`.
 const SUBCOMMANDS: &[&str] =
-    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "turbsim", "help"];
+    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "turbsim", "eig", "help"];
 
 /// Output into a closed pipe (`curvefast ... | head`) ends the program quietly with status 0,
 /// as ripgrep does, instead of the panic `println!` raises on EPIPE (Rust ignores SIGPIPE).
@@ -102,6 +105,7 @@ fn main() -> ExitCode {
         Command::DeriveScaled(a) => design::derive(a),
         Command::Perf(a) => design::perf(a),
         Command::Turbsim(a) => turbsim::main(a),
+        Command::Eig(a) => eig::main(a),
     };
     match result {
         Ok(code) => code,

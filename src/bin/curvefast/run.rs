@@ -47,6 +47,15 @@ fn stop_on_signals() -> Option<Arc<AtomicUsize>> {
 }
 
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
+    if curvefast::lin::is_linearization_deck(&args.deck) {
+        let o = curvefast::lin::linearize_deck(&args.deck, args.out_dir.as_deref())?;
+        println!("{}: linearized model ({} DOFs, {} azimuth steps) written to {}", args.deck.display(), o.model.n_dof(), o.model.azimuths.len(), o.lin_file.display());
+        if let Some(e) = &o.eig_file {
+            println!("{}", std::fs::read_to_string(e).unwrap_or_default());
+            println!("eigenanalysis written to {}", e.display());
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
     let stop = stop_on_signals();
     let controller = args.controller.as_deref().map(ControllerSpec::from_arg);
     let result = run_deck(&args.deck, &RunOptions { out_dir: args.out_dir, stop: stop.clone(), controller, ..Default::default() });

@@ -1,0 +1,159 @@
+//! The one place where linearization calls the equations of motion: today through
+//! `RtHS::evaluate`, the [`Forcing`] / [`SimForcing`] traits and `Simulation::step` of a
+//! prepared run; when the evaluation function `f(p, x, u, other, ws)` of the state-ownership
+//! redesign lands, only this file changes.
+//!
+//! FAST v7 linearizes with AnalMode = 2, in which RtHS never calls `Control` (FAST.f90 calls it
+//! only when AnalMode = 1): pitch and yaw stay where CalcSteady or the perturbations put them.
+//! [`NoControl`] gives the structure the deck's loads without that call.
+
+#![allow(non_snake_case)]
+
+use crate::channels::OutParam;
+use crate::output::calcouts::{calc_outs, AllOuts, OutputInputs};
+use crate::sim::deck_forcing::DeckForcing;
+use crate::sim::prepare::PreparedRun;
+use crate::sim::{MemorySink, SimForcing};
+use crate::structure::params::{Dofs, StructParams, MAXDOF};
+use crate::structure::rths::{Forcing, Loads, RtHS, StructInputs};
+
+/// FAST's `IterRtHS`: RtHS is called twice per perturbation, so that AeroDyn's induction
+/// iteration restarts from the perturbed state (FAST_Lin.f90, v6.10d).
+pub const ITER_RTHS: usize = 2;
+
+/// The deck's aerodynamics and drivetrain without the controller call of RtHS (AnalMode 2).
+struct NoControl<'a>(&'a mut DeckForcing);
+
+impl Forcing for NoControl<'_> {
+    fn control(&mut self, _: f64, _: &[f64; MAXDOF], _: &[f64; MAXDOF], _: &RtHS, _: &mut StructInputs, _: &mut Dofs) -> crate::Result<()> {
+        Ok(())
+    }
+    fn loads(&mut self, time: f64, kin: &RtHS, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], loads: &mut Loads) -> crate::Result<()> {
+        self.0.loads(time, kin, QT, QDT, loads)
+    }
+    fn hss_brake_deployed(&self, time: f64) -> bool {
+        self.0.hss_brake_deployed(time)
+    }
+    fn hss_brake_torque_applied(&self) -> f64 {
+        self.0.hss_brake_torque_applied()
+    }
+    fn set_hss_brake_torque(&mut self, torque: f64, locked: bool) {
+        self.0.set_hss_brake_torque(torque, locked)
+    }
+}
+
+impl SimForcing for NoControl<'_> {
+    fn output_inputs(&mut self, time: f64, rths: &RtHS) -> OutputInputs {
+        self.0.output_inputs(time, rths)
+    }
+}
+
+/// The equations of motion of one prepared deck, as linearization sees them.
+pub struct Eom {
+    run: PreparedRun,
+    outs: AllOuts,
+}
+
+impl Eom {
+    pub fn new(run: PreparedRun) -> Self {
+        Eom { run, outs: AllOuts::new() }
+    }
+
+    /// The structural parameters.
+    pub fn params(&self) -> &StructParams {
+        &self.run.sim.p
+    }
+
+    /// The enabled DOFs.
+    pub fn dofs(&self) -> &Dofs {
+        &self.run.sim.dofs
+    }
+
+    /// The prepared run (turbine, deck, output channels).
+    pub fn run(&self) -> &PreparedRun {
+        &self.run
+    }
+
+    /// The control inputs in effect (pitch, neutral yaw and its rate).
+    pub fn inputs(&self) -> StructInputs {
+        self.run.sim.rths.inputs
+    }
+
+    /// Sets the control inputs used by the next evaluations and steps.
+    pub fn set_inputs(&mut self, inputs: StructInputs) {
+        self.run.sim.rths.inputs = inputs;
+    }
+
+    /// The current integrator state: displacements, velocities, accelerations.
+    pub fn state(&self) -> ([f64; MAXDOF], [f64; MAXDOF], [f64; MAXDOF]) {
+        let i = &self.run.sim.integ;
+        (*i.q(), *i.qd(), *i.qd2())
+    }
+
+    /// The state one step back (FAST's `IC(2)`).
+    pub fn previous_state(&self) -> ([f64; MAXDOF], [f64; MAXDOF], [f64; MAXDOF]) {
+        let i = &self.run.sim.integ;
+        let k = i.IC[1];
+        (i.Q[k], i.QD[k], i.QD2[k])
+    }
+
+    /// Changes the current displacement of DOF `i` (a trim of the yaw angle with the yaw DOF
+    /// off, as CalcSteady writes `Q(DOF_Yaw,IC(1))`).
+    pub fn set_displacement(&mut self, i: usize, value: f64) {
+        self.run.sim.integ.q_mut()[i] = value;
+    }
+
+    /// The undisturbed hub-height wind at `time` (None without AeroDyn).
+    pub fn hub_wind(&mut self, time: f64) -> Option<[f64; 3]> {
+        self.run.forcing.output_inputs(time, &self.run.sim.rths).HHWndVec
+    }
+
+    /// Time steps taken (FAST's Step).
+    pub fn step_count(&self) -> u64 {
+        self.run.sim.integ.Step
+    }
+
+    /// The simulated time (Step*DT).
+    pub fn time(&self) -> f64 {
+        self.run.sim.time()
+    }
+
+    /// One time step of FAST's Solver without controller calls, outputs kept in memory only.
+    pub fn step(&mut self) -> crate::Result<f64> {
+        let mut sink = MemorySink::default();
+        let mut f = NoControl(&mut self.run.forcing);
+        self.run.sim.step(&mut f, &mut sink)
+    }
+
+    /// FAST's `CALL RtHS` [`ITER_RTHS`] times at `time` and state (`q`, `qd`) with the control
+    /// inputs `inputs`; returns the accelerations QD2T of every DOF.
+    pub fn accelerations(&mut self, time: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], inputs: &StructInputs) -> crate::Result<[f64; MAXDOF]> {
+        let sim = &mut self.run.sim;
+        sim.rths.inputs = *inputs;
+        let mut f = NoControl(&mut self.run.forcing);
+        for _ in 0..ITER_RTHS {
+            sim.rths.evaluate(&sim.p, &mut sim.dofs, time, q, qd, &mut f)?;
+        }
+        Ok(sim.rths.QD2T)
+    }
+
+    /// AeroDyn's LinearizeFlag: loads recomputed at every call, also at the same time.
+    pub fn set_aero_linearize(&mut self, on: bool) {
+        if let Some(a) = self.run.forcing.aero.as_mut() {
+            a.linearize = on;
+        }
+    }
+
+    /// `AugMat(i, j)` of the last evaluation: the mass matrix entry of DOFs `i`, `j`.
+    pub fn mass(&self, i: usize, j: usize) -> f64 {
+        self.run.sim.rths.AugMat[i][j]
+    }
+
+    /// FAST's CalcOuts after the last evaluation, then the selected channels (OutData).
+    pub fn outputs(&mut self, time: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], channels: &[OutParam]) -> Vec<f64> {
+        let sim = &self.run.sim;
+        let oi = self.run.forcing.output_inputs(time, &sim.rths);
+        calc_outs(&mut self.outs, time, &sim.p, &sim.op, &sim.rths, q, qd, &oi);
+        channels.iter().map(|c| c.value(&self.outs.values)).collect()
+    }
+}
