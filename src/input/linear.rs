@@ -18,6 +18,8 @@ use crate::input::grammar::{LineMap, SourceFile, Tracked};
 pub struct LinContext {
     pub NumBl: usize,
     pub GenDOF: bool,
+    /// The drivetrain DOF (with GenDOF, what makes generator torque a meaningful input).
+    pub DrTrDOF: bool,
     pub CompAero: bool,
     /// Initial blade pitch angles (any unit: only compared for equality).
     pub BlPitch: Vec<f64>,
@@ -25,7 +27,7 @@ pub struct LinContext {
 
 impl From<&PrimaryFile> for LinContext {
     fn from(p: &PrimaryFile) -> Self {
-        LinContext { NumBl: p.NumBl, GenDOF: p.GenDOF, CompAero: p.CompAero, BlPitch: p.BlPitch.clone() }
+        LinContext { NumBl: p.NumBl, GenDOF: p.GenDOF, DrTrDOF: p.DrTrDOF, CompAero: p.CompAero, BlPitch: p.BlPitch.clone() }
     }
 }
 
@@ -147,6 +149,12 @@ impl LinearFile {
                     "all blade pitch angles (BlPitch) must be identical when collective blade pitch is a control input",
                 ));
             }
+            if c == 3 && !ctx.GenDOF && !ctx.DrTrDOF {
+                return Err(t.invalid(
+                    "CntrlInpt",
+                    "generator torque (3) is no control input when neither GenDOF nor DrTrDOF is enabled (no state would feel it); enable one of them or remove 3",
+                ));
+            }
             if CntrlInpt[..i].contains(&c) {
                 return Err(t.invalid(
                     "CntrlInpt",
@@ -206,7 +214,7 @@ mod tests {
     }
 
     fn ctx(gen: bool) -> LinContext {
-        LinContext { NumBl: 2, GenDOF: gen, CompAero: true, BlPitch: vec![0.0, 0.0] }
+        LinContext { NumBl: 2, GenDOF: gen, DrTrDOF: true, CompAero: true, BlPitch: vec![0.0, 0.0] }
     }
 
     #[test]
@@ -224,7 +232,7 @@ mod tests {
 
     #[test]
     fn reads_baseline_linear_without_steady_state() {
-        let c = LinContext { NumBl: 3, GenDOF: true, CompAero: true, BlPitch: vec![0.0; 3] };
+        let c = LinContext { NumBl: 3, GenDOF: true, DrTrDOF: true, CompAero: true, BlPitch: vec![0.0; 3] };
         let l = LinearFile::read(&deckfile("Baseline_Linear.dat"), &c).unwrap();
         assert!(!l.CalcStdy);
         assert_eq!((l.TrimCase, l.DispTol), (None, None));

@@ -52,11 +52,18 @@ impl SimForcing for NoControl<'_> {
 pub struct Eom {
     run: PreparedRun,
     outs: AllOuts,
+    /// The deck's wind when AeroDyn is off (FAST initialises AeroDyn's wind whatever CompAero
+    /// says, and CalcSteady checks that it is steady).
+    wind: Option<crate::inflow::Wind>,
 }
 
 impl Eom {
-    pub fn new(run: PreparedRun) -> Self {
-        Eom { run, outs: AllOuts::new() }
+    pub fn new(run: PreparedRun) -> crate::Result<Self> {
+        let wind = match (&run.forcing.aero, &run.deck.aerodyn) {
+            (None, Some(ad)) => Some(crate::inflow::Wind::read(&ad.Wind)?),
+            _ => None,
+        };
+        Ok(Eom { run, outs: AllOuts::new(), wind })
     }
 
     /// The structural parameters.
@@ -103,9 +110,12 @@ impl Eom {
         self.run.sim.integ.q_mut()[i] = value;
     }
 
-    /// The undisturbed hub-height wind at `time` (None without AeroDyn).
+    /// The undisturbed hub-height wind at `time` (AD_GetUndisturbedWind at (0, 0, FASTHH)).
     pub fn hub_wind(&mut self, time: f64) -> Option<[f64; 3]> {
-        self.run.forcing.output_inputs(time, &self.run.sim.rths).HHWndVec
+        match &self.wind {
+            Some(w) => w.velocity(time, &[0.0, 0.0, self.run.turbine.conf.FASTHH]).ok(),
+            None => self.run.forcing.output_inputs(time, &self.run.sim.rths).HHWndVec,
+        }
     }
 
     /// Time steps taken (FAST's Step).

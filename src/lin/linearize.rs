@@ -236,7 +236,7 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
     Ok(LinModel {
         title: fst.FTitle.clone(),
         kind: op.kind,
-        rot_speed: fst.RotSpeed * std::f64::consts::PI / 30.0,
+        rot_speed: fst.RotSpeed,
         iterations: op.iterations,
         disp_norm: op.disp_norm,
         vel_norm: op.vel_norm,

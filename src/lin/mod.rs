@@ -180,7 +180,7 @@ pub fn adjust_deck(deck: &mut Deck) -> crate::Result<LinearFile> {
         }
         p.GenDOF = false;
     } else {
-        let period = std::f64::consts::TAU / (p.RotSpeed * std::f64::consts::PI / 30.0);
+        let period = std::f64::consts::TAU / p.RotSpeed;
         let nstep = (period / p.DT).ceil();
         p.DT = period / nstep;
     }
@@ -197,7 +197,7 @@ pub fn linearize_deck(deck_path: &Path, out_dir: Option<&Path>) -> crate::Result
     let lin = adjust_deck(&mut deck)?;
     check_supported(&deck, &lin)?;
     let run = crate::sim::prepare::prepare_deck(deck, &Default::default(), None)?;
-    let mut eom = eom::Eom::new(run);
+    let mut eom = eom::Eom::new(run)?;
     if eom.dofs().DOF_Flag.iter().all(|f| !f) {
         return Err(crate::Error::Unsupported(format!(
             "{}: FAST can't linearize a model with no DOFs; enable at least one DOF",

@@ -77,7 +77,7 @@ pub fn calc_steady(eom: &mut Eom, lin: &LinearFile) -> crate::Result<OperatingPo
     let p = eom.params().clone();
     let GenDOF = eom.dofs().DOF_Flag[DOF_GeAz];
     let YawDOF = eom.dofs().DOF_Flag[DOF_Yaw];
-    let RotSpeed = fst.RotSpeed * std::f64::consts::PI / 30.0;
+    let RotSpeed = fst.RotSpeed;
     let DT = fst.DT;
     let (DispTol, VelTol) = (lin.DispTol.unwrap_or(0.0), lin.VelTol.unwrap_or(0.0));
     let trim = if GenDOF { lin.TrimCase } else { None };
@@ -117,9 +117,9 @@ pub fn calc_steady(eom: &mut Eom, lin: &LinearFile) -> crate::Result<OperatingPo
                 time: eom.time(),
                 dof: "CalcSteady".into(),
                 reason: format!(
-                    "the solution does not appear to converge after {} s (iteration {iteration}: displacement 2-norm {:.3e} > DispTol {DispTol:e} or velocity 2-norm {:.3e} > VelTol {VelTol:e}); \
+                    "the solution does not appear to converge after TMax = {} s (iteration {iteration}: displacement 2-norm {:.3e} > DispTol {DispTol:e} or velocity 2-norm {:.3e} > VelTol {VelTol:e}); \
                      try increasing the total run time TMax ({}:{}), increasing system damping, or increasing DispTol and/or VelTol ({}); the linearized system matrices were not formed",
-                    eom.time(),
+                    fst.TMax,
                     qn,
                     qdn,
                     fst.path.display(),

@@ -366,13 +366,13 @@ impl Simulation {
 }
 
 /// Deck features the simulation does not provide, checked before anything runs:
-/// linearization (AnalMode 2) and offshore platforms (PtfmModel 2, 3) are Unsupported;
+/// linearization (AnalMode 2, run by `crate::lin` instead) and offshore platforms (PtfmModel 2, 3) are Unsupported;
 /// ADAMSPrep 2 or 3 runs the simulation and warns that no ADAMS dataset is written.
 pub fn check_supported(fst: &crate::input::fst::PrimaryFile) -> crate::Result<()> {
     let name = fst.path.display();
     if fst.AnalMode == 2 {
         return Err(crate::Error::Unsupported(format!(
-            "{name}: AnalMode = 2 (linearization) is not supported yet; only time-marching simulation (AnalMode = 1) is"
+            "{name}: AnalMode = 2 (linearization) is not a time-marching run; `curvefast {name}` linearizes it (crate::lin)"
         )));
     }
     if fst.PtfmModel == 2 || fst.PtfmModel == 3 {

@@ -1,0 +1,423 @@
+//! Linearization (AnalMode 2) against FAST v7: CertTest 14 and variants of it, the `.lin`
+//! files read back by a reader that follows GetMats.m (NREL's MATLAB toolbox, FAST v7 era)
+//! line by line and column by column, every matrix entry compared with what FAST v7.02 built
+//! from public source wrote for the same deck (`regression/fast-v7.02-lin/`, README there)
+//! within 1% of that matrix's largest entry, and the MBC3 eigenanalysis of Test14 against the
+//! frequencies of FAST's CertTest reference `Test14.eig`.
+
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+// ---------------------------------------------------------------- GetMats.m, line by line
+
+/// What GetMats.m takes from a `.lin` file (matrices per azimuth step, row-major).
+#[derive(Debug, Default)]
+struct GetMats {
+    rot_speed: f64,
+    n_azim: usize,
+    mdl_order: usize,
+    n_dof: usize,
+    n_inputs: usize,
+    n_disturbs: usize,
+    n_outs: usize,
+    desc_states: Vec<String>,
+    azimuth: Vec<f64>,
+    azimb1up: f64,
+    /// Matrices by name ("A", "B", "Bd", "C", "D", "Dd", "M", "Damp", "K", "F", "Fd", "VelC",
+    /// "DspC") per azimuth step.
+    mats: Vec<std::collections::BTreeMap<&'static str, Vec<Vec<f64>>>>,
+}
+
+struct Fgetl<'a> {
+    lines: Vec<&'a [u8]>,
+    at: usize,
+}
+
+impl<'a> Fgetl<'a> {
+    fn fgetl(&mut self) -> &'a [u8] {
+        let l = self.lines.get(self.at).copied().unwrap_or_else(|| panic!("GetMats: end of file at line {}", self.at + 1));
+        self.at += 1;
+        l
+    }
+    fn skip(&mut self, n: usize) {
+        for _ in 0..n {
+            self.fgetl();
+        }
+    }
+}
+
+/// MATLAB's `str2num(line(a:b))` with 1-based inclusive columns.
+fn cols(line: &[u8], a: usize, b: usize) -> f64 {
+    let s = String::from_utf8_lossy(&line[(a - 1).min(line.len())..b.min(line.len())]).to_string();
+    s.trim().parse::<f64>().unwrap_or_else(|_| panic!("GetMats: no number in columns {a}:{b} of {:?}", String::from_utf8_lossy(line)))
+}
+
+/// GetMats.m's reading of a `.lin` file.
+fn getmats(bytes: &[u8]) -> GetMats {
+    let mut f = Fgetl { lines: bytes.split(|&b| b == b'\n').map(|l| l.strip_suffix(b"\r").unwrap_or(l)).collect(), at: 0 };
+    let mut g = GetMats::default();
+    f.skip(10);
+    g.rot_speed = cols(f.fgetl(), 55, 68);
+    f.skip(1); // the period (read only when spinning)
+    f.skip(3);
+    g.n_azim = cols(f.fgetl(), 55, 58) as usize;
+    g.mdl_order = cols(f.fgetl(), 55, 58) as usize;
+    g.n_dof = cols(f.fgetl(), 55, 58) as usize;
+    g.n_inputs = cols(f.fgetl(), 55, 58) as usize;
+    g.n_disturbs = cols(f.fgetl(), 55, 58) as usize;
+    g.n_outs = cols(f.fgetl(), 55, 58) as usize;
+    f.skip(4);
+    let n = g.n_dof;
+    let ns = 2 * n;
+    for _ in 0..n {
+        g.desc_states.push(String::from_utf8_lossy(f.fgetl()).trim().to_string());
+    }
+    if g.mdl_order == 1 {
+        f.fgetl();
+    }
+    f.skip(4);
+    f.skip(g.n_inputs.max(1));
+    f.skip(4);
+    f.skip(g.n_disturbs.max(1));
+    f.skip(4);
+    f.skip(g.n_outs.max(1));
+    f.skip(4);
+    let (ni, nd, no) = (g.n_inputs, g.n_disturbs, g.n_outs);
+    let z = |r: usize, c: usize| vec![vec![0.0; c]; r];
+    for _ in 0..g.n_azim {
+        let l = f.fgetl();
+        g.azimuth.push(cols(l, 21, 26));
+        g.azimb1up = cols(l, 60, 65);
+        f.skip(2);
+        let mut m = std::collections::BTreeMap::new();
+        // Column of entry `col` (1-based) after `shift` extra characters and `before` cells.
+        let at = |l: &[u8], start: usize, shift: usize, before: usize, col: usize| cols(l, start + shift + 11 * (before + col - 1), start + 9 + shift + 11 * (before + col - 1));
+        let bd_shift = if ni > 0 { 4 } else { 2 };
+        if g.mdl_order == 1 {
+            let (mut a, mut b, mut bd) = (z(ns, ns), z(ns, ni), z(ns, nd));
+            for r in 0..ns {
+                let l = f.fgetl();
+                for c in 1..=ns {
+                    a[r][c - 1] = at(l, 27, 0, 0, c);
+                }
+                for c in 1..=ni {
+                    b[r][c - 1] = at(l, 27, 2, ns, c);
+                }
+                for c in 1..=nd {
+                    bd[r][c - 1] = at(l, 27, bd_shift, ni + ns, c);
+                }
+            }
+            let (mut cm, mut d, mut dd) = (z(no, ns), z(no, ni), z(no, nd));
+            if no > 0 {
+                f.skip(3);
+                for r in 0..no {
+                    let l = f.fgetl();
+                    for c in 1..=ns {
+                        cm[r][c - 1] = at(l, 27, 0, 0, c);
+                    }
+                    for c in 1..=ni {
+                        d[r][c - 1] = at(l, 27, 2, ns, c);
+                    }
+                    for c in 1..=nd {
+                        dd[r][c - 1] = at(l, 27, bd_shift, ni + ns, c);
+                    }
+                }
+            }
+            m.extend([("A", a), ("B", b), ("Bd", bd), ("C", cm), ("D", d), ("Dd", dd)]);
+        } else {
+            let (mut mm, mut dm, mut k, mut fm, mut fd) = (z(n, n), z(n, n), z(n, n), z(n, ni), z(n, nd));
+            let fd_shift = if ni > 0 { 8 } else { 6 };
+            for r in 0..n {
+                let l = f.fgetl();
+                for c in 1..=n {
+                    mm[r][c - 1] = at(l, 40, 0, 0, c);
+                    dm[r][c - 1] = at(l, 40, 2, n, c);
+                    k[r][c - 1] = at(l, 40, 4, 2 * n, c);
+                }
+                for c in 1..=ni {
+                    fm[r][c - 1] = at(l, 40, 6, 3 * n, c);
+                }
+                for c in 1..=nd {
+                    fd[r][c - 1] = at(l, 40, fd_shift, ni + 3 * n, c);
+                }
+            }
+            let (mut vc, mut dc, mut d, mut dd) = (z(no, n), z(no, n), z(no, ni), z(no, nd));
+            if no > 0 {
+                f.skip(3);
+                for r in 0..no {
+                    let l = f.fgetl();
+                    for c in 1..=n {
+                        vc[r][c - 1] = at(l, 40, 2, n, c);
+                        dc[r][c - 1] = at(l, 40, 4, 2 * n, c);
+                    }
+                    for c in 1..=ni {
+                        d[r][c - 1] = at(l, 40, 6, 3 * n, c);
+                    }
+                    for c in 1..=nd {
+                        dd[r][c - 1] = at(l, 40, fd_shift, ni + 3 * n, c);
+                    }
+                }
+            }
+            m.extend([("M", mm), ("Damp", dm), ("K", k), ("F", fm), ("Fd", fd), ("VelC", vc), ("DspC", dc), ("D", d), ("Dd", dd)]);
+        }
+        f.skip(2);
+        g.mats.push(m);
+    }
+    g
+}
+
+// ---------------------------------------------------------------- the decks
+
+/// The CertTest folder copied into a scratch directory.
+fn scratch() -> tempfile::TempDir {
+    let d = tempfile::tempdir().unwrap();
+    copy_dir(&root().join("legacy_inputs/fast-v7.00.01a-certtest"), d.path());
+    d
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let p = e.path();
+        if p.is_dir() {
+            copy_dir(&p, &to.join(e.file_name()));
+        } else {
+            std::fs::copy(&p, to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+/// Sets variable `var` of a FAST input (the value before its name; a blank value line gets
+/// one) as the README of regression/fast-v7.02-lin says.
+fn set(lines: &mut [String], var: &str, val: &str) {
+    for l in lines.iter_mut() {
+        let t: Vec<&str> = l.split_whitespace().collect();
+        if t.len() >= 2 && t[1] == var {
+            let rest = l.trim_start();
+            let rest = &rest[t[0].len()..];
+            *l = format!("   {val}{rest}");
+            return;
+        }
+        if !t.is_empty() && t[0] == var {
+            *l = format!("   {val}   {}", l.trim_start());
+            return;
+        }
+    }
+    panic!("no {var}");
+}
+
+const STEADY: &[(&str, &str)] = &[
+    ("TwrFile", "\"Baseline_Tower.dat\""),
+    ("BldFile(1)", "\"Baseline_Blade.dat\""),
+    ("BldFile(2)", "\"Baseline_Blade.dat\""),
+    ("BldFile(3)", "\"Baseline_Blade.dat\""),
+    ("ADFile", "\"T14_steady_AD.ipt\""),
+];
+
+/// The variants of Test14: (name, primary-file changes, linearization-file changes, outputs).
+fn variant(name: &str) -> (Vec<(&'static str, &'static str)>, Vec<(&'static str, &'static str)>, bool) {
+    let spin = vec![("RotSpeed", "20.0"), ("Gravity", "9.80665")];
+    let inputs = vec![("NAzimStep", "3"), ("NInputs", "6"), ("CntrlInpt", "1,2,4,5,6,7")];
+    let mut steady = vec![("Gravity", "9.80665")];
+    steady.extend_from_slice(STEADY);
+    match name {
+        "spin" => (spin, vec![("NAzimStep", "4")], false),
+        "mdl2" => (spin, [inputs, vec![("MdlOrder", "2")]].concat(), true),
+        "mdl1sp" => ([spin, vec![("TabDelim", "False")]].concat(), inputs, true),
+        "static" => ([steady, vec![("TMax", "60.0")]].concat(), vec![("CalcStdy", "True"), ("DispTol", "1.0E-5"), ("VelTol", "1.0E-4")], false),
+        "static2" => ([steady, vec![("TMax", "100.0")]].concat(), vec![("CalcStdy", "True"), ("DispTol", "1.0E-3"), ("VelTol", "1.0E-2"), ("MdlOrder", "2")], true),
+        "const" => (
+            [steady, vec![("RotSpeed", "20.0"), ("TMax", "200.0")]].concat(),
+            vec![("CalcStdy", "True"), ("DispTol", "1.0E-4"), ("VelTol", "1.0E-3"), ("NAzimStep", "36")],
+            false,
+        ),
+        _ => unreachable!(),
+    }
+}
+
+/// Writes variant `name` of Test14 into `dir` as `T14_NAME.fst` with `Lin_NAME.dat`.
+fn make_variant(dir: &Path, name: &str) -> PathBuf {
+    let (fst, lin, outs) = variant(name);
+    let read = |f: &str| std::fs::read_to_string(dir.join(f)).unwrap().lines().map(String::from).collect::<Vec<_>>();
+    let mut l = read("Test14.fst");
+    for (k, v) in &fst {
+        set(&mut l, k, v);
+    }
+    let lin_name = format!("\"Lin_{name}.dat\"");
+    set(&mut l, "LinFile", &lin_name);
+    if outs {
+        let i = l.iter().position(|x| x.split_whitespace().next() == Some("OutList")).unwrap();
+        for (j, o) in ["\"TipDxc1, TipDyc1, RootMyc1, RootMxc1\"", "\"LSSTipPxa, YawBrTDxp, YawBrTDyp, TwrBsMyt\"", "\"LSSGagPxa, RotTorq\""].iter().enumerate() {
+            l.insert(i + 1 + j, o.to_string());
+        }
+    }
+    if fst.iter().any(|(k, _)| *k == "ADFile") {
+        let ad = std::fs::read_to_string(dir.join("Test14_AD.ipt")).unwrap().replace('\\', "/").replace("\"Wind/WP_Baseline/84m_12mps\"", "\"Wind/AOC/NoShr_12.wnd\"");
+        std::fs::write(dir.join("T14_steady_AD.ipt"), ad).unwrap();
+    }
+    let deck = dir.join(format!("T14_{name}.fst"));
+    std::fs::write(&deck, l.join("\n")).unwrap();
+    let mut m = read("Baseline_Linear.dat");
+    for (k, v) in &lin {
+        set(&mut m, k, v);
+    }
+    std::fs::write(dir.join(format!("Lin_{name}.dat")), m.join("\n")).unwrap();
+    deck
+}
+
+// ---------------------------------------------------------------- comparisons
+
+/// Every entry of every matrix within 1% of that matrix's largest entry (FAST's reference
+/// written with 4 significant digits).
+fn assert_matrices_agree(ours: &GetMats, fast: &GetMats, what: &str) {
+    assert_eq!((ours.n_azim, ours.mdl_order, ours.n_dof, ours.n_inputs, ours.n_outs), (fast.n_azim, fast.mdl_order, fast.n_dof, fast.n_inputs, fast.n_outs), "{what}: sizes");
+    assert_eq!(ours.desc_states, fast.desc_states, "{what}: state order");
+    assert!((ours.rot_speed - fast.rot_speed).abs() <= 1e-5 * fast.rot_speed.abs().max(1.0), "{what}: RotSpeed");
+    for (l, (a, b)) in ours.mats.iter().zip(&fast.mats).enumerate() {
+        // 360.00 and 0.00 are one azimuth (FAST's single precision loses a tiny drivetrain twist).
+        let daz = (ours.azimuth[l] - fast.azimuth[l] + 180.0).rem_euclid(360.0) - 180.0;
+        assert!(daz.abs() < 0.011, "{what}: azimuth {l}: {} vs {}", ours.azimuth[l], fast.azimuth[l]);
+        for (name, mb) in b {
+            let ma = &a[name];
+            let big = mb.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (r, (ra, rb)) in ma.iter().zip(mb).enumerate() {
+                for (c, (x, y)) in ra.iter().zip(rb).enumerate() {
+                    assert!((x - y).abs() <= 0.01 * big + 1e-12, "{what}: azimuth step {} {name}({}, {}) = {x} vs FAST {y} (largest |entry| {big})", l + 1, r + 1, c + 1);
+                }
+            }
+        }
+    }
+}
+
+fn linearize(deck: &Path) -> (curvefast::lin::LinOutcome, GetMats) {
+    let o = curvefast::lin::linearize_deck(deck, None).unwrap_or_else(|e| panic!("{}: {e}", deck.display()));
+    let g = getmats(&std::fs::read(&o.lin_file).unwrap());
+    (o, g)
+}
+
+fn reference(name: &str) -> GetMats {
+    getmats(&std::fs::read(root().join("regression/fast-v7.02-lin").join(name)).unwrap())
+}
+
+/// The frequencies of FAST's CertTest reference Test14.eig (the `ans =` column).
+fn eig_reference() -> Vec<f64> {
+    let t = std::fs::read_to_string(root().join("regression/fast-v7.00.01a/Test14.eig")).unwrap();
+    let after = t.split("ans =").nth(1).unwrap();
+    after.split_whitespace().filter_map(|w| w.parse::<f64>().ok()).collect()
+}
+
+#[test]
+fn test14_lin_matches_fast_and_eigenanalysis_gives_test14_eig() {
+    let d = scratch();
+    let (o, ours) = linearize(&d.path().join("Test14.fst"));
+    assert_matrices_agree(&ours, &reference("Test14.lin"), "Test14");
+    assert_eq!(ours.n_dof, 14);
+    // The built-in eigenanalysis (MBC3, azimuth average) against FAST's CertTest reference.
+    let e = curvefast::lin::mbc::eigenanalysis(&o.model).unwrap();
+    let reference = eig_reference();
+    assert_eq!(reference.len(), 14);
+    assert_eq!(e.modes.len(), 14);
+    for (m, f) in e.modes.iter().zip(&reference) {
+        assert!((m.natural_hz - f).abs() <= 0.005 * f, "{} Hz vs Test14.eig {f} Hz ({})", m.natural_hz, m.name);
+        assert!(m.damping_ratio.abs() < 1e-6, "undamped model: {}", m.damping_ratio);
+    }
+    // The same from the file, read back by the project's reader, and by `curvefast eig`.
+    let e2 = curvefast::lin::eigen_of_file(&o.lin_file).unwrap();
+    for (a, b) in e.modes.iter().zip(&e2.modes) {
+        assert!((a.natural_hz - b.natural_hz).abs() <= 2e-3 * b.natural_hz, "{} vs {}", a.natural_hz, b.natural_hz);
+    }
+    assert_eq!(e.modes[0].name, "1st tower side-to-side");
+    assert!(e.modes.iter().any(|m| m.name == "rotor collective 1st flapwise"), "{:?}", e.modes.iter().map(|m| &m.name).collect::<Vec<_>>());
+    assert!(o.eig_file.as_ref().is_some_and(|p| p.exists()));
+}
+
+fn check_variant(name: &str) {
+    let d = scratch();
+    let deck = make_variant(d.path(), name);
+    let (_, ours) = linearize(&deck);
+    assert_matrices_agree(&ours, &reference(&format!("T14_{name}.lin")), name);
+}
+
+#[test]
+fn spinning_rotor_four_azimuths() {
+    check_variant("spin");
+}
+
+#[test]
+fn second_order_model_with_control_inputs_and_outputs() {
+    check_variant("mdl2");
+}
+
+#[test]
+fn first_order_space_delimited_with_control_inputs_and_outputs() {
+    check_variant("mdl1sp");
+}
+
+#[test]
+fn calc_steady_static_equilibrium_second_order() {
+    check_variant("static2");
+}
+
+#[test]
+fn calc_steady_constant_speed_36_azimuths() {
+    check_variant("const");
+}
+
+#[test]
+fn calc_steady_that_does_not_converge_says_so() {
+    let d = scratch();
+    let deck = make_variant(d.path(), "static");
+    let e = curvefast::lin::linearize_deck(&deck, None).unwrap_err().to_string();
+    // FAST v7.02 stops the same way, after iteration 59 (its last line: 0.0003687, 0.0005047).
+    assert!(e.contains("does not appear to converge after TMax = 60 s") && e.contains("3.687e-4") && e.contains("5.047e-4"), "{e}");
+    assert!(e.contains("T14_static.fst:10") && e.contains("not formed"), "{e}");
+    assert!(!d.path().join("T14_static.lin").exists());
+}
+
+// ---------------------------------------------------------------- bad inputs
+
+fn lin_error(edit_fst: &[(&str, &str)], edit_lin: &[(&str, &str)]) -> String {
+    let d = scratch();
+    let p = d.path();
+    let mut l: Vec<String> = std::fs::read_to_string(p.join("Test14.fst")).unwrap().lines().map(String::from).collect();
+    for (k, v) in edit_fst {
+        set(&mut l, k, v);
+    }
+    std::fs::write(p.join("Test14.fst"), l.join("\n")).unwrap();
+    let mut m: Vec<String> = std::fs::read_to_string(p.join("Baseline_Linear.dat")).unwrap().lines().map(String::from).collect();
+    for (k, v) in edit_lin {
+        set(&mut m, k, v);
+    }
+    std::fs::write(p.join("Baseline_Linear.dat"), m.join("\n")).unwrap();
+    curvefast::lin::linearize_deck(&p.join("Test14.fst"), None).unwrap_err().to_string()
+}
+
+#[test]
+fn bad_linearization_inputs_name_file_line_and_variable() {
+    let e = lin_error(&[], &[("NInputs", "8")]);
+    assert!(e.contains("Baseline_Linear.dat:13") && e.contains("NInputs") && e.contains("between 0 and 7"), "{e}");
+    // Generator torque as an input with neither GenDOF nor DrTrDOF: no state feels it.
+    let e = lin_error(&[("DrTrDOF", "False")], &[("NInputs", "1"), ("CntrlInpt", "3")]);
+    assert!(e.contains("Baseline_Linear.dat:14") && e.contains("CntrlInpt") && e.contains("GenDOF nor DrTrDOF"), "{e}");
+    // A trim case needs the generator DOF, which a parked rotor cannot have.
+    let e = lin_error(&[("GenDOF", "True")], &[("CalcStdy", "True"), ("TrimCase", "3"), ("DispTol", "1E-4"), ("VelTol", "1E-3")]);
+    assert!(e.contains("Baseline_Linear.dat:6") && e.contains("TrimCase") && e.contains("generator DOF"), "{e}");
+    // Not done yet, said plainly.
+    let e = lin_error(&[("CompAero", "True")], &[]);
+    assert!(e.contains("Test14.fst:") && e.contains("CompAero") && e.contains("not supported yet"), "{e}");
+}
+
+#[test]
+fn mbc_of_a_two_bladed_model_is_refused_at_its_line() {
+    let d = scratch();
+    let (o, _) = linearize(&d.path().join("Test14.fst"));
+    let text = std::fs::read_to_string(&o.lin_file).unwrap().replace("blade 3", "blade 2");
+    let two = d.path().join("two.lin");
+    std::fs::write(&two, text).unwrap();
+    let e = curvefast::lin::eigen_of_file(&two).unwrap_err().to_string();
+    assert!(e.contains("two.lin:31") && e.contains("Row/column") && e.contains("3 blades"), "{e}");
+}
