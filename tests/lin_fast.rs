@@ -230,6 +230,11 @@ fn variant(name: &str) -> (Vec<(&'static str, &'static str)>, Vec<(&'static str,
         "mdl1sp" => ([spin, vec![("TabDelim", "False")]].concat(), inputs, true),
         "static" => ([steady, vec![("TMax", "60.0")]].concat(), vec![("CalcStdy", "True"), ("DispTol", "1.0E-5"), ("VelTol", "1.0E-4")], false),
         "static2" => ([steady, vec![("TMax", "100.0")]].concat(), vec![("CalcStdy", "True"), ("DispTol", "1.0E-3"), ("VelTol", "1.0E-2"), ("MdlOrder", "2")], true),
+        "aero" => (
+            [steady, vec![("RotSpeed", "20.0"), ("CompAero", "True")]].concat(),
+            vec![("NAzimStep", "2"), ("NInputs", "1"), ("CntrlInpt", "4")],
+            true,
+        ),
         "const" => (
             [steady, vec![("RotSpeed", "20.0"), ("TMax", "200.0")]].concat(),
             vec![("CalcStdy", "True"), ("DispTol", "1.0E-4"), ("VelTol", "1.0E-3"), ("NAzimStep", "36")],
@@ -368,6 +373,23 @@ fn calc_steady_constant_speed_36_azimuths() {
 }
 
 #[test]
+fn aerodynamics_on_with_pitch_input_and_outputs_and_its_damping() {
+    check_variant("aero");
+    // Frequencies within 0.5%, damping ratios within 0.5 percentage points of the
+    // eigenanalysis of FAST's own file.
+    let d = scratch();
+    let (o, _) = linearize(&make_variant(d.path(), "aero"));
+    let ours = curvefast::lin::mbc::eigenanalysis(&o.model).unwrap();
+    let fast = curvefast::lin::eigen_of_file(&root().join("regression/fast-v7.02-lin/T14_aero.lin")).unwrap();
+    assert_eq!(ours.modes.len(), fast.modes.len());
+    for (a, b) in ours.modes.iter().zip(&fast.modes) {
+        assert!((a.natural_hz - b.natural_hz).abs() <= 0.005 * b.natural_hz, "{} vs {} Hz", a.natural_hz, b.natural_hz);
+        assert!((a.damping_ratio - b.damping_ratio).abs() <= 0.005, "{}: damping {} vs {}", a.name, a.damping_ratio, b.damping_ratio);
+    }
+    assert!(ours.modes.iter().any(|m| m.damping_ratio > 0.2), "aerodynamic flap damping");
+}
+
+#[test]
 fn calc_steady_that_does_not_converge_says_so() {
     let d = scratch();
     let deck = make_variant(d.path(), "static");
@@ -407,8 +429,8 @@ fn bad_linearization_inputs_name_file_line_and_variable() {
     let e = lin_error(&[("GenDOF", "True")], &[("CalcStdy", "True"), ("TrimCase", "3"), ("DispTol", "1E-4"), ("VelTol", "1E-3")]);
     assert!(e.contains("Baseline_Linear.dat:6") && e.contains("TrimCase") && e.contains("generator DOF"), "{e}");
     // Not done yet, said plainly.
-    let e = lin_error(&[("CompAero", "True")], &[]);
-    assert!(e.contains("Test14.fst:") && e.contains("CompAero") && e.contains("not supported yet"), "{e}");
+    let e = lin_error(&[("GenDOF", "True")], &[("NInputs", "1"), ("CntrlInpt", "3")]);
+    assert!(e.contains("Baseline_Linear.dat:14") && e.contains("CntrlInpt 3") && e.contains("not supported yet"), "{e}");
 }
 
 #[test]

@@ -414,7 +414,7 @@ fn platform_bad_input() {
 // ------------------------------------------------------------------ linearization file
 
 fn lctx(n: usize) -> LinContext {
-    LinContext { NumBl: n, GenDOF: true, CompAero: true, BlPitch: vec![0.0; n] }
+    LinContext { NumBl: n, GenDOF: true, DrTrDOF: true, CompAero: true, BlPitch: vec![0.0; n] }
 }
 
 fn linear(t: &str, n: usize) -> String {

@@ -244,13 +244,6 @@ fn check_supported(deck: &Deck, lin: &LinearFile) -> crate::Result<()> {
             cite(lin, "TrimCase")
         )));
     }
-    if deck.primary.CompAero {
-        return Err(crate::Error::Unsupported(format!(
-            "{}:{}: linearization with aerodynamics (CompAero = True) is not supported yet",
-            deck.primary.path.display(),
-            deck.primary.line_of("CompAero").unwrap_or(0)
-        )));
-    }
     Ok(())
 }
 
@@ -267,7 +260,9 @@ pub fn is_linearization_deck(path: &Path) -> bool {
 /// `curvefast eig FILE.lin`: the `.lin` file read back and its MBC3 eigenanalysis. A rotor
 /// that is not 3-bladed is refused at the line of its first blade-2 state.
 pub fn eigen_of_file(path: &Path) -> crate::Result<mbc::Eigen> {
-    let text = std::fs::read_to_string(path).map_err(|e| crate::Error::io(path, e))?;
+    // FAST's units may hold Latin-1 bytes (the `·` of N·m): read leniently.
+    let bytes = std::fs::read(path).map_err(|e| crate::Error::io(path, e))?;
+    let text = String::from_utf8_lossy(&bytes);
     let m = read::parse_lin(path, &text)?;
     if m.NumBl != 3 {
         let line = text.lines().position(|l| l.contains("Row/column") && l.contains("blade ")).map(|i| i + 1);

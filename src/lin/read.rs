@@ -45,8 +45,8 @@ fn numbers(t: &Lines<'_>, cell: &str, what: &str) -> Result<Vec<f64>, InputError
 
 /// Reads the `.lin` file at `path`.
 pub fn read_lin(path: &Path) -> crate::Result<LinModel> {
-    let text = std::fs::read_to_string(path).map_err(|e| crate::Error::io(path, e))?;
-    Ok(parse_lin(path, &text)?)
+    let bytes = std::fs::read(path).map_err(|e| crate::Error::io(path, e))?;
+    Ok(parse_lin(path, &String::from_utf8_lossy(&bytes))?)
 }
 
 /// Reads a `.lin` file's text.
