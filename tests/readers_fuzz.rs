@@ -188,7 +188,7 @@ proptest! {
     #[test]
     fn linear_mutated(which in 0usize..2, gen in any::<bool>(), nb in 2usize..4, e in edits(), k in keep()) {
         let name = ["AWT_Linear.dat", "Baseline_Linear.dat"][which];
-        let ctx = LinContext { NumBl: nb, GenDOF: gen, CompAero: true, BlPitch: vec![0.0; nb] };
+        let ctx = LinContext { NumBl: nb, GenDOF: gen, DrTrDOF: true, CompAero: true, BlPitch: vec![0.0; nb] };
         let b = mutate(&bytes(name), &e, k);
         let _ = LinearFile::parse(&src(name, &b), &ctx);
     }
@@ -200,7 +200,7 @@ proptest! {
         let _ = FurlFile::parse(&src("f", &b));
         let ctx = PtfmContext { PtfmModel: 3, TowerHt: 80.0, TwrRBHt: 0.0, TMax: 60.0, TwrNodes: 20, Gravity: 9.8 };
         let _ = PlatformFile::parse(&src("p", &b), &ctx);
-        let lctx = LinContext { NumBl: 3, GenDOF: true, CompAero: true, BlPitch: vec![0.0; 3] };
+        let lctx = LinContext { NumBl: 3, GenDOF: true, DrTrDOF: true, CompAero: true, BlPitch: vec![0.0; 3] };
         let _ = LinearFile::parse(&src("l", &b), &lctx);
     }
 }
