@@ -1,7 +1,7 @@
-//! The one place where linearization calls the equations of motion: today through
-//! `RtHS::evaluate`, the [`Forcing`] / [`SimForcing`] traits and `Simulation::step` of a
-//! prepared run; when the evaluation function `f(p, x, u, other, ws)` of the state-ownership
-//! redesign lands, only this file changes.
+//! The one place where linearization calls the equations of motion: FAST's RtHS through
+//! [`structure::eom::rths_call`](crate::structure::eom::rths_call) (the evaluation function
+//! `f(p, x, u, other, ws)` with the deck's loads and no Control), CalcOuts, and
+//! `Simulation::step` of a prepared run.
 //!
 //! FAST v7 linearizes with AnalMode = 2, in which RtHS never calls `Control` (FAST.f90 calls it
 //! only when AnalMode = 1): pitch and yaw stay where CalcSteady or the perturbations put them.
@@ -15,6 +15,8 @@ use crate::sim::deck_forcing::DeckForcing;
 use crate::sim::prepare::PreparedRun;
 use crate::sim::{MemorySink, SimForcing};
 use crate::structure::params::{Dofs, StructParams, MAXDOF};
+use crate::counters::Counters;
+use crate::structure::eom::{rths_call, ContStates, OtherStates};
 use crate::structure::rths::{Forcing, Loads, RtHS, StructInputs};
 
 /// FAST's `IterRtHS`: RtHS is called twice per perturbation, so that AeroDyn's induction
@@ -25,7 +27,7 @@ pub const ITER_RTHS: usize = 2;
 struct NoControl<'a>(&'a mut DeckForcing);
 
 impl Forcing for NoControl<'_> {
-    fn control(&mut self, _: f64, _: &[f64; MAXDOF], _: &[f64; MAXDOF], _: &RtHS, _: &mut StructInputs, _: &mut Dofs) -> crate::Result<()> {
+    fn control(&mut self, _: f64, _: &[f64; MAXDOF], _: &[f64; MAXDOF], _: &OtherStates, _: &mut StructInputs, _: &mut Dofs) -> crate::Result<()> {
         Ok(())
     }
     fn loads(&mut self, time: f64, kin: &RtHS, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], loads: &mut Loads) -> crate::Result<()> {
@@ -83,12 +85,12 @@ impl Eom {
 
     /// The control inputs in effect (pitch, neutral yaw and its rate).
     pub fn inputs(&self) -> StructInputs {
-        self.run.sim.rths.inputs
+        self.run.sim.u.cmd
     }
 
     /// Sets the control inputs used by the next evaluations and steps.
     pub fn set_inputs(&mut self, inputs: StructInputs) {
-        self.run.sim.rths.inputs = inputs;
+        self.run.sim.u.cmd = inputs;
     }
 
     /// The current integrator state: displacements, velocities, accelerations.
@@ -139,12 +141,15 @@ impl Eom {
     /// inputs `inputs`; returns the accelerations QD2T of every DOF.
     pub fn accelerations(&mut self, time: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], inputs: &StructInputs) -> crate::Result<[f64; MAXDOF]> {
         let sim = &mut self.run.sim;
-        sim.rths.inputs = *inputs;
+        sim.u.cmd = *inputs;
+        let x = ContStates::new(q, qd);
         let mut f = NoControl(&mut self.run.forcing);
+        let mut off = Counters::off();
+        let mut qd2 = [0.0; MAXDOF];
         for _ in 0..ITER_RTHS {
-            sim.rths.evaluate(&sim.p, &mut sim.dofs, time, q, qd, &mut f)?;
+            qd2 = rths_call(time, &sim.p, &mut sim.dofs, &x, &mut sim.u, &mut sim.other, &mut sim.rths, &mut f, &mut off)?.QD2T;
         }
-        Ok(sim.rths.QD2T)
+        Ok(qd2)
     }
 
     /// AeroDyn's LinearizeFlag: loads recomputed at every call, also at the same time.
@@ -163,7 +168,7 @@ impl Eom {
     pub fn outputs(&mut self, time: f64, q: &[f64; MAXDOF], qd: &[f64; MAXDOF], channels: &[OutParam]) -> Vec<f64> {
         let sim = &self.run.sim;
         let oi = self.run.forcing.output_inputs(time, &sim.rths);
-        calc_outs(&mut self.outs, time, &sim.p, &sim.op, &sim.rths, q, qd, &oi);
+        calc_outs(&mut self.outs, time, &sim.p, &sim.op, &sim.rths, &ContStates::new(q, qd), &sim.u.cmd, &oi);
         channels.iter().map(|c| c.value(&self.outs.values)).collect()
     }
 }
