@@ -1,9 +1,9 @@
 //! FAST v7's output-channel catalogue and OutList resolution (`ChckOutLst`, FAST_IO.f90).
 //!
-//! Every quantity FAST v7.00.01a can write to the `.out` file is one [`Channel`]; its
-//! discriminant is FAST's `AllOuts` index (the named parameters of module `Output` in
-//! FAST_Mods.f90, `Time = 0` to `Wave9Azi = 533`, then CurveFAST's blade torsion DOF
-//! `Q_BT1`, `QD_BT1`, `QD2_BT1`, ... `QD2_BT3` = 534-542). Each channel carries the units string that
+//! Every quantity FAST v7 can write to the `.out` file is one [`Channel`]; its discriminant is
+//! FAST v7.00.01a's `AllOuts` index (the named parameters of module `Output` in FAST_Mods.f90,
+//! `Time = 0` to `Wave9Azi = 533`), then CurveFAST's blade torsion DOF `Q_BT1`, `QD_BT1`,
+//! `QD2_BT1`, ... `QD2_BT3` = 534-542, then the 453 channels FAST v7.01 added (543-995). Each channel carries the units string that
 //! ChckOutLst writes into the header, the aliases ChckOutLst accepts for it (upper case, as its
 //! `SELECT CASE` spells them) and the rule by which ChckOutLst declares it invalid for a turbine
 //! configuration.
@@ -154,7 +154,8 @@ mod table;
 pub use table::*;
 
 /// Whether `name` (sign prefix allowed) is one of the 453 output channels FAST v7.01 added
-/// (FAST_Mods.f90 of v7.01/v7.02 against v7.00): `Spn<1-9>{FL,TD,RD}<x,y,z>b<1-3>`,
+/// (indices 543-995 of the catalogue; a deck naming one is at least a v7.01 deck)
+/// against v7.00 (FAST_Mods.f90): `Spn<1-9>{FL,TD,RD}<x,y,z>b<1-3>`,
 /// `TwHt<1-9>{FL,TD,RD}<x,y,z>t`, `TwHt<1-9>{TP,RP}<x,y,z>i` and `Q_`/`QD_`/`QD2_` of FAST's DOFs.
 pub fn is_v701_channel(name: &str) -> bool {
     let u = name.to_ascii_uppercase();
@@ -188,7 +189,8 @@ pub use Channel as Ch;
 
 impl Channel {
     /// Number of channels, `Time` included: FAST's `AllOuts(0:533)` and CurveFAST's
-    /// torsion-DOF displacement, velocity and acceleration per blade (534-542).
+    /// torsion-DOF displacement, velocity and acceleration per blade (534-542) and the
+    /// channels of FAST v7.01 (543-995).
     pub const COUNT: usize = CATALOGUE.len();
 
     /// FAST's `AllOuts` index.
@@ -289,12 +291,7 @@ pub fn resolve(names: &[(String, usize)], spec: &OutChannelSpec, file: &Path) ->
                 _ => (1.0, name.as_str()),
             };
             let channel = Channel::lookup(bare).ok_or_else(|| {
-                let why = if is_v701_channel(raw) {
-                    "is an output channel that FAST v7.01 added; this port does not compute those yet"
-                } else {
-                    "is not an available output channel"
-                };
-                InputError::invalid(file, Some(*line), "OutList", format!("{raw} {why}"))
+                InputError::invalid(file, Some(*line), "OutList", format!("{raw} is not an available output channel"))
             })?;
             let invalid = channel.rule().invalid(spec);
             let (name, units) = match (invalid, channel) {

@@ -330,25 +330,32 @@ fn wind_and_blade_motions(out: &mut AllOuts, c: &Ctx) {
         out[g::QD2_BT[k]] = QD2T[bt];
         let clr = if zn > 0.0 { (xn * xn + yn * yn + zn * zn).sqrt() } else { (xn * xn + yn * yn).sqrt() };
         out[g::TipClrnc[k]] = clr;
+        // Gage motions; the deflections and rotations are v7.01's (CalcOuts of v7.02.00b)
+        let dof4 = [di.DOF_BF[k][0], di.DOF_BF[k][1], di.DOF_BE[k], di.DOF_BT[k]];
         for (gi, &gn) in op.BldGagNd.iter().enumerate().take(9) {
             let n = &cs.nodes[k][gn];
             let a = LinAccES[k][gn];
-            match k {
-                0 => {
-                    out[g::SpnALxb[0][gi]] = a.dot(&n.n1);
-                    out[g::SpnALyb[0][gi]] = a.dot(&n.n2);
-                    out[g::SpnALzb[0][gi]] = a.dot(&n.n3);
-                }
-                1 => {
-                    out[g::SpnALxb[1][gi]] = a.dot(&n.n1);
-                    out[g::SpnALyb[1][gi]] = a.dot(&n.n2);
-                    out[g::SpnALzb[1][gi]] = a.dot(&n.n3);
-                }
-                _ => {
-                    out[g::SpnALxb[2][gi]] = a.dot(&n.n1);
-                    out[g::SpnALyb[2][gi]] = a.dot(&n.n2);
-                    out[g::SpnALzb[2][gi]] = a.dot(&n.n3);
-                }
+            out[g::SpnALxb[k][gi]] = a.dot(&n.n1);
+            out[g::SpnALyb[k][gi]] = a.dot(&n.n2);
+            out[g::SpnALzb[k][gi]] = a.dot(&n.n3);
+            // rSPS: from the undeflected node (CurveFAST: on the curved reference axis)
+            let mut rSPS = bk[gn].rS0S - j3 * p.RNodes[gn];
+            if bp.curve {
+                rSPS -= j1 * bp.RefAxis[gn][0] + j2 * bp.RefAxis[gn][1];
+            }
+            out[g::SpnTDxb[k][gi]] = rSPS.dot(&j1);
+            out[g::SpnTDyb[k][gi]] = rSPS.dot(&j2);
+            out[g::SpnTDzb[k][gi]] = rSPS.dot(&j3);
+            // AngPosHM at the gage node, as RtHS forms it at every node in v7.01
+            let m = &bk[gn].PAngVelEM;
+            let AngPosHM: V3 = (0..4).map(|i| m[i] * QT[dof4[i]]).sum();
+            out[g::SpnRDxb[k][gi]] = AngPosHM.dot(&j1) * R2D;
+            out[g::SpnRDyb[k][gi]] = AngPosHM.dot(&j2) * R2D;
+            if bp.curve {
+                // FAST leaves SpnRDzb zero (no torsion); CurveFAST's twist about the
+                // undeflected local axis, as for TipRDzc
+                let t = bp.RefRot[gn] * nalgebra::Vector3::z();
+                out[g::SpnRDzb[k][gi]] = AngPosHM.dot(&(j1 * t.x + j2 * t.y + j3 * t.z)) * R2D;
             }
         }
         out[g::PtchPMzc[k]] = r.inputs.BlPitch[k] * R2D;
@@ -358,7 +365,46 @@ fn wind_and_blade_motions(out: &mut AllOuts, c: &Ctx) {
         out[Ch::TeetVya] = QDT[di.DOF_Teet] * R2D;
         out[Ch::TeetAya] = QD2T[di.DOF_Teet] * R2D;
     }
+    dof_values(out, c);
 
+}
+
+/// FAST v7.01's DOF channels: every DOF's displacement, velocity and acceleration in its own
+/// units (m or rad), the blades' for blades present, teeter on a two-blader only.
+fn dof_values(out: &mut AllOuts, c: &Ctx) {
+    let Ctx { p, r, QT, QDT, .. } = *c;
+    let (di, QD2T) = (&r.di, &r.QD2T);
+    let fixed = [
+        (Ch::Q_DrTr, Ch::QD_DrTr, Ch::QD2_DrTr, DOF_DrTr),
+        (Ch::Q_GeAz, Ch::QD_GeAz, Ch::QD2_GeAz, DOF_GeAz),
+        (Ch::Q_RFrl, Ch::QD_RFrl, Ch::QD2_RFrl, DOF_RFrl),
+        (Ch::Q_TFrl, Ch::QD_TFrl, Ch::QD2_TFrl, DOF_TFrl),
+        (Ch::Q_Yaw, Ch::QD_Yaw, Ch::QD2_Yaw, DOF_Yaw),
+        (Ch::Q_TFA1, Ch::QD_TFA1, Ch::QD2_TFA1, DOF_TFA1),
+        (Ch::Q_TSS1, Ch::QD_TSS1, Ch::QD2_TSS1, DOF_TSS1),
+        (Ch::Q_TFA2, Ch::QD_TFA2, Ch::QD2_TFA2, DOF_TFA2),
+        (Ch::Q_TSS2, Ch::QD_TSS2, Ch::QD2_TSS2, DOF_TSS2),
+        (Ch::Q_Sg, Ch::QD_Sg, Ch::QD2_Sg, DOF_Sg),
+        (Ch::Q_Sw, Ch::QD_Sw, Ch::QD2_Sw, DOF_Sw),
+        (Ch::Q_Hv, Ch::QD_Hv, Ch::QD2_Hv, DOF_Hv),
+        (Ch::Q_R, Ch::QD_R, Ch::QD2_R, DOF_R),
+        (Ch::Q_P, Ch::QD_P, Ch::QD2_P, DOF_P),
+        (Ch::Q_Y, Ch::QD_Y, Ch::QD2_Y, DOF_Y),
+    ];
+    let mut put = |(q, qd, qd2, i): (Channel, Channel, Channel, usize)| {
+        out[q] = QT[i];
+        out[qd] = QDT[i];
+        out[qd2] = QD2T[i];
+    };
+    fixed.into_iter().for_each(&mut put);
+    for k in 0..p.NumBl {
+        put((g::Q_BE1[k], g::QD_BE1[k], g::QD2_BE1[k], di.DOF_BE[k]));
+        put((g::Q_BF1[k], g::QD_BF1[k], g::QD2_BF1[k], di.DOF_BF[k][0]));
+        put((g::Q_BF2[k], g::QD_BF2[k], g::QD2_BF2[k], di.DOF_BF[k][1]));
+    }
+    if p.NumBl == 2 {
+        put((Ch::Q_Teet, Ch::QD_Teet, Ch::QD2_Teet, di.DOF_Teet));
+    }
 }
 
 /// The shaft, nacelle IMU, furl, yaw, tower-top, tower-gage and platform motions.
@@ -439,6 +485,23 @@ fn rotor_nacelle_tower_motions(out: &mut AllOuts, c: &Ctx) {
         out[g::TwHtALxt[gi]] = a.dot(&cs.t1[gn]);
         out[g::TwHtALyt[gi]] = -a.dot(&cs.t3[gn]);
         out[g::TwHtALzt[gi]] = a.dot(&cs.t2[gn]);
+        // v7.01: deflection and rotation relative to the undeflected tower (TwHtRDzt, the
+        // tower's torsion, is zero in FAST and stays so), position and orientation in the
+        // inertial frame
+        let t = &r.tower[gn];
+        let rTPT = t.rT0T - a2 * p.HNodes[gn];
+        out[g::TwHtTDxt[gi]] = rTPT.dot(&a1);
+        out[g::TwHtTDyt[gi]] = -rTPT.dot(&a3);
+        out[g::TwHtTDzt[gi]] = rTPT.dot(&a2);
+        let AngPosXF = t.AngPosEF - r.AngPosEX;
+        out[g::TwHtRDxt[gi]] = AngPosXF.dot(&a1) * R2D;
+        out[g::TwHtRDyt[gi]] = -AngPosXF.dot(&a3) * R2D;
+        out[g::TwHtTPxi[gi]] = t.rT[0];
+        out[g::TwHtTPyi[gi]] = -t.rT[2];
+        out[g::TwHtTPzi[gi]] = t.rT[1] - p.PtfmRef;
+        out[g::TwHtRPxi[gi]] = t.AngPosEF[0] * R2D;
+        out[g::TwHtRPyi[gi]] = -t.AngPosEF[2] * R2D;
+        out[g::TwHtRPzi[gi]] = t.AngPosEF[1] * R2D;
     }
 
     // Platform motions.
@@ -509,11 +572,18 @@ fn blade_loads(out: &mut AllOuts, c: &Ctx) {
         let bk = &r.blade[k];
         for (gi, &gn) in op.BldGagNd.iter().enumerate().take(9) {
             let r0 = bk[gn].rS0S;
-            let mut m = (bk[tip].rS0S - r0).cross(&(r.FSTipDrag[k] - (z2 * g + LinAccES[k][tip]) * bp.TipMass));
+            // the force (v7.01's SpnFL) and moment of the blade outboard of the gage
+            let ftip = r.FSTipDrag[k] - (z2 * g + LinAccES[k][tip]) * bp.TipMass;
+            let mut f = ftip;
+            let mut m = (bk[tip].rS0S - r0).cross(&ftip);
             for j in (gn + 1)..p.BldNodes {
-                let t = (bk[j].rS0S - r0).cross(&(r.FSAero[k][j] - (z2 * g + LinAccES[k][j]) * bp.MassB[j]));
+                let fj = r.FSAero[k][j] - (z2 * g + LinAccES[k][j]) * bp.MassB[j];
+                f += fj * p.DRNodes[j];
+                let t = (bk[j].rS0S - r0).cross(&fj);
                 m += (t + r.MMAero[k][j]) * p.DRNodes[j];
             }
+            f += (r.FSAero[k][gn] - (z2 * g + LinAccES[k][gn]) * bp.MassB[gn]) * (0.5 * p.DRNodes[gn]);
+            f *= 0.001;
             if bp.curve {
                 // CurveFAST, section 3.5.2 with the curved geometry: the outboard half of the
                 // gage element lies along its deflected axis n3, and every element outboard
@@ -535,27 +605,14 @@ fn blade_loads(out: &mut AllOuts, c: &Ctx) {
             }
             m *= 0.001;
             let n = &cs.nodes[k][gn];
-            let (x, y, z) = (m.dot(&n.n1), m.dot(&n.n2), m.dot(&n.n3));
-            match k {
-                0 => {
-                    out[g::SpnMLxb[0][gi]] = x;
-                    out[g::SpnMLyb[0][gi]] = y;
-                    out[g::SpnMLzb[0][gi]] = z;
-                }
-                1 => {
-                    out[g::SpnMLxb[1][gi]] = x;
-                    out[g::SpnMLyb[1][gi]] = y;
-                    out[g::SpnMLzb[1][gi]] = z;
-                }
-                _ => {
-                    out[g::SpnMLxb[2][gi]] = x;
-                    out[g::SpnMLyb[2][gi]] = y;
-                    out[g::SpnMLzb[2][gi]] = z;
-                }
-            }
+            out[g::SpnMLxb[k][gi]] = m.dot(&n.n1);
+            out[g::SpnMLyb[k][gi]] = m.dot(&n.n2);
+            out[g::SpnMLzb[k][gi]] = m.dot(&n.n3);
+            out[g::SpnFLxb[k][gi]] = f.dot(&n.n1);
+            out[g::SpnFLyb[k][gi]] = f.dot(&n.n2);
+            out[g::SpnFLzb[k][gi]] = f.dot(&n.n3);
         }
     }
-
 }
 
 /// The shaft loads and rotor performance, the yaw bearing, tower base and tower gage loads.
@@ -641,14 +698,23 @@ fn shaft_and_tower_loads(out: &mut AllOuts, c: &Ctx) {
     let MomBNcRtN = MomBNcRt * 1000.0;
     for (gi, &gn) in op.TwrGagNd.iter().enumerate().take(9) {
         let r0 = r.tower[gn].rZT;
-        let mut m = (r.rZO - r0).cross(&(FrcONcRtN - (z2 * g + LinAccEO) * p.YawBrMass)) + MomBNcRtN;
+        // the force (v7.01's TwHtFL) and moment of what is above the gage
+        let ftop = FrcONcRtN - (z2 * g + LinAccEO) * p.YawBrMass;
+        let mut f = ftop;
+        let mut m = (r.rZO - r0).cross(&ftop) + MomBNcRtN;
         for j in (gn + 1)..p.TwrNodes {
-            let t = (r.tower[j].rZT - r0).cross(&(-(z2 * g + LinAccET[j]) * p.MassT[j]));
-            m += t * p.DHNodes[j];
+            let fj = -(z2 * g + LinAccET[j]) * p.MassT[j];
+            f += fj * p.DHNodes[j];
+            m += (r.tower[j].rZT - r0).cross(&fj) * p.DHNodes[j];
         }
-        let t = (a2 * (0.25 * p.DHNodes[gn])).cross(&(-(z2 * g + LinAccET[gn]) * p.MassT[gn]));
-        m += t * (0.5 * p.DHNodes[gn]);
+        let fg = -(z2 * g + LinAccET[gn]) * p.MassT[gn];
+        f += fg * (0.5 * p.DHNodes[gn]);
+        f *= 0.001;
+        m += (a2 * (0.25 * p.DHNodes[gn])).cross(&fg) * (0.5 * p.DHNodes[gn]);
         m *= 0.001;
+        out[g::TwHtFLxt[gi]] = f.dot(&cs.t1[gn]);
+        out[g::TwHtFLyt[gi]] = -f.dot(&cs.t3[gn]);
+        out[g::TwHtFLzt[gi]] = f.dot(&cs.t2[gn]);
         out[g::TwHtMLxt[gi]] = m.dot(&cs.t1[gn]);
         out[g::TwHtMLyt[gi]] = -m.dot(&cs.t3[gn]);
         out[g::TwHtMLzt[gi]] = m.dot(&cs.t2[gn]);

@@ -6,7 +6,8 @@
 //! outside that span are counted as not covered, which fails the comparison unless
 //! [`CompareOptions::allow_partial`] is set.
 //!
-//! `Azimuth` is compared modulo 360 deg (a run a hair ahead wraps a sample earlier).
+//! `Azimuth` is compared modulo 360 deg and `Q_GeAz` (v7.01's generator azimuth DOF, rad)
+//! modulo 2 pi: a run a hair ahead wraps a sample earlier.
 //! Each channel's differences `new - ref` are reduced to their maximum magnitude and their RMS,
 //! both divided by the reference channel's range `max - min`. A constant (or nearly constant)
 //! reference channel has no meaningful range, so the divisor is floored:
@@ -225,17 +226,28 @@ fn time_map(rt: &[f64], nt: &[f64], tol: f64) -> (bool, Vec<Option<(usize, f64)>
     (false, map)
 }
 
-/// An angle in degrees brought into [-180, 180).
-fn wrap180(d: f64) -> f64 {
-    (d + 180.0).rem_euclid(360.0) - 180.0
+/// An angle of `period` brought into [-period/2, period/2).
+fn wrap(d: f64, period: f64) -> f64 {
+    (d + 0.5 * period).rem_euclid(period) - 0.5 * period
 }
 
-/// [`at`] for an angle in degrees that wraps at 360: interpolated along the shorter way.
-fn at_angle(col: &[f64], (i, w): (usize, f64)) -> f64 {
+/// The period at which a channel FAST writes wraps: `Azimuth` at 360 deg, `Q_GeAz` at 2 pi.
+fn wrap_period(name: &str) -> Option<f64> {
+    if name.eq_ignore_ascii_case("Azimuth") {
+        Some(360.0)
+    } else if name.eq_ignore_ascii_case("Q_GeAz") {
+        Some(std::f64::consts::TAU)
+    } else {
+        None
+    }
+}
+
+/// [`at`] for an angle that wraps at `period`: interpolated along the shorter way.
+fn at_angle(col: &[f64], (i, w): (usize, f64), period: f64) -> f64 {
     if w == 0.0 {
         col[i]
     } else {
-        col[i] + w * wrap180(col[i + 1] - col[i])
+        col[i] + w * wrap(col[i + 1] - col[i], period)
     }
 }
 
@@ -281,8 +293,9 @@ pub fn compare(reference: &OutFile, new: &OutFile, opts: &CompareOptions) -> Com
         };
         let rc = &reference.columns[ci];
         let nc = &new.columns[ni];
-        // FAST's Azimuth wraps at 360 deg: differences (and interpolation) are taken modulo 360.
-        let angle = reference.names[ci].eq_ignore_ascii_case("Azimuth");
+        // FAST's Azimuth wraps at 360 deg (Q_GeAz at 2 pi): differences (and interpolation)
+        // are taken modulo the period.
+        let period = wrap_period(&reference.names[ci]);
         let (mut lo, mut hi, mut peak) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
         for &v in rc.iter().filter(|v| v.is_finite()) {
             lo = lo.min(v);
@@ -294,19 +307,20 @@ pub fn compare(reference: &OutFile, new: &OutFile, opts: &CompareOptions) -> Com
         let (mut max_abs, mut max_time, mut sum2, mut n, mut nan_mismatches) = (0.0f64, f64::NAN, 0.0, 0usize, 0usize);
         for (s, m) in map.iter().enumerate() {
             let Some(m) = *m else { continue };
-            let (a, b) = if angle { (rc[s], at_angle(nc, m)) } else { (rc[s], at(nc, m)) };
+            let (a, b) = match period {
+                Some(p) => (rc[s], at_angle(nc, m, p)),
+                None => (rc[s], at(nc, m)),
+            };
             if a.is_nan() || b.is_nan() {
                 if a.is_nan() != b.is_nan() {
                     nan_mismatches += 1;
                 }
                 continue;
             }
-            let d = if a == b {
-                0.0
-            } else if angle {
-                wrap180(b - a)
-            } else {
-                b - a
+            let d = match period {
+                _ if a == b => 0.0,
+                Some(p) => wrap(b - a, p),
+                None => b - a,
             };
             if d.abs() > max_abs || max_time.is_nan() {
                 max_abs = d.abs();
@@ -439,9 +453,12 @@ mod tests {
 
     #[test]
     fn azimuth_compared_modulo_360() {
-        assert_eq!(wrap180(359.0 - 1.0), -2.0);
-        assert_eq!(wrap180(1.0 - 359.0), 2.0);
-        assert!((at_angle(&[359.0, 1.0], (0, 0.25)) - 359.5).abs() < 1e-12);
+        assert_eq!(wrap(359.0 - 1.0, 360.0), -2.0);
+        assert_eq!(wrap(1.0 - 359.0, 360.0), 2.0);
+        assert!((at_angle(&[359.0, 1.0], (0, 0.25), 360.0) - 359.5).abs() < 1e-12);
+        let tau = std::f64::consts::TAU;
+        assert!((wrap(0.0024 - 6.2858, tau) - (0.0024 + tau - 6.2858)).abs() < 1e-12);
+        assert_eq!((wrap_period("q_geaz"), wrap_period("Q_DrTr")), (Some(tau), None));
         assert_eq!(at(&[359.0, 1.0], (0, 0.5)), 180.0);
     }
 

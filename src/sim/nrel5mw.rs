@@ -46,11 +46,12 @@ fn set_value(text: &str, label: &str, value: &str) -> Result<String, String> {
         .map(|l| {
             let items = crate::input::grammar::items(l);
             // The label is the 2nd item, or later where extra values precede it (the 5 MW
-            // AeroDyn file's WindFile line names two files).
-            if !done && items.iter().skip(1).any(|i| !i.quoted && i.text.eq_ignore_ascii_case(label)) {
+            // AeroDyn file's WindFile line names two files), or the first where the value is
+            // empty (an unused gage list).
+            if !done && items.iter().any(|i| !i.quoted && i.text.eq_ignore_ascii_case(label)) {
                 done = true;
                 let rest = &l[l.find(label).unwrap_or(0)..];
-                format!("{value:<12}{rest}")
+                format!("{value:<11} {rest}")
             } else {
                 l.to_string()
             }
@@ -103,6 +104,44 @@ pub fn prepare(deck: &Path, inputs: &Path, case: &str, out_dir: &Path) -> crate:
     Ok(primary)
 }
 
+/// The v7.01 channel cases: the gust case (60 s, every 20th step written) with nine blade
+/// gages (nodes 1, 3, ... 17) and nine tower gages (nodes 2, 4, ... 18), and as OutList part
+/// `part` (0, 1 or 2) of the 453 channels FAST v7.01 added, in catalogue order.
+pub const V701_PARTS: usize = 3;
+
+/// The OutList of v7.01 channel case `part` (see [`prepare_v701_channels`]).
+pub fn v701_channel_part(part: usize) -> Vec<&'static str> {
+    let all: Vec<&str> = crate::channels::CATALOGUE.iter().map(|c| c.name).filter(|n| crate::channels::is_v701_channel(n)).collect();
+    let per = all.len().div_ceil(V701_PARTS);
+    all.chunks(per).nth(part).map(|c| c.to_vec()).unwrap_or_default()
+}
+
+/// Writes v7.01 channel case `part` into `out_dir` (the gust case with the edits of
+/// [`V701_PARTS`]); returns the primary file, `5MW_v701ch<part+1>.fst`.
+pub fn prepare_v701_channels(deck: &Path, inputs: &Path, part: usize, out_dir: &Path) -> crate::Result<PathBuf> {
+    let gust = prepare(deck, inputs, "gust", out_dir)?;
+    let bad = |e: String| crate::Error::Unsupported(format!("{}: {e}", deck.display()));
+    let mut fst = latin1(&gust)?;
+    std::fs::remove_file(&gust).map_err(|e| crate::Error::io(&gust, e))?;
+    for (label, value) in [
+        ("TMax", "60.0"),
+        ("DecFact", "20"),
+        ("NTwGages", "9"),
+        ("TwrGagNd", "2,4,6,8,10,12,14,16,18"),
+        ("NBlGages", "9"),
+        ("BldGagNd", "1,3,5,7,9,11,13,15,17"),
+    ] {
+        fst = set_value(&fst, label, value).map_err(bad)?;
+    }
+    let start = fst.find("OutList").and_then(|i| fst[i..].find('\n').map(|j| i + j + 1)).ok_or_else(|| bad("no OutList line".into()))?;
+    let end = fst[start..].find("END").map(|j| start + j).ok_or_else(|| bad("no END line".into()))?;
+    let list: String = v701_channel_part(part).chunks(3).map(|c| format!("\"{}\"\r\n", c.join(", "))).collect();
+    fst = format!("{}{list}{}", &fst[..start], &fst[end..]);
+    let primary = out_dir.join(format!("5MW_v701ch{}.fst", part + 1));
+    write_latin1(&primary, &fst)?;
+    Ok(primary)
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -111,7 +150,18 @@ mod tests {
         let s = super::set_value(t, "TMax", "90.0").unwrap();
         assert_eq!(s, "x\r\n90.0        TMax        - Total run time (s)\r\n   0.0125   DT          - step\r\n");
         assert!(super::set_value(t, "VSContrl", "1").is_err());
+        let g = "            TwrGagNd    - List\r\n";
+        assert_eq!(super::set_value(g, "TwrGagNd", "2,4,6,8,10,12").unwrap(), "2,4,6,8,10,12 TwrGagNd    - List\r\n");
         let w = "\"L:\\a b\\c.wnd\"  \"WindData\\x\"   WindFile    - Name\r\n";
         assert_eq!(super::set_value(w, "WindFile", "\"wind.hh\"").unwrap(), "\"wind.hh\"   WindFile    - Name\r\n");
+    }
+
+    #[test]
+    fn the_v701_parts_cover_every_v701_channel_once() {
+        let parts: Vec<Vec<&str>> = (0..super::V701_PARTS).map(super::v701_channel_part).collect();
+        assert!(parts.iter().all(|p| !p.is_empty() && p.len() <= crate::channels::MAX_OUT_PTS));
+        let all: Vec<&str> = parts.concat();
+        assert_eq!(all.len(), 453);
+        assert!(all.iter().all(|n| crate::channels::is_v701_channel(n)));
     }
 }
