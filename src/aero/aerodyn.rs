@@ -77,6 +77,11 @@ pub struct AeroStates {
     pub old_time: f64,
     pub dt: f64,
     pub no_loads_calculated: bool,
+    /// ELEMFRC's pitching-moment coefficient CMA as its last call left it: FAST is built with
+    /// static locals, and BEDDOES returns without setting CMA on an airfoil of zero lift slope
+    /// (the 5 MW deck's root cylinders), so such an element takes the CMA of the element
+    /// computed before it.
+    pub elemfrc_cma: f64,
     vinderr_count: usize,
     nonconverged_warned: bool,
 }
@@ -268,6 +273,7 @@ impl AeroDyn {
                 old_time: 0.0,
                 dt: 0.0,
                 no_loads_calculated: true,
+                elemfrc_cma: 0.0,
                 vinderr_count: 0,
                 nonconverged_warned: false,
             },
@@ -772,7 +778,8 @@ impl AeroDyn {
                     &mut st.multab_loc,
                     &mut self.alpha_hints[idx],
                 )
-                .map_err(|er| sim_err(time, what(), er.to_string()))?
+                .map_err(|er| sim_err(time, what(), er.to_string()))
+                .map(|(cl, cd, cm)| (cl, cd, cm.unwrap_or(st.elemfrc_cma)))?
             }
         } else {
             clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
@@ -790,6 +797,7 @@ impl AeroDyn {
             cma = 0.0;
             0.0
         };
+        st.elemfrc_cma = cma;
         if ib == 0 && e.print {
             if let Some(o) = self.outputs.printed.iter_mut().find(|o| o.element == j + 1) {
                 let (sa, ca) = alpha.sin_cos();

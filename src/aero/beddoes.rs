@@ -173,6 +173,8 @@ fn sat(x: f64, val: f64, slope: f64) -> f64 {
 /// BEDDOES: dynamic lift, drag and moment coefficients at `alpha` (rad) for relative speed
 /// squared `w2`, chord `chord`, over the aerodynamic step `dt`. `hint` is the element's alpha-table
 /// bin of the previous call (see [`locate_bin_hinted`]; any value gives the same result).
+/// On an airfoil of zero lift slope AeroDyn returns CL = 0 and CD = CDO and leaves CM as it was:
+/// the moment is `None` then (the caller keeps ELEMFRC's previous CMA).
 #[allow(clippy::too_many_arguments)]
 pub fn coefficients(
     st: &mut BeddoesElement,
@@ -185,10 +187,10 @@ pub fn coefficients(
     dt: f64,
     multab_loc: &mut f64,
     hint: &mut usize,
-) -> Result<(f64, f64, f64), BeddoesError> {
+) -> Result<(f64, f64, Option<f64>), BeddoesError> {
     let (k, tabs) = ft.consts_and_tables(set, multab_loc);
     if k.cna == 0.0 {
-        return Ok((0.0, k.cdo, 0.0));
+        return Ok((0.0, k.cdo, None));
     }
     let an = alpha;
     let vrel = w2.sqrt();
@@ -364,7 +366,7 @@ pub fn coefficients(
     let (sa, ca) = an.sin_cos();
     let cla = cn * ca + cc * sa;
     let cda = cn * sa - cc * ca + k.cdo;
-    Ok((cla, cda, pmc))
+    Ok((cla, cda, Some(pmc)))
 }
 
 #[cfg(test)]

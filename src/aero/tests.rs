@@ -550,3 +550,37 @@ fn sweep_past_sixty_degrees_stops_the_run() {
     let e = ad.calculate_loads(0.0, &m).unwrap_err().to_string();
     assert!(e.contains("sweep") && e.contains("element 1"), "{e}");
 }
+
+/// BEDDOES on an airfoil of zero lift slope (the 5 MW deck's root cylinders) leaves CM as the
+/// element before it set it (FAST's static locals): CL = 0, CD = CDO, and the pitching moment of
+/// the element computed last, blade by blade and element by element, across time steps.
+#[test]
+fn beddoes_zero_lift_slope_keeps_the_previous_elements_cm() {
+    let mut els = elements(2, 2.0, 12.0, (1.0, 1.0), (0.0, 0.0));
+    els[0].foil = 1;
+    let mut p = params(els.clone(), equil(), WakeModel::None, StallModel::Beddoes);
+    p.airfoils.push(plate(0.0));
+    p.foil_names.push("cylinder.dat".into());
+    p.dt_aero = 0.01;
+    let mut rr = rotor(2, 2.0, 12.0, 30.0, 0.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(6.0, 30.0, 24.0)), &rr.config()).unwrap();
+    let mut m = rr.new_markers(2);
+    let cm_of = |ad: &AeroDyn, l: &super::AeroLoads, ib: usize, j: usize| l.blade[ib][j].moment[2] / (0.5 * 1.225 * ad.w2(ib, j) * 1.0);
+    let mut last_tip_cm = f64::NAN;
+    for i in 0..50 {
+        let time = i as f64 * 0.01;
+        rr.pitch = vec![(8.0 + 3.0 * (time * 5.0).sin()).to_radians(); 2];
+        rr.fill_markers(0.3 + time, &els, &mut m);
+        let l = ad.calculate_loads(time, &m).unwrap().clone();
+        let cm: Vec<[f64; 2]> = (0..2).map(|ib| [cm_of(&ad, &l, ib, 0), cm_of(&ad, &l, ib, 1)]).collect();
+        assert!(cm[0][1] != 0.0 && cm[1][1] != 0.0);
+        if i >= 1 {
+            // the first call is BEDINIT's static look-up; from the second on BEDDOES runs
+            assert!((cm[1][0] - cm[0][1]).abs() < 1e-12, "step {i}: {cm:?}");
+            if i >= 2 {
+                assert!((cm[0][0] - last_tip_cm).abs() < 1e-12, "step {i}: {cm:?} {last_tip_cm}");
+            }
+        }
+        last_tip_cm = cm[1][1];
+    }
+}
