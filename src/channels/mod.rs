@@ -222,6 +222,12 @@ impl Channel {
         self.info().units
     }
 
+    /// Units as FAST v7.02's ChckOutLst writes them: v7.00's with `s` for `sec` (`(s)`,
+    /// `(m/s)`, `(m/s^2)`, `(deg/s)`, `(deg/s^2)`); the v7.01 channels have v7.02's already.
+    pub fn units_v702(self) -> String {
+        units_v702(self.units())
+    }
+
     /// The other names FAST accepts (upper case).
     pub fn aliases(self) -> &'static [&'static str] {
         self.info().aliases
@@ -239,6 +245,11 @@ impl Channel {
             .find(|c| c.name.eq_ignore_ascii_case(name) || c.aliases.iter().any(|a| a.eq_ignore_ascii_case(name)))
             .map(|c| c.channel)
     }
+}
+
+/// A v7.00 units string spelled as FAST v7.02 writes it (see [`Channel::units_v702`]).
+pub fn units_v702(units: &str) -> String {
+    units.replace("(sec)", "(s)").replace("/sec^2)", "/s^2)").replace("/sec2)", "/s^2)").replace("/sec)", "/s)")
 }
 
 /// One selected output channel (FAST's `OutParam(I)`, `OutInd(I)` and `OutSign(I)`).
@@ -302,6 +313,11 @@ pub fn resolve(names: &[(String, usize)], spec: &OutChannelSpec, file: &Path) ->
             Ok(OutParam { name, channel, sign, units, invalid })
         })
         .collect()
+}
+
+/// The OutParams of a FAST v7.02 deck: its header units as v7.02 spells them (INVALID as it was).
+pub fn with_v702_units(params: Vec<OutParam>) -> Vec<OutParam> {
+    params.into_iter().map(|p| OutParam { units: if p.invalid { p.units } else { p.channel.units_v702() }, ..p }).collect()
 }
 
 #[cfg(test)]
@@ -384,6 +400,14 @@ mod tests {
         let e = resolve(&names(&["RotSpeed", "Bogus"]), &OutChannelSpec::default(), Path::new("d.fst")).unwrap_err();
         assert_eq!(e.line, Some(101));
         assert_eq!(e.to_string(), "d.fst:101: OutList Bogus is not an available output channel");
+    }
+
+    #[test]
+    fn v702_units_spell_seconds_s() {
+        let u = |c: Channel| c.units_v702();
+        assert_eq!((u(Channel::Time), u(Channel::TipALxb1), u(Channel::TeetVya)), ("(s)".into(), "(m/s^2)".into(), "(deg/s)".into()));
+        assert_eq!((u(Channel::LSSTipAxa), u(Channel::PtfmTVxt), u(Channel::LSSTipVxa)), ("(deg/s^2)".into(), "(m/s)".into(), "(rpm)".into()));
+        assert_eq!((u(Channel::RootMzc1), u(Channel::QD2_B1F1), u(Channel::Spn1FLxb1)), ("(kN\u{B7}m)".into(), "(m/s^2)".into(), "(kN)".into()));
     }
 
     #[test]

@@ -208,10 +208,12 @@ impl Deck {
         OutChannelSpec { CompHydro: hydro, NWaveKin: nwk, NumLines: nlines, ..OutChannelSpec::from_primary(p) }
     }
 
-    /// The output list resolved against FAST's channel catalogue (ChckOutLst).
+    /// The output list resolved against FAST's channel catalogue (ChckOutLst), with the
+    /// header units of the deck's revision (v7.02 spells `sec` as `s`).
     pub fn resolve_outputs(&self) -> Result<Vec<OutParam>, InputError> {
         let names: Vec<(String, usize)> = self.primary.OutList.iter().map(|c| (c.name.clone(), c.line)).collect();
-        channels::resolve(&names, &self.out_channel_spec(), &self.primary.path)
+        let params = channels::resolve(&names, &self.out_channel_spec(), &self.primary.path)?;
+        Ok(if self.primary.revision == crate::input::fst::DeckRevision::V702 { channels::with_v702_units(params) } else { params })
     }
 
     /// The conditions FAST's `Input()` puts on a deck to be linearized (AnalMode = 2).

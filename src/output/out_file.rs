@@ -61,6 +61,9 @@ pub struct OutHeader {
     pub OutFmt: FortranFormat,
     /// CRLF line ends (FAST on Windows) when true, LF when false.
     pub crlf: bool,
+    /// FAST v7.02's column header (WrOutHdr): `Time` and `(s)`, every name and unit trimmed
+    /// after the delimiter; v7.00 right-justifies them (`    Time`, `   (sec)`).
+    pub v702: bool,
 }
 
 impl OutHeader {
@@ -79,6 +82,7 @@ impl OutHeader {
             TabDelim: tab_delim,
             OutFmt: out_fmt,
             crlf: true,
+            v702: false,
         }
     }
 
@@ -200,21 +204,22 @@ impl<W: RowSink> OutWriter<W> {
         w.put_line("")?;
         w.put_line(&format!(" {}", header.title.trim_end()))?;
         w.put_line("")?;
+        let v702 = header.v702;
         let row = |first: &str, cells: &mut dyn Iterator<Item = &str>, tab: bool| {
             let mut s = String::from(first);
             for c in cells {
-                if tab {
-                    s.push('\t');
-                    s.push_str(c.trim_end());
+                s.push(if tab { '\t' } else { ' ' });
+                if tab || v702 {
+                    s.push_str(c.trim());
                 } else {
-                    s.push(' ');
                     s.push_str(&adjustr10(c));
                 }
             }
             s
         };
-        let names = row("    Time", &mut columns.iter().map(|c| c.name.as_str()), w.tab);
-        let units = row("   (sec)", &mut columns.iter().map(|c| c.units.as_str()), w.tab);
+        let (time, secs) = if v702 { ("Time", "(s)") } else { ("    Time", "   (sec)") };
+        let names = row(time, &mut columns.iter().map(|c| c.name.as_str()), w.tab);
+        let units = row(secs, &mut columns.iter().map(|c| c.units.as_str()), w.tab);
         w.put_line(&names)?;
         w.put_line(&units)?;
         w.commit("the header")?;
@@ -489,6 +494,19 @@ mod tests {
             TabDelim: tab,
             OutFmt: FortranFormat::parse("ES10.3E2").unwrap(),
             crlf,
+            v702: false,
+        }
+    }
+
+    #[test]
+    fn v702_header_is_trimmed_with_time_in_s() {
+        let c = vec![OutColumn { name: "RotSpeed".into(), units: "(rpm)".into() }, OutColumn { name: "-RootMyc1".into(), units: "(kN\u{B7}m)".into() }];
+        for (tab, names, units) in [(true, "Time\tRotSpeed\t-RootMyc1", "(s)\t(rpm)\t(kN\u{B7}m)"), (false, "Time RotSpeed -RootMyc1", "(s) (rpm) (kN\u{B7}m)")] {
+            let h = OutHeader { v702: true, ..header(tab, false) };
+            let w = OutWriter::from_writer(Vec::new(), Path::new("x.out"), &h, &c).unwrap();
+            let text: String = w.out.iter().map(|&b| b as char).collect();
+            let lines: Vec<&str> = text.split('\n').collect();
+            assert_eq!((lines[6], lines[7]), (names, units));
         }
     }
 

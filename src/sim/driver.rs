@@ -233,7 +233,8 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
     }
 
     let out_file = root.with_extension("out");
-    let header = OutHeader::new(&fst.FTitle, fst.TabDelim, fmt);
+    let v702 = fst.revision == crate::input::fst::DeckRevision::V702;
+    let header = OutHeader { v702, ..OutHeader::new(&fst.FTitle, fst.TabDelim, fmt) };
     let columns: Vec<OutColumn> = params.iter().map(OutColumn::from).collect();
     let memory = opts.keep_series.then(|| MemorySink { channels: params.clone(), ..Default::default() });
     let binary = fst.OutFileFmt.binary().then(|| BinarySink { channels: params.clone(), first_time: None, rows: Vec::new() });
