@@ -55,6 +55,7 @@ fn reference_out_files_round_trip_byte_identical() {
             TabDelim: tab,
             OutFmt: fmt,
             crlf: f.crlf,
+            v702: false,
         };
         let written = rewrite(&f, &header);
         if written != original {
