@@ -1,9 +1,9 @@
 //! FAST v7's output-channel catalogue and OutList resolution (`ChckOutLst`, FAST_IO.f90).
 //!
-//! Every quantity FAST v7.00.01a can write to the `.out` file is one [`Channel`]; its
-//! discriminant is FAST's `AllOuts` index (the named parameters of module `Output` in
-//! FAST_Mods.f90, `Time = 0` to `Wave9Azi = 533`, then CurveFAST's blade torsion DOF
-//! `Q_BT1`, `QD_BT1`, `QD2_BT1`, ... `QD2_BT3` = 534-542). Each channel carries the units string that
+//! Every quantity FAST v7 can write to the `.out` file is one [`Channel`]; its discriminant is
+//! FAST v7.00.01a's `AllOuts` index (the named parameters of module `Output` in FAST_Mods.f90,
+//! `Time = 0` to `Wave9Azi = 533`), then CurveFAST's blade torsion DOF `Q_BT1`, `QD_BT1`,
+//! `QD2_BT1`, ... `QD2_BT3` = 534-542, then the 453 channels FAST v7.01 added (543-995). Each channel carries the units string that
 //! ChckOutLst writes into the header, the aliases ChckOutLst accepts for it (upper case, as its
 //! `SELECT CASE` spells them) and the rule by which ChckOutLst declares it invalid for a turbine
 //! configuration.
@@ -154,7 +154,8 @@ mod table;
 pub use table::*;
 
 /// Whether `name` (sign prefix allowed) is one of the 453 output channels FAST v7.01 added
-/// (FAST_Mods.f90 of v7.01/v7.02 against v7.00): `Spn<1-9>{FL,TD,RD}<x,y,z>b<1-3>`,
+/// (indices 543-995 of the catalogue; a deck naming one is at least a v7.01 deck)
+/// against v7.00 (FAST_Mods.f90): `Spn<1-9>{FL,TD,RD}<x,y,z>b<1-3>`,
 /// `TwHt<1-9>{FL,TD,RD}<x,y,z>t`, `TwHt<1-9>{TP,RP}<x,y,z>i` and `Q_`/`QD_`/`QD2_` of FAST's DOFs.
 pub fn is_v701_channel(name: &str) -> bool {
     let u = name.to_ascii_uppercase();
@@ -188,7 +189,8 @@ pub use Channel as Ch;
 
 impl Channel {
     /// Number of channels, `Time` included: FAST's `AllOuts(0:533)` and CurveFAST's
-    /// torsion-DOF displacement, velocity and acceleration per blade (534-542).
+    /// torsion-DOF displacement, velocity and acceleration per blade (534-542) and the
+    /// channels of FAST v7.01 (543-995).
     pub const COUNT: usize = CATALOGUE.len();
 
     /// FAST's `AllOuts` index.
@@ -220,6 +222,12 @@ impl Channel {
         self.info().units
     }
 
+    /// Units as FAST v7.02's ChckOutLst writes them: v7.00's with `s` for `sec` (`(s)`,
+    /// `(m/s)`, `(m/s^2)`, `(deg/s)`, `(deg/s^2)`); the v7.01 channels have v7.02's already.
+    pub fn units_v702(self) -> String {
+        units_v702(self.units())
+    }
+
     /// The other names FAST accepts (upper case).
     pub fn aliases(self) -> &'static [&'static str] {
         self.info().aliases
@@ -237,6 +245,11 @@ impl Channel {
             .find(|c| c.name.eq_ignore_ascii_case(name) || c.aliases.iter().any(|a| a.eq_ignore_ascii_case(name)))
             .map(|c| c.channel)
     }
+}
+
+/// A v7.00 units string spelled as FAST v7.02 writes it (see [`Channel::units_v702`]).
+pub fn units_v702(units: &str) -> String {
+    units.replace("(sec)", "(s)").replace("/sec^2)", "/s^2)").replace("/sec2)", "/s^2)").replace("/sec)", "/s)")
 }
 
 /// One selected output channel (FAST's `OutParam(I)`, `OutInd(I)` and `OutSign(I)`).
@@ -289,12 +302,7 @@ pub fn resolve(names: &[(String, usize)], spec: &OutChannelSpec, file: &Path) ->
                 _ => (1.0, name.as_str()),
             };
             let channel = Channel::lookup(bare).ok_or_else(|| {
-                let why = if is_v701_channel(raw) {
-                    "is an output channel that FAST v7.01 added; this port does not compute those yet"
-                } else {
-                    "is not an available output channel"
-                };
-                InputError::invalid(file, Some(*line), "OutList", format!("{raw} {why}"))
+                InputError::invalid(file, Some(*line), "OutList", format!("{raw} is not an available output channel"))
             })?;
             let invalid = channel.rule().invalid(spec);
             let (name, units) = match (invalid, channel) {
@@ -305,6 +313,11 @@ pub fn resolve(names: &[(String, usize)], spec: &OutChannelSpec, file: &Path) ->
             Ok(OutParam { name, channel, sign, units, invalid })
         })
         .collect()
+}
+
+/// The OutParams of a FAST v7.02 deck: its header units as v7.02 spells them (INVALID as it was).
+pub fn with_v702_units(params: Vec<OutParam>) -> Vec<OutParam> {
+    params.into_iter().map(|p| OutParam { units: if p.invalid { p.units } else { p.channel.units_v702() }, ..p }).collect()
 }
 
 #[cfg(test)]
@@ -387,6 +400,14 @@ mod tests {
         let e = resolve(&names(&["RotSpeed", "Bogus"]), &OutChannelSpec::default(), Path::new("d.fst")).unwrap_err();
         assert_eq!(e.line, Some(101));
         assert_eq!(e.to_string(), "d.fst:101: OutList Bogus is not an available output channel");
+    }
+
+    #[test]
+    fn v702_units_spell_seconds_s() {
+        let u = |c: Channel| c.units_v702();
+        assert_eq!((u(Channel::Time), u(Channel::TipALxb1), u(Channel::TeetVya)), ("(s)".into(), "(m/s^2)".into(), "(deg/s)".into()));
+        assert_eq!((u(Channel::LSSTipAxa), u(Channel::PtfmTVxt), u(Channel::LSSTipVxa)), ("(deg/s^2)".into(), "(m/s)".into(), "(rpm)".into()));
+        assert_eq!((u(Channel::RootMzc1), u(Channel::QD2_B1F1), u(Channel::Spn1FLxb1)), ("(kN\u{B7}m)".into(), "(m/s^2)".into(), "(kN)".into()));
     }
 
     #[test]
