@@ -377,7 +377,7 @@ fn wind_and_blade_motions(out: &mut AllOuts, c: &Ctx) {
 /// units (m or rad), the blades' for blades present, teeter on a two-blader only.
 fn dof_values(out: &mut AllOuts, c: &Ctx) {
     let Ctx { p, r, QT, QDT, .. } = *c;
-    let (di, QD2T) = (&r.di, &r.QD2T);
+    let (di, QD2T) = (&r.di, &r.y.QD2T);
     let fixed = [
         (Ch::Q_DrTr, Ch::QD_DrTr, Ch::QD2_DrTr, DOF_DrTr),
         (Ch::Q_GeAz, Ch::QD_GeAz, Ch::QD2_GeAz, DOF_GeAz),
