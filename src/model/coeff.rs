@@ -26,11 +26,22 @@ fn bad(msg: &str) -> Error {
 /// set by Input(); fills the generalized quantities, frequencies, shape functions and
 /// the mass integrals reported in the summary.
 pub fn coeff(t: &mut Turbine) -> crate::Result<()> {
+    aero_centre_offsets(t);
+    t.drivetrain.GenDir = if t.drivetrain.GBRevers { -1 } else { 1 };
+    furl_nacelle_hub_inertias(t)?;
+    let fmom_abv_nd = blade_mass_integrals(t);
+    blade_generalized(t, &fmom_abv_nd);
+    tower_generalized(t);
+    let m = &mut t.mass;
+    m.TurbMass = m.TwrTpMass + m.TwrMass;
+    m.TotalMass = m.TurbMass + m.PtfmMass;
+    Ok(())
+}
+
+/// Coeff: the aerodynamic-centre offsets from point S (25% chord) in the n1/n2 directions.
+fn aero_centre_offsets(t: &mut Turbine) {
     let nb = t.conf.NumBl;
     let nn = t.blades.BldNodes;
-    let tip = t.blades.TipNode;
-
-    // --- aerodynamic-centre offsets from point S (25% chord) in the n1/n2 directions
     let b = &mut t.blades;
     b.rSAerCenn1 = vec![vec![0.0; nn]; nb];
     b.rSAerCenn2 = vec![vec![0.0; nn]; nb];
@@ -43,10 +54,12 @@ pub fn coeff(t: &mut Turbine) -> crate::Result<()> {
             b.rSAerCenn2[k][j] = dj1 * b.SThetaS[k][j] + dj2 * b.CThetaS[k][j];
         }
     }
+}
 
-    t.drivetrain.GenDir = if t.drivetrain.GBRevers { -1 } else { 1 };
-
-    // --- inertias of the furling structure, tail boom and nacelle about their axes
+/// Coeff: the inertias of the furling structure, tail boom and nacelle about their axes and
+/// of the hub (FAST's consistency checks on them); starts the rotor mass and inertia sums.
+fn furl_nacelle_hub_inertias(t: &mut Turbine) -> crate::Result<()> {
+    let nb = t.conf.NumBl;
     let c = &t.conf;
     let m = &mut t.mass;
     m.RrfaIner = m.RFrlIner
@@ -89,14 +102,21 @@ pub fn coeff(t: &mut Turbine) -> crate::Result<()> {
     }
     m.RotMass = m.HubMass;
     m.RotIner = m.Hubg1Iner;
+    Ok(())
+}
 
-    // --- blade mass integrals (outermost element first, as FAST sums them)
+/// Coeff: blade mass, first and second mass moments, CG and the rotor mass and inertia
+/// (outermost element first, as FAST sums them); returns `FMomAbvNd`, the first moment
+/// about the shaft of everything outboard of each node, for the centrifugal stiffening.
+fn blade_mass_integrals(t: &mut Turbine) -> Vec<Vec<f64>> {
+    let nb = t.conf.NumBl;
+    let nn = t.blades.BldNodes;
+    let c = &t.conf;
+    let m = &mut t.mass;
     let b = &mut t.blades;
-    let shapes = t.modes.BladeShapes.clone();
     let HubRad = c.HubRad;
     let TipRad = c.TipRad;
     let BldFlexL = b.BldFlexL;
-    let RotSpeed = t.init.RotSpeed;
     m.BldMass = vec![0.0; nb];
     m.FirstMom = vec![0.0; nb];
     m.SecondMom = vec![0.0; nb];
@@ -130,8 +150,20 @@ pub fn coeff(t: &mut Turbine) -> crate::Result<()> {
         m.RotIner += (m.SecondMom[k] + m.BldMass[k] * HubRad * (2.0 * m.BldCG[k] + HubRad))
             * c.PreCone[k].cos().powi(2);
     }
+    FMomAbvNd
+}
 
-    // --- generalized blade quantities and twisted shape functions
+/// Coeff: generalized blade masses, stiffnesses (with the centrifugal stiffening at the
+/// initial rotor speed) and damping, natural frequencies, the twisted shape functions and
+/// the axial-reduction terms, integrated root to tip as FAST does.
+fn blade_generalized(t: &mut Turbine, FMomAbvNd: &[Vec<f64>]) {
+    let nb = t.conf.NumBl;
+    let nn = t.blades.BldNodes;
+    let tip = t.blades.TipNode;
+    let m = &t.mass;
+    let b = &mut t.blades;
+    let shapes = t.modes.BladeShapes.clone();
+    let RotSpeed = t.init.RotSpeed;
     b.MBF = vec![[[0.0; 2]; 2]; nb];
     b.MBE = vec![[[0.0; 1]; 1]; nb];
     b.KBF = vec![[[0.0; 2]; 2]; nb];
@@ -279,8 +311,12 @@ pub fn coeff(t: &mut Turbine) -> crate::Result<()> {
             }
         }
     }
+}
 
-    // --- tower
+/// Coeff: tower element masses, generalized tower masses, stiffnesses (with gravitational
+/// destiffening), damping, frequencies, shape functions and axial-reduction terms.
+fn tower_generalized(t: &mut Turbine) {
+    let m = &mut t.mass;
     m.TwrTpMass = m.RotMass + m.RFrlMass + m.BoomMass + m.TFinMass + m.NacMass + m.YawBrMass;
     let tw = &mut t.tower;
     let nt = tw.TwrNodes;
@@ -396,8 +432,4 @@ pub fn coeff(t: &mut Turbine) -> crate::Result<()> {
             tw.AxRedTSS[i][l][ttop] = tw.AxRedTSS[i][l][nt - 1] + axss_old[i][l];
         }
     }
-
-    m.TurbMass = m.TwrTpMass + m.TwrMass;
-    m.TotalMass = m.TurbMass + m.PtfmMass;
-    Ok(())
 }
