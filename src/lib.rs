@@ -39,6 +39,7 @@ pub mod post;
 pub mod study;
 pub mod design;
 pub mod turbsim;
+pub mod shared_data;
 
 pub use error::{Error, InputError, Result, SimError};
 

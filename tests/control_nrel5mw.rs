@@ -24,20 +24,13 @@ use curvefast::sim::driver::{run_deck, RunOptions};
 const DECK: &str = "NRELOffshrBsline5MW_Onshore.fst";
 const AD: &str = "NRELOffshrBsline5MW_AeroDyn.ipt";
 
-fn shared() -> Vec<PathBuf> {
-    let mut v = Vec::new();
-    if let Ok(s) = std::env::var("CURVEFAST_SHARED") {
-        v.push(PathBuf::from(s));
-    }
-    v.push(Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared"));
-    v.push(PathBuf::from("/work/shared"));
-    v
-}
-
+/// `rel` below shared/ (curvefast::shared_data), said loudly where it is absent.
 fn find(rel: &str) -> Option<PathBuf> {
-    let hit = shared().into_iter().map(|d| d.join(rel)).find(|p| p.exists());
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let hit = curvefast::shared_data::find(root, rel);
     if hit.is_none() {
-        loud(&format!("shared/{rel} NOT FOUND (looked in {:?}): this NREL 5 MW controller check is SKIPPED", shared()));
+        let looked = curvefast::shared_data::looked_for(root, rel);
+        loud(&format!("shared/{rel} NOT FOUND (looked in {looked:?}): this NREL 5 MW controller check is SKIPPED"));
     }
     hit
 }

@@ -2,32 +2,20 @@
 //! turbine in steady wind (the variations change results with the FAST v7 dynamics: blade mass
 //! and wind speed).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use curvefast::study::edit::column_values;
 use curvefast::study::{self, Plan, Study};
 
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+mod study_support;
+use study_support::{scratch, test13_study, write_study, ROOT, VARY, WIND};
+
 const EXE: &str = env!("CARGO_BIN_EXE_curvefast");
 
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
+/// The Test13 study without ADAMS output, 2 s discarded; `extra_set` goes into `[set]`.
 fn study_text(extra_set: &str) -> String {
-    format!(
-        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\ndiscard = 2.0\n[set]\nADAMSPrep = 1\nTMax = 6.0\nTStart = 0.0\n{extra_set}\n[wind]\nspeeds = [8, 14]\nsteady = true\n[[channel]]\nname = \"RootMyc1\"\nm = 10\n[[vary]]\nname = \"Blade mass\"\nwhat = \"column\"\nfile = \"blade\"\ncolumn = \"BMassDen\"\nfactors = [1.1]\n"
-    )
-}
-
-fn write_study(dir: &Path, text: &str) -> PathBuf {
-    let p = dir.join("s.toml");
-    std::fs::write(&p, text).unwrap();
-    p
+    test13_study("discard = 2.0", &format!("ADAMSPrep = 1\n{extra_set}"), WIND, VARY, "RootMyc1")
 }
 
 #[test]

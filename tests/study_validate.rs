@@ -2,35 +2,18 @@
 //! unknown `[set]` variables, columns, files and channels, bad values, missing wind files,
 //! `discard` past TMax, malformed speeds and a missing `base`, each named by file, line and key.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+mod study_support;
+use study_support::{scratch, test13_study as study, write_study, VARY, WIND};
+
 const EXE: &str = env!("CARGO_BIN_EXE_curvefast");
-
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// A small study of Test13; `set` goes into `[set]`, `wind` replaces the wind table's body,
-/// `vary` the variation's file/column lines, `extra` goes at the top.
-fn study(extra: &str, set: &str, wind: &str, vary: &str, channel: &str) -> String {
-    format!(
-        "base = \"{ROOT}/legacy_inputs/fast-v7.00.01a-certtest/Test13.fst\"\n{extra}\n[set]\nTMax = 6.0\nTStart = 0.0\n{set}\n[wind]\n{wind}\n[[channel]]\nname = \"{channel}\"\nm = 10\n[[vary]]\nname = \"Blade mass\"\nwhat = \"column\"\n{vary}\nfactors = [1.1]\n"
-    )
-}
-
-const WIND: &str = "speeds = [8, 14]\nsteady = true";
-const VARY: &str = "file = \"blade\"\ncolumn = \"BMassDen\"";
 
 /// `curvefast study FILE ARGS` on the study text: (success, stderr, the study file).
 fn run(name: &str, text: &str, args: &[&str]) -> (bool, String, PathBuf) {
     let dir = scratch(name);
-    let file = dir.join("s.toml");
-    std::fs::write(&file, text).unwrap();
+    let file = write_study(&dir, text);
     let o = Command::new(EXE).arg("study").arg(&file).args(args).output().unwrap();
     (o.status.success(), String::from_utf8_lossy(&o.stderr).to_string(), dir)
 }

@@ -93,17 +93,10 @@ fn small(model: &str, std: &str, turbc: &str, wtype: &str, uref: f64, seed: i64)
     Params::from_input(&parse(&t)).unwrap()
 }
 
-fn shared() -> PathBuf {
-    if let Some(d) = std::env::var_os("CURVEFAST_SHARED") {
-        return PathBuf::from(d);
-    }
-    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
-    for c in [here.join("../shared"), PathBuf::from("/work/shared")] {
-        if c.exists() {
-            return c;
-        }
-    }
-    here.join("../shared")
+/// The shared data folder holding `rel` (curvefast::shared_data), or the first place looked.
+fn shared(rel: &str) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    curvefast::shared_data::find(root, rel).unwrap_or_else(|| curvefast::shared_data::looked_for(root, rel).remove(0))
 }
 
 // ------------------------------------------------------------------------------------------
@@ -162,7 +155,7 @@ fn block(text: &str, from: &str, to: &str) -> Vec<String> {
 
 #[test]
 fn ranlux_certtest_ieckai_large_reproduced() {
-    let dir = shared().join("turbsim-certtest");
+    let dir = shared("turbsim-certtest");
     let inp_path = dir.join("IECKAI_Large.inp");
     if !inp_path.exists() {
         eprintln!(

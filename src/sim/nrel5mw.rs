@@ -17,20 +17,12 @@ pub const CASES: [(&str, &str); 3] = [("steady12", "steady12.hh"), ("steady8", "
 /// The deck's primary file name.
 pub const PRIMARY: &str = "NRELOffshrBsline5MW_Onshore.fst";
 
-/// Where the deck is looked for: `$CURVEFAST_SHARED/legacy/fast-v7.02-nrel5mw`,
-/// `/work/shared/legacy/fast-v7.02-nrel5mw`, and `../shared/legacy/fast-v7.02-nrel5mw` beside
-/// `root` (CI's copy of shared/ next to the clone).
+/// The deck's folder below `shared/`.
+pub const SHARED_DIR: &str = "legacy/fast-v7.02-nrel5mw";
+
+/// Where the deck's folder is looked for ([`crate::shared_data::looked_for`]).
 pub fn deck_candidates(root: &Path) -> Vec<PathBuf> {
-    let sub = "legacy/fast-v7.02-nrel5mw";
-    let mut v = Vec::new();
-    if let Some(s) = std::env::var_os("CURVEFAST_SHARED") {
-        v.push(PathBuf::from(s).join(sub));
-    }
-    v.push(PathBuf::from("/work/shared").join(sub));
-    if let Some(parent) = root.parent() {
-        v.push(parent.join("shared").join(sub));
-    }
-    v
+    crate::shared_data::looked_for(root, SHARED_DIR)
 }
 
 /// The first candidate folder holding the deck's primary file.

@@ -69,13 +69,13 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             .map(|(p, (h, e))| serde_json::json!({"wind_speed": p.wind_speed, "power": p.power, "hours": h, "energy": e}))
             .collect();
         let doc = serde_json::json!({"vave": args.vave, "availability": args.availability, "bins": bins, "aep": aep.total});
-        println!("{}", serde_json::to_string_pretty(&doc).expect("JSON of numbers"));
+        outln!("{}", serde_json::to_string_pretty(&doc).expect("JSON of numbers"));
     } else {
-        println!("{:>8} {:>12} {:>10} {:>14}", "V (m/s)", "P (kW)", "hours", "energy (kWh)");
+        outln!("{:>8} {:>12} {:>10} {:>14}", "V (m/s)", "P (kW)", "hours", "energy (kWh)");
         for (p, (h, e)) in pts.iter().zip(aep.hours.iter().zip(&aep.energy)) {
-            println!("{:>8.2} {:>12.3} {:>10.2} {:>14.1}", p.wind_speed, p.power, h, e);
+            outln!("{:>8.2} {:>12.3} {:>10.2} {:>14.1}", p.wind_speed, p.power, h, e);
         }
-        println!("AEP = {:.1} kWh (Vave {} m/s, availability {})", aep.total, args.vave, args.availability);
+        outln!("AEP = {:.1} kWh (Vave {} m/s, availability {})", aep.total, args.vave, args.availability);
     }
     Ok(ExitCode::SUCCESS)
 }

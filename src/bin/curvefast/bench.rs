@@ -31,7 +31,7 @@ pub struct Args {
 
 fn bench_turbsim(files: &[PathBuf]) -> curvefast::Result<ExitCode> {
     use curvefast::turbsim::{generate, params::Params};
-    println!("threads: {}", rayon::current_num_threads());
+    outln!("threads: {}", rayon::current_num_threads());
     for f in files {
         let inp = curvefast::input::turbsim::TurbSimInput::read(f)?;
         let t0 = std::time::Instant::now();
@@ -40,7 +40,7 @@ fn bench_turbsim(files: &[PathBuf]) -> curvefast::Result<ExitCode> {
         generate::scale_iec(&p, &mut field);
         let total = t0.elapsed().as_secs_f64();
         let g = &p.grid;
-        println!(
+        outln!(
             "{}: {}x{} grid, {} points, {} steps, {} frequencies: {:.3} s wall (phases {:.3} s, coherence+Cholesky {:.3} s, FFT {:.3} s)",
             f.display(),
             g.ny,
@@ -87,7 +87,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             Ok(o) => {
                 let r = o.report;
                 let s = &r.stages;
-                println!(
+                outln!(
                     "Test{n:02}: wall {:.3} s{cpu}, simulated {:.2} s, ratio {:.1}, {:.1} us/step ({} steps, {} RtHS calls)",
                     r.wall.as_secs_f64(),
                     r.simulated,
@@ -96,7 +96,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
                     r.steps,
                     s.rths_evaluations
                 );
-                println!(
+                outln!(
                     "        control {:.3} s, kinematics {:.3} s, loads {:.3} s, assembly {:.3} s, solve {:.3} s, integrate {:.3} s, outputs {:.3} s",
                     s.control.as_secs_f64(),
                     s.kinematics.as_secs_f64(),
@@ -108,7 +108,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
                 );
             }
             Err(e) => {
-                println!("Test{n:02}: {e}");
+                outln!("Test{n:02}: {e}");
                 code = ExitCode::FAILURE;
             }
         }

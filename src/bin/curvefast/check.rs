@@ -121,7 +121,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let mut lines = summary(&run)?;
     lines.extend(controller_line(&run));
     for l in lines {
-        println!("{l}");
+        outln!("{l}");
     }
     Ok(ExitCode::SUCCESS)
 }

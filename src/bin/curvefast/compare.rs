@@ -63,7 +63,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             "comparison": &c,
             "worst": c.worst().iter().map(|s| s.name.clone()).collect::<Vec<_>>(),
         });
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
     } else {
         print_table(&args, &c);
     }
@@ -71,13 +71,13 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
 }
 
 fn print_table(args: &Args, c: &Comparison) {
-    println!("reference: {}", args.reference.display());
-    println!("new:       {}", args.new.display());
+    outln!("reference: {}", args.reference.display());
+    outln!("new:       {}", args.new.display());
     let t = &c.time;
     if t.same_grid {
-        println!("time: same grid, {} samples, {:.3} to {:.3} s", t.samples, t.ref_span.0, t.ref_span.1);
+        outln!("time: same grid, {} samples, {:.3} to {:.3} s", t.samples, t.ref_span.0, t.ref_span.1);
     } else {
-        println!(
+        outln!(
             "time: grids differ; new file ({:.3} to {:.3} s) interpolated linearly onto {} of the {} reference times ({:.3} to {:.3} s)",
             t.new_span.0,
             t.new_span.1,
@@ -87,8 +87,8 @@ fn print_table(args: &Args, c: &Comparison) {
             t.ref_span.1
         );
     }
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:<12} {:<11} {:>11} {:>11} {:>9} {:>9} {:>9}  status",
         "channel", "units", "range", "max |diff|", "at t (s)", "RMS/rng%", "max/rng%"
     );
@@ -106,7 +106,7 @@ fn print_table(args: &Args, c: &Comparison) {
             Some(u) => format!("{} (new {u})", s.units),
             None => s.units.clone(),
         };
-        println!(
+        outln!(
             "{:<12} {:<11} {:>11.4e} {:>11.4e} {:>9.3} {:>9.4} {:>9.4}  {status}",
             s.name,
             units,
@@ -118,14 +118,14 @@ fn print_table(args: &Args, c: &Comparison) {
         );
     }
     if shown < worst.len() {
-        println!("... {} more channels", worst.len() - shown);
+        outln!("... {} more channels", worst.len() - shown);
     }
     if !c.missing.is_empty() {
-        println!("missing in new file: {}", c.missing.join(", "));
+        outln!("missing in new file: {}", c.missing.join(", "));
     }
     if !c.extra.is_empty() {
-        println!("extra in new file: {}", c.extra.join(", "));
+        outln!("extra in new file: {}", c.extra.join(", "));
     }
-    println!();
-    println!("{}", c.summary());
+    outln!();
+    outln!("{}", c.summary());
 }

@@ -69,26 +69,26 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         reports.push(r);
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&to_json(&reports)).expect("JSON of numbers and strings"));
+        outln!("{}", serde_json::to_string_pretty(&to_json(&reports)).expect("JSON of numbers and strings"));
         return Ok(ExitCode::SUCCESS);
     }
     for r in &reports {
-        println!("{}: {} records, {:.3} s", r.file, r.records, r.duration_s);
-        print!("{:<12} {:<10} {:>11} {:>11} {:>11} {:>9} {:>11} {:>9}", "Channel", "Units", "Mean", "StdDev", "Min", "at (s)", "Max", "at (s)");
+        outln!("{}: {} records, {:.3} s", r.file, r.records, r.duration_s);
+        out!("{:<12} {:<10} {:>11} {:>11} {:>11} {:>9} {:>11} {:>9}", "Channel", "Units", "Mean", "StdDev", "Min", "at (s)", "Max", "at (s)");
         for m in &opts.wohler {
-            print!(" {:>11}", format!("DEL m={m}"));
+            out!(" {:>11}", format!("DEL m={m}"));
         }
-        println!();
+        outln!();
         for (name, c) in &r.channels {
             let s = &c.stats;
-            print!(
+            out!(
                 "{:<12} {:<10} {:>11.4e} {:>11.4e} {:>11.4e} {:>9.3} {:>11.4e} {:>9.3}",
                 name, c.units, s.mean, s.std, s.min, s.time_of_min, s.max, s.time_of_max
             );
             for (_, d) in &c.del {
-                print!(" {:>11.4e}", d);
+                out!(" {:>11.4e}", d);
             }
-            println!();
+            outln!();
         }
     }
     Ok(ExitCode::SUCCESS)

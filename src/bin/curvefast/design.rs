@@ -48,8 +48,8 @@ pub fn derive(a: DeriveArgs) -> curvefast::Result<ExitCode> {
         ..Recipe::default()
     };
     let d = scaled_deck::derive_deck(&a.base, &recipe, &a.out, &a.name, &scaled_deck::PerfGrid::default())?;
-    print!("{}", d.report);
-    println!("\nwrote {} (torsion DOF off, as the dissertation) and {} (on)", d.fst.display(), d.fst_torsion.display());
+    out!("{}", d.report);
+    outln!("\nwrote {} (torsion DOF off, as the dissertation) and {} (on)", d.fst.display(), d.fst_torsion.display());
     Ok(ExitCode::SUCCESS)
 }
 
@@ -83,17 +83,17 @@ pub fn perf(a: PerfArgs) -> curvefast::Result<ExitCode> {
     let out = a.out.unwrap_or_else(|| a.deck.with_file_name(format!("{stem}_Cp_Ct_Cq.txt")));
     std::fs::write(&out, s.rosco_text(&stem)).map_err(|e| curvefast::Error::io(&out, e))?;
     let (cp, l, p) = s.cp_max();
-    println!("{}: Cp_max {cp:.4} at tip-speed ratio {l:.2}, pitch {p:.2} deg (steady BEM, rigid rotor, {} m/s)", a.deck.display(), a.wind);
+    outln!("{}: Cp_max {cp:.4} at tip-speed ratio {l:.2}, pitch {p:.2} deg (steady BEM, rigid rotor, {} m/s)", a.deck.display(), a.wind);
     if let Some(t) = s.tilt_ignored {
-        println!("  (level shaft: the deck's {t:.1} deg shaft tilt is not modelled)");
+        outln!("  (level shaft: the deck's {t:.1} deg shaft tilt is not modelled)");
     }
     let fst = curvefast::input::fst::PrimaryFile::read(&a.deck)?;
     if fst.VSContrl == 1 {
         let rated = fst.VS_RtGnSp / controller::RPM;
         let law = controller::torque_law(&s, fst.GBRatio, rated, fst.VS_RtTq);
-        println!("  k = 0.5 rho pi R^5 Cp_max / lambda^3 / N^3 = {:.6} N m/rpm^2 (deck VS_Rgn2K {:.6})", law.k_rpm2, fst.VS_Rgn2K * controller::RPM * controller::RPM);
-        println!("  with the deck's VS_RtTq {:.2} N m at {:.1} rpm: VS_SlPc {:.4} %, region 2 ends at {:.1} rpm", law.rated_torque, rated, law.slip_pct, law.transition_rpm);
+        outln!("  k = 0.5 rho pi R^5 Cp_max / lambda^3 / N^3 = {:.6} N m/rpm^2 (deck VS_Rgn2K {:.6})", law.k_rpm2, fst.VS_Rgn2K * controller::RPM * controller::RPM);
+        outln!("  with the deck's VS_RtTq {:.2} N m at {:.1} rpm: VS_SlPc {:.4} %, region 2 ends at {:.1} rpm", law.rated_torque, rated, law.slip_pct, law.transition_rpm);
     }
-    println!("wrote {}", out.display());
+    outln!("wrote {}", out.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -5,6 +5,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+#[macro_use]
+mod out;
+
 mod aep;
 mod bench;
 mod check;
@@ -62,22 +65,7 @@ enum Command {
 const SUBCOMMANDS: &[&str] =
     &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "turbsim", "help"];
 
-/// Output into a closed pipe (`curvefast ... | head`) ends the program quietly with status 0,
-/// as ripgrep does, instead of the panic `println!` raises on EPIPE (Rust ignores SIGPIPE).
-fn quiet_on_broken_pipe() {
-    let default = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let p = info.payload();
-        let msg = p.downcast_ref::<String>().map(String::as_str).or_else(|| p.downcast_ref::<&str>().copied()).unwrap_or("");
-        if msg.starts_with("failed printing to std") && msg.contains("Broken pipe") {
-            std::process::exit(0);
-        }
-        default(info)
-    }));
-}
-
 fn main() -> ExitCode {
-    quiet_on_broken_pipe();
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
         .format_timestamp(None)
         .format_target(false)

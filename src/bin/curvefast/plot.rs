@@ -90,7 +90,7 @@ fn write(args: &Args, fig: Figure) -> curvefast::Result<ExitCode> {
             _ => return Err(curvefast::Error::Unsupported(format!("{}: the output must end in .svg or .png", o.display()))),
         };
         std::fs::write(o, bytes).map_err(|e| curvefast::Error::io(o, e))?;
-        println!("wrote {}", o.display());
+        outln!("wrote {}", o.display());
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -102,7 +102,7 @@ impl TestScore {
     /// held to the chaotic rule and those beyond their tolerance.
     fn print(&self, label: &str) {
         match (self.rms, self.max) {
-            (Some(r), Some(m)) => println!(
+            (Some(r), Some(m)) => outln!(
                 "{label} {:<5}  RMS {:>8.4}% ({})  max {:>8.4}% ({})  {} channels",
                 self.status,
                 100.0 * r,
@@ -111,13 +111,13 @@ impl TestScore {
                 self.max_channel.as_deref().unwrap_or(""),
                 self.channels
             ),
-            _ => println!("{}  {:<5}  {}", self.test, self.status, self.message.as_deref().unwrap_or("")),
+            _ => outln!("{}  {:<5}  {}", self.test, self.status, self.message.as_deref().unwrap_or("")),
         }
         if !self.loosened.is_empty() {
-            println!("        2% RMS / 10% max (chaotic): {}", self.loosened.join(", "));
+            outln!("        2% RMS / 10% max (chaotic): {}", self.loosened.join(", "));
         }
         if !self.failing.is_empty() {
-            println!("        beyond tolerance: {}", self.failing.join(", "));
+            outln!("        beyond tolerance: {}", self.failing.join(", "));
         }
     }
 }
@@ -227,9 +227,9 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
 
     let rule = load_rule(&args, &root)?;
     if !args.json {
-        println!("tolerance: 1% RMS / 5% max of range; 2% / 10% on the chaotic channels of Tests 07-09 listed in {}", rule.path.display());
+        outln!("tolerance: 1% RMS / 5% max of range; 2% / 10% on the chaotic channels of Tests 07-09 listed in {}", rule.path.display());
         for p in rule.provenance.iter().filter(|p| p.starts_with("written by") || p.starts_with("ensemble")) {
-            println!("  ({p})");
+            outln!("  ({p})");
         }
     }
     let mut scores = Vec::new();
@@ -271,7 +271,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         std::fs::remove_dir_all(&scratch).ok();
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&scores).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&scores).unwrap_or_default());
     }
     Ok(if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS })
 }
@@ -299,7 +299,7 @@ fn ensembles(tests: &[u32], scratch: &Path, refs: &Path, opts: &EnsembleOptions,
             Err(e) => {
                 failed = true;
                 if !json {
-                    println!("{name}  error  {e}");
+                    outln!("{name}  error  {e}");
                 }
                 entries.push(Entry { test: name, ensemble: None, message: Some(e.to_string()) });
             }
@@ -313,7 +313,7 @@ fn ensembles(tests: &[u32], scratch: &Path, refs: &Path, opts: &EnsembleOptions,
         }
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&entries).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&entries).unwrap_or_default());
     }
     if let Some(path) = write {
         let done: Vec<(u32, &Ensemble)> =
@@ -336,7 +336,7 @@ fn ensembles(tests: &[u32], scratch: &Path, refs: &Path, opts: &EnsembleOptions,
         let c = Classification::from_ensembles(&done, provenance);
         std::fs::write(path, c.render()).map_err(|e| curvefast::Error::io(path, e))?;
         if !json {
-            println!("{} chaotic channels written to {}", c.channels.len(), path.display());
+            outln!("{} chaotic channels written to {}", c.channels.len(), path.display());
         }
     }
     Ok(if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS })
@@ -358,9 +358,9 @@ fn spread(s: Option<Spread>) -> String {
 
 fn print_ensemble(name: &str, what: &str, en: &Ensemble, chaotic: f64) {
     let n = en.members.len();
-    println!("{name}  the unperturbed run and {n} members, {what}, {} channels", en.channels.len());
+    outln!("{name}  the unperturbed run and {n} members, {what}, {} channels", en.channels.len());
     if let Some(b) = &en.base {
-        println!(
+        outln!(
             "  unperturbed vs reference    RMS {} ({})  max {} ({})  {}",
             pc(b.rms),
             b.rms_channel,
@@ -368,7 +368,7 @@ fn print_ensemble(name: &str, what: &str, en: &Ensemble, chaotic: f64) {
             b.max_channel,
             if b.pass { "pass" } else { "fail" }
         );
-        println!(
+        outln!(
             "  members vs reference        worst RMS min/median/max {}  worst max {}  {} of {n} pass; {} below the unperturbed RMS",
             spread(en.member_rms()),
             spread(en.member_max()),
@@ -377,15 +377,15 @@ fn print_ensemble(name: &str, what: &str, en: &Ensemble, chaotic: f64) {
         );
     }
     let runs = n + 1;
-    println!(
+    outln!(
         "  member vs member ({} pairs)  worst RMS min/median/max {}  worst max {}",
         runs * (runs - 1) / 2,
         spread(Some(en.pair_rms)),
         spread(Some(en.pair_max))
     );
     match en.part_time() {
-        (0, _) => println!("  no member parted from the unperturbed run (by {} of range)", pc(en.options.part_at)),
-        (p, t) => println!(
+        (0, _) => outln!("  no member parted from the unperturbed run (by {} of range)", pc(en.options.part_at)),
+        (p, t) => outln!(
             "  {p} of {n} members parted from the unperturbed run (by {} of range) at t = min/median/max {} s (rows from {:.3} s)",
             pc(en.options.part_at),
             t.map(|t| format!("{:.3} / {:.3} / {:.3}", t.min, t.median, t.max)).unwrap_or_default(),
@@ -394,11 +394,11 @@ fn print_ensemble(name: &str, what: &str, en: &Ensemble, chaotic: f64) {
     }
     let ch = en.chaotic(chaotic);
     if ch.is_empty() {
-        println!("  no chaotic channel (median member-vs-member RMS above {})", pc(chaotic));
+        outln!("  no chaotic channel (median member-vs-member RMS above {})", pc(chaotic));
     } else {
-        println!("  chaotic channels (median member-vs-member RMS above {}): median RMS / largest max, member vs member | members vs reference, median RMS", pc(chaotic));
+        outln!("  chaotic channels (median member-vs-member RMS above {}): median RMS / largest max, member vs member | members vs reference, median RMS", pc(chaotic));
         for c in ch {
-            println!(
+            outln!(
                 "    {:<10} {:>9} / {:>9} | {:>9}",
                 c.name,
                 pc(c.pair_rms.median),

@@ -59,7 +59,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         r => r?,
     };
     let r = &outcome.report;
-    println!(
+    outln!(
         "{}: {:.3} s simulated in {:.3} s ({:.1}x real time), {} rows written to {}",
         args.deck.display(),
         r.simulated,

@@ -54,7 +54,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     if args.list {
         for c in &plan.cases {
             let done = if study::is_finished(&s, &plan, c) { "done" } else { "" };
-            println!("{:>5}  {:<40} {:>6}  {:<8} {done}", c.index, plan.variants[c.variant].id, c.speed, c.seed);
+            outln!("{:>5}  {:<40} {:>6}  {:<8} {done}", c.index, plan.variants[c.variant].id, c.speed, c.seed);
         }
         return Ok(ExitCode::SUCCESS);
     }
@@ -62,8 +62,8 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         let exe = std::env::current_exe().map_err(|e| curvefast::Error::io(std::path::Path::new("curvefast"), e))?;
         let opts = slurm::SlurmOptions { exe, partition: args.partition.clone(), time: args.time.clone(), extra: Vec::new() };
         let submit = slurm::write_scripts(&s, plan.cases.len(), &opts)?;
-        println!("{} cases; Slurm scripts in {}", plan.cases.len(), submit.parent().map(|p| p.display().to_string()).unwrap_or_default());
-        println!("submit with: {}", submit.display());
+        outln!("{} cases; Slurm scripts in {}", plan.cases.len(), submit.parent().map(|p| p.display().to_string()).unwrap_or_default());
+        outln!("submit with: {}", submit.display());
         return Ok(ExitCode::SUCCESS);
     }
     if let Some(n) = args.case {
@@ -80,12 +80,12 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         };
         quiet_logs();
         if !args.force && study::is_finished(&s, &plan, case) {
-            println!("case {n} ({}) already finished", case.dir.display());
+            outln!("case {n} ({}) already finished", case.dir.display());
             return Ok(ExitCode::SUCCESS);
         }
         let st = study::run_case(&s, &plan, case);
         return Ok(if st.ok {
-            println!("case {n} finished in {:.1} s: {}", st.seconds, case.dir.display());
+            outln!("case {n} finished in {:.1} s: {}", st.seconds, case.dir.display());
             ExitCode::SUCCESS
         } else {
             eprintln!("case {n} failed: {}", st.reason.unwrap_or_default());
@@ -97,16 +97,16 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     }
     let summary = study::collect(&s, &plan);
     let files = summary.write(&s, &plan)?;
-    print!("{}", summary.table());
+    out!("{}", summary.table());
     if !derivations.is_empty() {
         let text = study::decks::derivations_text(&derivations);
         let p = s.out_dir.join("derivations.txt");
         std::fs::write(&p, &text).map_err(|e| curvefast::Error::io(&p, e))?;
-        print!("{text}");
-        println!("wrote {}", p.display());
+        out!("{text}");
+        outln!("wrote {}", p.display());
     }
     for f in &files {
-        println!("wrote {}", f.display());
+        outln!("wrote {}", f.display());
     }
     if summary.failures.is_empty() {
         Ok(ExitCode::SUCCESS)

@@ -30,7 +30,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         t0.elapsed().as_secs_f64()
     );
     for f in &out.files {
-        println!("{}", f.display());
+        outln!("{}", f.display());
     }
     Ok(ExitCode::SUCCESS)
 }

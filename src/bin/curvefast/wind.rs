@@ -111,14 +111,14 @@ pub fn crunch(files: &[PathBuf], json: bool) -> curvefast::Result<()> {
             continue;
         }
         let at = h.point.map(|(y, z)| format!(", hub point y = {y:.2} m, z = {z:.2} m")).unwrap_or_default();
-        println!("{}: {} samples at {} s{at}", f.display(), h.comps[0].1.len(), h.dt);
-        println!("{:<10} {:>11} {:>11} {:>9} {:>9} {:>9}", "Component", "Mean", "StdDev", "TI (%)", "Skewness", "Kurtosis");
+        outln!("{}: {} samples at {} s{at}", f.display(), h.comps[0].1.len(), h.dt);
+        outln!("{:<10} {:>11} {:>11} {:>9} {:>9} {:>9}", "Component", "Mean", "StdDev", "TI (%)", "Skewness", "Kurtosis");
         for s in &st {
-            println!("{:<10} {:>11.4} {:>11.4} {:>9.3} {:>9.4} {:>9.4}", s.name, s.mean, s.std, 100.0 * s.ti, s.skewness, s.kurtosis);
+            outln!("{:<10} {:>11.4} {:>11.4} {:>9.3} {:>9.4} {:>9.4}", s.name, s.mean, s.std, 100.0 * s.ti, s.skewness, s.kurtosis);
         }
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&serde_json::Value::Array(all)).expect("JSON of numbers"));
+        outln!("{}", serde_json::to_string_pretty(&serde_json::Value::Array(all)).expect("JSON of numbers"));
     }
     Ok(())
 }
