@@ -435,34 +435,6 @@ pub struct PrimaryFile {
     pub revision: DeckRevision,
 }
 
-/// Range and sign checks in the words FAST uses.
-struct Chk<'t, 'a> {
-    t: &'t Tracked<'a>,
-}
-
-impl Chk<'_, '_> {
-    fn fail(&self, name: &str, msg: impl Into<String>) -> InputError {
-        self.t.invalid(name, msg)
-    }
-    fn ok(&self, cond: bool, name: &str, msg: &str, v: impl std::fmt::Display) -> Result<(), InputError> {
-        if cond {
-            Ok(())
-        } else {
-            Err(self.fail(name, format!("{msg}, found {v}")))
-        }
-    }
-    fn nonneg(&self, v: f64, name: &str) -> Result<(), InputError> {
-        self.ok(v >= 0.0, name, "must not be negative", v)
-    }
-    fn positive(&self, v: f64, name: &str) -> Result<(), InputError> {
-        self.ok(v > 0.0, name, "must be greater than 0", v)
-    }
-    /// -180 < v <= 180.
-    fn angle180(&self, v: f64, name: &str) -> Result<(), InputError> {
-        self.ok(v > -180.0 && v <= 180.0, name, "must be greater than -180 and less than or equal to 180", v)
-    }
-}
-
 impl PrimaryFile {
     /// Reads and checks a primary file (`GetPrimary`), converting units as `Input()` does.
     pub fn read(path: &Path) -> Result<Self, InputError> {

@@ -150,24 +150,6 @@ pub struct FurlFile {
     pub SubAxInd: bool,
 }
 
-fn check(t: &Tracked<'_>, ok: bool, name: &str, msg: &str, v: impl std::fmt::Display) -> Result<(), InputError> {
-    if ok {
-        Ok(())
-    } else {
-        Err(t.invalid(name, format!("{msg}, found {v}")))
-    }
-}
-
-fn angle180(t: &Tracked<'_>, v: f64, name: &str) -> Result<(), InputError> {
-    check(
-        t,
-        v > -180.0 && v <= 180.0,
-        name,
-        "must be greater than -180 and less than or equal to 180",
-        v,
-    )
-}
-
 impl FurlFile {
     /// Reads and checks a furling file (`GetFurl`).
     pub fn read(path: &Path) -> Result<Self, InputError> {
@@ -192,13 +174,13 @@ impl FurlFile {
         let TFrlDOF = t.logical("TFrlDOF")?;
         t.com("initial conditions (cont)")?;
         let rotfurl = t.real("RotFurl")?;
-        angle180(&t, rotfurl, "RotFurl")?;
+        t.angle180(rotfurl, "RotFurl")?;
         let tailfurl = t.real("TailFurl")?;
-        angle180(&t, tailfurl, "TailFurl")?;
+        t.angle180(tailfurl, "TailFurl")?;
         t.com("turbine configuration (cont)")?;
         let Yaw2Shft = t.real("Yaw2Shft")?;
         let shftskew = t.real("ShftSkew")?;
-        check(&t, (-15.0..=15.0).contains(&shftskew), "ShftSkew", "must be between -15 and 15 (inclusive): it skews the shaft a few degrees from the zero-yaw position and must not replace the yaw angle", shftskew)?;
+        t.check((-15.0..=15.0).contains(&shftskew), "ShftSkew", "must be between -15 and 15 (inclusive): it skews the shaft a few degrees from the zero-yaw position and must not replace the yaw angle", shftskew)?;
         let RFrlCMxn = t.real("RFrlCMxn")?;
         let RFrlCMyn = t.real("RFrlCMyn")?;
         let RFrlCMzn = t.real("RFrlCMzn")?;
@@ -230,26 +212,22 @@ impl FurlFile {
         let TFinCPyn = t.real("TFinCPyn")?;
         let TFinCPzn = t.real("TFinCPzn")?;
         let tfinskew = t.real("TFinSkew")?;
-        angle180(&t, tfinskew, "TFinSkew")?;
+        t.angle180(tfinskew, "TFinSkew")?;
         let tfintilt = t.real("TFinTilt")?;
-        check(
-            &t,
-            (-90.0..=90.0).contains(&tfintilt),
+        t.check((-90.0..=90.0).contains(&tfintilt),
             "TFinTilt",
             "must be between -90 and 90 (inclusive)",
             tfintilt,
         )?;
         let tfinbank = t.real("TFinBank")?;
-        angle180(&t, tfinbank, "TFinBank")?;
+        t.angle180(tfinbank, "TFinBank")?;
         let RFrlPntxn = t.real("RFrlPntxn")?;
         let RFrlPntyn = t.real("RFrlPntyn")?;
         let RFrlPntzn = t.real("RFrlPntzn")?;
         let rfrlskew = t.real("RFrlSkew")?;
-        angle180(&t, rfrlskew, "RFrlSkew")?;
+        t.angle180(rfrlskew, "RFrlSkew")?;
         let rfrltilt = t.real("RFrlTilt")?;
-        check(
-            &t,
-            (-90.0..=90.0).contains(&rfrltilt),
+        t.check((-90.0..=90.0).contains(&rfrltilt),
             "RFrlTilt",
             "must be between -90 and 90 (inclusive)",
             rfrltilt,
@@ -258,106 +236,34 @@ impl FurlFile {
         let TFrlPntyn = t.real("TFrlPntyn")?;
         let TFrlPntzn = t.real("TFrlPntzn")?;
         let tfrlskew = t.real("TFrlSkew")?;
-        angle180(&t, tfrlskew, "TFrlSkew")?;
+        t.angle180(tfrlskew, "TFrlSkew")?;
         let tfrltilt = t.real("TFrlTilt")?;
-        check(
-            &t,
-            (-90.0..=90.0).contains(&tfrltilt),
+        t.check((-90.0..=90.0).contains(&tfrltilt),
             "TFrlTilt",
             "must be between -90 and 90 (inclusive)",
             tfrltilt,
         )?;
         t.com("mass and inertia (cont)")?;
         let RFrlMass = t.real("RFrlMass")?;
-        check(&t, RFrlMass >= 0.0, "RFrlMass", "must not be negative", RFrlMass)?;
+        t.check(RFrlMass >= 0.0, "RFrlMass", "must not be negative", RFrlMass)?;
         let BoomMass = t.real("BoomMass")?;
-        check(&t, BoomMass >= 0.0, "BoomMass", "must not be negative", BoomMass)?;
+        t.check(BoomMass >= 0.0, "BoomMass", "must not be negative", BoomMass)?;
         let TFinMass = t.real("TFinMass")?;
-        check(&t, TFinMass >= 0.0, "TFinMass", "must not be negative", TFinMass)?;
+        t.check(TFinMass >= 0.0, "TFinMass", "must not be negative", TFinMass)?;
         let RFrlIner = t.real("RFrlIner")?;
-        check(&t, RFrlIner >= 0.0, "RFrlIner", "must not be negative", RFrlIner)?;
+        t.check(RFrlIner >= 0.0, "RFrlIner", "must not be negative", RFrlIner)?;
         let TFrlIner = t.real("TFrlIner")?;
-        check(&t, TFrlIner >= 0.0, "TFrlIner", "must not be negative", TFrlIner)?;
+        t.check(TFrlIner >= 0.0, "TFrlIner", "must not be negative", TFrlIner)?;
         t.com("rotor-furl")?;
-        let RFrlMod = t.int32("RFrlMod")?;
-        check(&t, (0..=2).contains(&RFrlMod), "RFrlMod", "must be 0, 1, or 2", RFrlMod)?;
-        let RFrlSpr = t.real("RFrlSpr")?;
-        check(&t, RFrlSpr >= 0.0, "RFrlSpr", "must not be negative", RFrlSpr)?;
-        let RFrlDmp = t.real("RFrlDmp")?;
-        check(&t, RFrlDmp >= 0.0, "RFrlDmp", "must not be negative", RFrlDmp)?;
-        let RFrlCDmp = t.real("RFrlCDmp")?;
-        check(&t, RFrlCDmp >= 0.0, "RFrlCDmp", "must not be negative", RFrlCDmp)?;
-        let rfrlussp = t.real("RFrlUSSP")?;
-        angle180(&t, rfrlussp, "RFrlUSSP")?;
-        let rfrldssp = t.real("RFrlDSSP")?;
-        check(
-            &t,
-            rfrldssp > -180.0 && rfrldssp <= rfrlussp,
-            "RFrlDSSP",
-            "must be greater than -180 and less than or equal to RFrlUSSP",
-            rfrldssp,
-        )?;
-        let RFrlUSSpr = t.real("RFrlUSSpr")?;
-        check(&t, RFrlUSSpr >= 0.0, "RFrlUSSpr", "must not be negative", RFrlUSSpr)?;
-        let RFrlDSSpr = t.real("RFrlDSSpr")?;
-        check(&t, RFrlDSSpr >= 0.0, "RFrlDSSpr", "must not be negative", RFrlDSSpr)?;
-        let rfrlusdp = t.real("RFrlUSDP")?;
-        angle180(&t, rfrlusdp, "RFrlUSDP")?;
-        let rfrldsdp = t.real("RFrlDSDP")?;
-        check(
-            &t,
-            rfrldsdp > -180.0 && rfrldsdp <= rfrlusdp,
-            "RFrlDSDP",
-            "must be greater than -180 and less than or equal to RFrlUSDP",
-            rfrldsdp,
-        )?;
-        let RFrlUSDmp = t.real("RFrlUSDmp")?;
-        check(&t, RFrlUSDmp >= 0.0, "RFrlUSDmp", "must not be negative", RFrlUSDmp)?;
-        let RFrlDSDmp = t.real("RFrlDSDmp")?;
-        check(&t, RFrlDSDmp >= 0.0, "RFrlDSDmp", "must not be negative", RFrlDSDmp)?;
+        let r = furl_spring_damper(&mut t, "RFrl")?;
         t.com("tail-furl")?;
-        let TFrlMod = t.int32("TFrlMod")?;
-        check(&t, (0..=2).contains(&TFrlMod), "TFrlMod", "must be 0, 1, or 2", TFrlMod)?;
-        let TFrlSpr = t.real("TFrlSpr")?;
-        check(&t, TFrlSpr >= 0.0, "TFrlSpr", "must not be negative", TFrlSpr)?;
-        let TFrlDmp = t.real("TFrlDmp")?;
-        check(&t, TFrlDmp >= 0.0, "TFrlDmp", "must not be negative", TFrlDmp)?;
-        let TFrlCDmp = t.real("TFrlCDmp")?;
-        check(&t, TFrlCDmp >= 0.0, "TFrlCDmp", "must not be negative", TFrlCDmp)?;
-        let tfrlussp = t.real("TFrlUSSP")?;
-        angle180(&t, tfrlussp, "TFrlUSSP")?;
-        let tfrldssp = t.real("TFrlDSSP")?;
-        check(
-            &t,
-            tfrldssp > -180.0 && tfrldssp <= tfrlussp,
-            "TFrlDSSP",
-            "must be greater than -180 and less than or equal to TFrlUSSP",
-            tfrldssp,
-        )?;
-        let TFrlUSSpr = t.real("TFrlUSSpr")?;
-        check(&t, TFrlUSSpr >= 0.0, "TFrlUSSpr", "must not be negative", TFrlUSSpr)?;
-        let TFrlDSSpr = t.real("TFrlDSSpr")?;
-        check(&t, TFrlDSSpr >= 0.0, "TFrlDSSpr", "must not be negative", TFrlDSSpr)?;
-        let tfrlusdp = t.real("TFrlUSDP")?;
-        angle180(&t, tfrlusdp, "TFrlUSDP")?;
-        let tfrldsdp = t.real("TFrlDSDP")?;
-        check(
-            &t,
-            tfrldsdp > -180.0 && tfrldsdp <= tfrlusdp,
-            "TFrlDSDP",
-            "must be greater than -180 and less than or equal to TFrlUSDP",
-            tfrldsdp,
-        )?;
-        let TFrlUSDmp = t.real("TFrlUSDmp")?;
-        check(&t, TFrlUSDmp >= 0.0, "TFrlUSDmp", "must not be negative", TFrlUSDmp)?;
-        let TFrlDSDmp = t.real("TFrlDSDmp")?;
-        check(&t, TFrlDSDmp >= 0.0, "TFrlDSDmp", "must not be negative", TFrlDSDmp)?;
+        let tf = furl_spring_damper(&mut t, "TFrl")?;
         t.com("tail fin aerodynamics")?;
         let TFinMod = t.int32("TFinMod")?;
-        check(&t, (0..=2).contains(&TFinMod), "TFinMod", "must be 0, 1, or 2", TFinMod)?;
+        t.check((0..=2).contains(&TFinMod), "TFinMod", "must be 0, 1, or 2", TFinMod)?;
         let TFinNFoil = t.int32("TFinNFoil")?;
         let TFinArea = t.real("TFinArea")?;
-        check(&t, TFinArea >= 0.0, "TFinArea", "must not be negative", TFinArea)?;
+        t.check(TFinArea >= 0.0, "TFinArea", "must not be negative", TFinArea)?;
         let SubAxInd = t.logical("SubAxInd")?;
         Ok(FurlFile {
             path: src.path.clone(),
@@ -400,30 +306,30 @@ impl FurlFile {
             TFinMass,
             RFrlIner,
             TFrlIner,
-            RFrlMod,
-            RFrlSpr,
-            RFrlDmp,
-            RFrlCDmp,
-            RFrlUSSP: rfrlussp * D2R,
-            RFrlDSSP: rfrldssp * D2R,
-            RFrlUSSpr,
-            RFrlDSSpr,
-            RFrlUSDP: rfrlusdp * D2R,
-            RFrlDSDP: rfrldsdp * D2R,
-            RFrlUSDmp,
-            RFrlDSDmp,
-            TFrlMod,
-            TFrlSpr,
-            TFrlDmp,
-            TFrlCDmp,
-            TFrlUSSP: tfrlussp * D2R,
-            TFrlDSSP: tfrldssp * D2R,
-            TFrlUSSpr,
-            TFrlDSSpr,
-            TFrlUSDP: tfrlusdp * D2R,
-            TFrlDSDP: tfrldsdp * D2R,
-            TFrlUSDmp,
-            TFrlDSDmp,
+            RFrlMod: r.Mod,
+            RFrlSpr: r.Spr,
+            RFrlDmp: r.Dmp,
+            RFrlCDmp: r.CDmp,
+            RFrlUSSP: r.USSP * D2R,
+            RFrlDSSP: r.DSSP * D2R,
+            RFrlUSSpr: r.USSpr,
+            RFrlDSSpr: r.DSSpr,
+            RFrlUSDP: r.USDP * D2R,
+            RFrlDSDP: r.DSDP * D2R,
+            RFrlUSDmp: r.USDmp,
+            RFrlDSDmp: r.DSDmp,
+            TFrlMod: tf.Mod,
+            TFrlSpr: tf.Spr,
+            TFrlDmp: tf.Dmp,
+            TFrlCDmp: tf.CDmp,
+            TFrlUSSP: tf.USSP * D2R,
+            TFrlDSSP: tf.DSSP * D2R,
+            TFrlUSSpr: tf.USSpr,
+            TFrlDSSpr: tf.DSSpr,
+            TFrlUSDP: tf.USDP * D2R,
+            TFrlDSDP: tf.DSDP * D2R,
+            TFrlUSDmp: tf.USDmp,
+            TFrlDSDmp: tf.DSDmp,
             TFinMod,
             TFinNFoil,
             TFinArea,
@@ -435,6 +341,54 @@ impl FurlFile {
     pub fn error(&self, name: &str, message: impl Into<String>) -> InputError {
         InputError::invalid(&self.path, self.lines.find(name), name, message)
     }
+}
+
+/// One furl spring/damper section of `GetFurl` ("Rotor-Furl" with `p` = `RFrl`, "Tail-Furl"
+/// with `TFrl`: the same twelve lines); stop positions in degrees as read.
+#[allow(non_snake_case)]
+struct SpringDamper {
+    Mod: i32,
+    Spr: f64,
+    Dmp: f64,
+    CDmp: f64,
+    USSP: f64,
+    DSSP: f64,
+    USSpr: f64,
+    DSSpr: f64,
+    USDP: f64,
+    DSDP: f64,
+    USDmp: f64,
+    DSDmp: f64,
+}
+
+/// FAST `GetFurl`: the spring/damper lines `{p}Mod` .. `{p}DSDmp`, checked in FAST's order.
+fn furl_spring_damper(t: &mut Tracked<'_>, p: &str) -> Result<SpringDamper, InputError> {
+    let name = |v: &str| format!("{p}{v}");
+    let md = t.int32(&name("Mod"))?;
+    t.check((0..=2).contains(&md), &name("Mod"), "must be 0, 1, or 2", md)?;
+    let nonneg = |t: &mut Tracked<'_>, v: &str| -> Result<f64, InputError> {
+        let x = t.real(&name(v))?;
+        t.check(x >= 0.0, &name(v), "must not be negative", x)?;
+        Ok(x)
+    };
+    let Spr = nonneg(t, "Spr")?;
+    let Dmp = nonneg(t, "Dmp")?;
+    let CDmp = nonneg(t, "CDmp")?;
+    let stop = |t: &mut Tracked<'_>, up: &str, down: &str| -> Result<(f64, f64), InputError> {
+        let u = t.real(&name(up))?;
+        t.angle180(u, &name(up))?;
+        let d = t.real(&name(down))?;
+        let msg = format!("must be greater than -180 and less than or equal to {}", name(up));
+        t.check(d > -180.0 && d <= u, &name(down), &msg, d)?;
+        Ok((u, d))
+    };
+    let (USSP, DSSP) = stop(t, "USSP", "DSSP")?;
+    let USSpr = nonneg(t, "USSpr")?;
+    let DSSpr = nonneg(t, "DSSpr")?;
+    let (USDP, DSDP) = stop(t, "USDP", "DSDP")?;
+    let USDmp = nonneg(t, "USDmp")?;
+    let DSDmp = nonneg(t, "DSDmp")?;
+    Ok(SpringDamper { Mod: md, Spr, Dmp, CDmp, USSP, DSSP, USSpr, DSSpr, USDP, DSDP, USDmp, DSDmp })
 }
 
 #[cfg(test)]

@@ -735,6 +735,30 @@ impl<'a> Tracked<'a> {
         let line = self.lines.find(name).unwrap_or(self.cur.last_line_no().max(1));
         InputError::invalid(self.cur.path(), Some(line), name, message)
     }
+
+    /// FAST's range checks: `Ok` when `ok`, else "`msg`, found `v`" about `name`.
+    pub fn check(&self, ok: bool, name: &str, msg: &str, v: impl std::fmt::Display) -> Result<(), InputError> {
+        if ok {
+            Ok(())
+        } else {
+            Err(self.invalid(name, format!("{msg}, found {v}")))
+        }
+    }
+
+    /// `v >= 0`, in FAST's words.
+    pub fn nonneg(&self, v: f64, name: &str) -> Result<(), InputError> {
+        self.check(v >= 0.0, name, "must not be negative", v)
+    }
+
+    /// `v > 0`, in FAST's words.
+    pub fn positive(&self, v: f64, name: &str) -> Result<(), InputError> {
+        self.check(v > 0.0, name, "must be greater than 0", v)
+    }
+
+    /// -180 < `v` <= 180, in FAST's words.
+    pub fn angle180(&self, v: f64, name: &str) -> Result<(), InputError> {
+        self.check(v > -180.0 && v <= 180.0, name, "must be greater than -180 and less than or equal to 180", v)
+    }
 }
 
 #[cfg(test)]

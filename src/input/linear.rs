@@ -64,14 +64,6 @@ pub struct LinearFile {
     pub Disturbnc: Vec<i64>,
 }
 
-fn check(t: &Tracked<'_>, ok: bool, name: &str, msg: &str, v: impl std::fmt::Display) -> Result<(), InputError> {
-    if ok {
-        Ok(())
-    } else {
-        Err(t.invalid(name, format!("{msg}, found {v}")))
-    }
-}
-
 impl LinearFile {
     /// Reads and checks a linearization file (`GetLin`) for the deck described by `ctx`.
     pub fn read(path: &Path, ctx: &LinContext) -> Result<Self, InputError> {
@@ -93,7 +85,7 @@ impl LinearFile {
         if CalcStdy {
             if ctx.GenDOF {
                 let v = t.int32("TrimCase")?;
-                check(&t, (1..=3).contains(&v), "TrimCase", "must be 1, 2, or 3", v)?;
+                t.check((1..=3).contains(&v), "TrimCase", "must be 1, 2, or 3", v)?;
                 if v == 3 && !equal_pitch {
                     return Err(t.invalid(
                         "TrimCase",
@@ -105,9 +97,9 @@ impl LinearFile {
                 t.skip_var("TrimCase")?;
             }
             let d = t.real("DispTol")?;
-            check(&t, d > 0.0, "DispTol", "must be greater than 0", d)?;
+            t.check(d > 0.0, "DispTol", "must be greater than 0", d)?;
             let v = t.real("VelTol")?;
-            check(&t, v > 0.0, "VelTol", "must be greater than 0", v)?;
+            t.check(v > 0.0, "VelTol", "must be greater than 0", v)?;
             DispTol = Some(d);
             VelTol = Some(v);
         } else {
@@ -118,25 +110,21 @@ impl LinearFile {
 
         t.com("Model linearization")?;
         let na = t.int("NAzimStep")?;
-        check(&t, na > 0, "NAzimStep", "must be greater than 0", na)?;
+        t.check(na > 0, "NAzimStep", "must be greater than 0", na)?;
         let MdlOrder = t.int32("MdlOrder")?;
-        check(&t, (1..=2).contains(&MdlOrder), "MdlOrder", "must be 1 or 2", MdlOrder)?;
+        t.check((1..=2).contains(&MdlOrder), "MdlOrder", "must be 1 or 2", MdlOrder)?;
 
         t.com("Inputs and disturbances")?;
         let max_in: i64 = if ctx.NumBl == 3 { 7 } else { 6 };
         let ni = t.int("NInputs")?;
-        check(
-            &t,
-            (0..=max_in).contains(&ni),
+        t.check((0..=max_in).contains(&ni),
             "NInputs",
             &format!("must be between 0 and {max_in} (inclusive) for a {}-blader", ctx.NumBl),
             ni,
         )?;
         let CntrlInpt = t.int_row("CntrlInpt", ni as usize)?;
         for (i, &c) in CntrlInpt.iter().enumerate() {
-            check(
-                &t,
-                (1..=max_in).contains(&c),
+            t.check((1..=max_in).contains(&c),
                 "CntrlInpt",
                 &format!("values must be between 1 and {max_in} (inclusive) for a {}-blader", ctx.NumBl),
                 c,
@@ -155,7 +143,7 @@ impl LinearFile {
             }
         }
         let nd = t.int("NDisturbs")?;
-        check(&t, (0..=7).contains(&nd), "NDisturbs", "must be between 0 and 7 (inclusive)", nd)?;
+        t.check((0..=7).contains(&nd), "NDisturbs", "must be between 0 and 7 (inclusive)", nd)?;
         if nd > 0 && !ctx.CompAero {
             return Err(t.invalid(
                 "NDisturbs",
@@ -164,7 +152,7 @@ impl LinearFile {
         }
         let Disturbnc = t.int_row("Disturbnc", nd as usize)?;
         for (i, &d) in Disturbnc.iter().enumerate() {
-            check(&t, (1..=7).contains(&d), "Disturbnc", "values must be between 1 and 7 (inclusive)", d)?;
+            t.check((1..=7).contains(&d), "Disturbnc", "values must be between 1 and 7 (inclusive)", d)?;
             if Disturbnc[..i].contains(&d) {
                 return Err(t.invalid(
                     "Disturbnc",

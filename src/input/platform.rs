@@ -260,18 +260,6 @@ pub struct PlatformFile {
 /// The exact header FAST compares (80 columns) to detect the monopile sections.
 const TOWER_CONT: &str = "---------------------- TOWER (CONT) --------------------------------------------";
 
-fn check(t: &Tracked<'_>, ok: bool, name: &str, msg: &str, v: impl std::fmt::Display) -> Result<(), InputError> {
-    if ok {
-        Ok(())
-    } else {
-        Err(t.invalid(name, format!("{msg}, found {v}")))
-    }
-}
-
-fn angle180(t: &Tracked<'_>, v: f64, name: &str) -> Result<(), InputError> {
-    check(t, v > -180.0 && v <= 180.0, name, "must be greater than -180 and less than or equal to 180", v)
-}
-
 /// A number or the keyword DEFAULT (FAST reads the word, then the number from it).
 fn or_default(t: &mut Tracked<'_>, name: &str) -> Result<OrDefault, InputError> {
     let (w, _) = t.token(name)?;
@@ -287,18 +275,16 @@ fn or_default(t: &mut Tracked<'_>, name: &str) -> Result<OrDefault, InputError> 
 /// GHWvFile) over the floating one.
 fn waves(t: &mut Tracked<'_>, ctx: &PtfmContext, fixed: bool, wtr_dpth_min: f64) -> Result<Waves, InputError> {
     let WtrDens = t.real("WtrDens")?;
-    check(t, WtrDens >= 0.0, "WtrDens", "must not be negative", WtrDens)?;
+    t.check(WtrDens >= 0.0, "WtrDens", "must not be negative", WtrDens)?;
     let WtrDpth = t.real("WtrDpth")?;
     if fixed {
-        check(t, WtrDpth > 0.0, "WtrDpth", "must be greater than zero", WtrDpth)?;
+        t.check(WtrDpth > 0.0, "WtrDpth", "must be greater than zero", WtrDpth)?;
     } else {
-        check(t, WtrDpth > wtr_dpth_min, "WtrDpth", &format!("must be greater than PtfmDraft ({wtr_dpth_min})"), WtrDpth)?;
+        t.check(WtrDpth > wtr_dpth_min, "WtrDpth", &format!("must be greater than PtfmDraft ({wtr_dpth_min})"), WtrDpth)?;
     }
     let WaveMod = t.int32("WaveMod")?;
     let max_mod = if fixed { 4 } else { 3 };
-    check(
-        t,
-        (0..=max_mod).contains(&WaveMod),
+    t.check((0..=max_mod).contains(&WaveMod),
         "WaveMod",
         if fixed { "must be 0, 1, 2, 3, or 4" } else { "must be 0, 1, 2, or 3" },
         WaveMod,
@@ -320,14 +306,14 @@ fn waves(t: &mut Tracked<'_>, ctx: &PtfmContext, fixed: bool, wtr_dpth_min: f64)
     if WaveMod > 0 {
         if fixed {
             let s = t.int32("WaveStMod")?;
-            check(t, (0..=3).contains(&s), "WaveStMod", "must be 0, 1, 2, or 3", s)?;
-            check(t, s == 3 || WaveMod != 4, "WaveStMod", "must be set to 3 when WaveMod is set to 4", s)?;
+            t.check((0..=3).contains(&s), "WaveStMod", "must be 0, 1, 2, or 3", s)?;
+            t.check(s == 3 || WaveMod != 4, "WaveStMod", "must be set to 3 when WaveMod is set to 4", s)?;
             w.WaveStMod = Some(s);
         }
         let tm = t.real("WaveTMax")?;
-        check(t, tm >= ctx.TMax, "WaveTMax", &format!("must not be less than TMax ({})", ctx.TMax), tm)?;
+        t.check(tm >= ctx.TMax, "WaveTMax", &format!("must not be less than TMax ({})", ctx.TMax), tm)?;
         let dt = t.real("WaveDT")?;
-        check(t, dt > 0.0, "WaveDT", "must be greater than zero", dt)?;
+        t.check(dt > 0.0, "WaveDT", "must be greater than zero", dt)?;
         w.WaveTMax = Some(tm);
         w.WaveDT = Some(dt);
     } else {
@@ -339,9 +325,9 @@ fn waves(t: &mut Tracked<'_>, ctx: &PtfmContext, fixed: bool, wtr_dpth_min: f64)
     if WaveMod > 0 && WaveMod != 4 {
         if WaveMod == 1 || WaveMod == 2 {
             let hs = t.real("WaveHs")?;
-            check(t, hs > 0.0, "WaveHs", "must be greater than zero", hs)?;
+            t.check(hs > 0.0, "WaveHs", "must be greater than zero", hs)?;
             let tp = t.real("WaveTp")?;
-            check(t, tp > 0.0, "WaveTp", "must be greater than zero", tp)?;
+            t.check(tp > 0.0, "WaveTp", "must be greater than zero", tp)?;
             w.WaveHs = Some(hs);
             w.WaveTp = Some(tp);
         } else {
@@ -351,14 +337,14 @@ fn waves(t: &mut Tracked<'_>, ctx: &PtfmContext, fixed: bool, wtr_dpth_min: f64)
         if WaveMod == 2 {
             let p = or_default(t, "WavePkShp")?;
             if let OrDefault::Value(v) = p {
-                check(t, (1.0..=7.0).contains(&v), "WavePkShp", "must be greater than or equal to 1 and less than or equal to 7", v)?;
+                t.check((1.0..=7.0).contains(&v), "WavePkShp", "must be greater than or equal to 1 and less than or equal to 7", v)?;
             }
             w.WavePkShp = Some(p);
         } else {
             t.skip_var("WavePkShp")?;
         }
         let dir = t.real("WaveDir")?;
-        angle180(t, dir, "WaveDir")?;
+        t.angle180(dir, "WaveDir")?;
         w.WaveDir = Some(dir);
         let s1 = t.int32("WaveSeed(1)")?;
         let s2 = t.int32("WaveSeed(2)")?;
@@ -371,7 +357,7 @@ fn waves(t: &mut Tracked<'_>, ctx: &PtfmContext, fixed: bool, wtr_dpth_min: f64)
     if fixed {
         if WaveMod == 4 {
             let f = t.string("GHWvFile")?;
-            check(t, !f.trim().is_empty(), "GHWvFile", "must not be an empty string", "\"\"")?;
+            t.check(!f.trim().is_empty(), "GHWvFile", "must not be an empty string", "\"\"")?;
             w.GHWvFile = Some(f);
         } else {
             t.skip_var("GHWvFile")?;
@@ -383,9 +369,9 @@ fn waves(t: &mut Tracked<'_>, ctx: &PtfmContext, fixed: bool, wtr_dpth_min: f64)
 fn current(t: &mut Tracked<'_>, wave_mod: i32, fixed: bool) -> Result<Current, InputError> {
     t.com("current")?;
     let CurrMod = t.int32("CurrMod")?;
-    check(t, (0..=2).contains(&CurrMod), "CurrMod", "must be 0, 1, or 2", CurrMod)?;
+    t.check((0..=2).contains(&CurrMod), "CurrMod", "must be 0, 1, or 2", CurrMod)?;
     if fixed {
-        check(t, CurrMod == 0 || wave_mod != 4, "CurrMod", "must be set to 0 when WaveMod is set to 4", CurrMod)?;
+        t.check(CurrMod == 0 || wave_mod != 4, "CurrMod", "must be set to 0 when WaveMod is set to 4", CurrMod)?;
     }
     let mut c = Current {
         CurrMod,
@@ -399,30 +385,30 @@ fn current(t: &mut Tracked<'_>, wave_mod: i32, fixed: bool) -> Result<Current, I
     };
     if CurrMod == 1 {
         let v = t.real("CurrSSV0")?;
-        check(t, v >= 0.0, "CurrSSV0", "must not be less than zero", v)?;
+        t.check(v >= 0.0, "CurrSSV0", "must not be less than zero", v)?;
         c.CurrSSV0 = Some(v);
         let d = or_default(t, "CurrSSDir")?;
         match d {
             OrDefault::Default => {
-                check(t, wave_mod != 0, "CurrSSDir", "must not be set to DEFAULT when WaveMod is set to 0", "DEFAULT")?
+                t.check(wave_mod != 0, "CurrSSDir", "must not be set to DEFAULT when WaveMod is set to 0", "DEFAULT")?
             }
-            OrDefault::Value(v) => angle180(t, v, "CurrSSDir")?,
+            OrDefault::Value(v) => t.angle180(v, "CurrSSDir")?,
         }
         c.CurrSSDir = Some(d);
         let v = t.real("CurrNSRef")?;
-        check(t, v > 0.0, "CurrNSRef", "must be greater than zero", v)?;
+        t.check(v > 0.0, "CurrNSRef", "must be greater than zero", v)?;
         c.CurrNSRef = Some(v);
         let v = t.real("CurrNSV0")?;
-        check(t, v >= 0.0, "CurrNSV0", "must not be less than zero", v)?;
+        t.check(v >= 0.0, "CurrNSV0", "must not be less than zero", v)?;
         c.CurrNSV0 = Some(v);
         let v = t.real("CurrNSDir")?;
-        angle180(t, v, "CurrNSDir")?;
+        t.angle180(v, "CurrNSDir")?;
         c.CurrNSDir = Some(v);
         let v = t.real("CurrDIV")?;
-        check(t, v >= 0.0, "CurrDIV", "must not be less than zero", v)?;
+        t.check(v >= 0.0, "CurrDIV", "must not be less than zero", v)?;
         c.CurrDIV = Some(v);
         let v = t.real("CurrDIDir")?;
-        angle180(t, v, "CurrDIDir")?;
+        t.angle180(v, "CurrDIDir")?;
         c.CurrDIDir = Some(v);
     } else {
         for n in ["CurrSSV0", "CurrSSDir", "CurrNSRef", "CurrNSV0", "CurrNSDir", "CurrDIV", "CurrDIDir"] {
@@ -436,12 +422,10 @@ fn current(t: &mut Tracked<'_>, wave_mod: i32, fixed: bool) -> Result<Current, I
 fn wave_kin(t: &mut Tracked<'_>, max_node: usize, what: &str) -> Result<(usize, Vec<i64>), InputError> {
     t.com("output (cont)")?;
     let n = t.int("NWaveKin")?;
-    check(t, (0..=9).contains(&n), "NWaveKin", "must be between 0 and 9 (inclusive)", n)?;
+    t.check((0..=9).contains(&n), "NWaveKin", "must be between 0 and 9 (inclusive)", n)?;
     let nd = t.int_row("WaveKinNd", n as usize)?;
     for v in &nd {
-        check(
-            t,
-            *v >= 1 && *v <= max_node as i64,
+        t.check(*v >= 1 && *v <= max_node as i64,
             "WaveKinNd",
             &format!("values must be between 1 and {max_node} ({what}, inclusive)"),
             v,
@@ -479,29 +463,27 @@ impl PlatformFile {
         let mut rot = [0.0; 3];
         for (i, n) in ["PtfmRoll", "PtfmPitch", "PtfmYaw"].iter().enumerate() {
             rot[i] = t.real(n)?;
-            check(&t, (-15.0..=15.0).contains(&rot[i]), n, "must be between -15 and 15 (inclusive)", rot[i])?;
+            t.check((-15.0..=15.0).contains(&rot[i]), n, "must be between -15 and 15 (inclusive)", rot[i])?;
         }
 
         t.com("turbine configuration (cont)")?;
         let TwrDraft = t.real("TwrDraft")?;
-        check(&t, TwrDraft > -ctx.TowerHt, "TwrDraft", &format!("must be greater than -TowerHt ({})", -ctx.TowerHt), TwrDraft)?;
-        check(
-            &t,
-            ctx.TwrRBHt < ctx.TowerHt + TwrDraft,
+        t.check(TwrDraft > -ctx.TowerHt, "TwrDraft", &format!("must be greater than -TowerHt ({})", -ctx.TowerHt), TwrDraft)?;
+        t.check(ctx.TwrRBHt < ctx.TowerHt + TwrDraft,
             "TwrDraft",
             &format!("TwrRBHt ({}) must be greater or equal to 0 and less than TowerHt + TwrDraft", ctx.TwrRBHt),
             TwrDraft,
         )?;
         let PtfmCM = t.real("PtfmCM")?;
-        check(&t, PtfmCM >= TwrDraft, "PtfmCM", "must not be less than TwrDraft", PtfmCM)?;
+        t.check(PtfmCM >= TwrDraft, "PtfmCM", "must not be less than TwrDraft", PtfmCM)?;
         let PtfmRef = t.real("PtfmRef")?;
-        check(&t, PtfmRef >= TwrDraft, "PtfmRef", "must not be less than TwrDraft", PtfmRef)?;
+        t.check(PtfmRef >= TwrDraft, "PtfmRef", "must not be less than TwrDraft", PtfmRef)?;
 
         t.com("mass and inertia (cont)")?;
         let mut mi = [0.0; 4];
         for (i, n) in ["PtfmMass", "PtfmRIner", "PtfmPIner", "PtfmYIner"].iter().enumerate() {
             mi[i] = t.real(n)?;
-            check(&t, mi[i] >= 0.0, n, "must not be negative", mi[i])?;
+            t.check(mi[i] >= 0.0, n, "must not be negative", mi[i])?;
         }
 
         t.com("platform (cont)")?;
@@ -511,7 +493,7 @@ impl PlatformFile {
         match ctx.PtfmModel {
             1 | 2 => {
                 PtfmLdMod = t.int32("PtfmLdMod")?;
-                check(&t, PtfmLdMod == 0 || PtfmLdMod == 1, "PtfmLdMod", "must be 0 or 1", PtfmLdMod)?;
+                t.check(PtfmLdMod == 0 || PtfmLdMod == 1, "PtfmLdMod", "must be 0 or 1", PtfmLdMod)?;
                 if ctx.PtfmModel == 2 {
                     // FAST reads one more line and compares its first 80 columns with the header.
                     if let Some(l) = t.cur.peek_line() {
@@ -527,15 +509,15 @@ impl PlatformFile {
                 let (w, _) = t.token("PtfmLdMod")?;
                 if w.trim().eq_ignore_ascii_case("FLTNGPTFMLD") {
                     PtfmLdMod = 9999;
-                    check(&t, ctx.Gravity > 0.0, "PtfmLdMod", &format!("\"{w}\" requires Gravity greater than zero"), ctx.Gravity)?;
-                    check(&t, TwrDraft <= 0.0, "TwrDraft", &format!("must be less than or equal to zero when PtfmLdMod is \"{w}\""), TwrDraft)?;
-                    check(&t, PtfmRef == 0.0, "PtfmRef", &format!("must be zero when PtfmLdMod is \"{w}\""), PtfmRef)?;
+                    t.check(ctx.Gravity > 0.0, "PtfmLdMod", &format!("\"{w}\" requires Gravity greater than zero"), ctx.Gravity)?;
+                    t.check(TwrDraft <= 0.0, "TwrDraft", &format!("must be less than or equal to zero when PtfmLdMod is \"{w}\""), TwrDraft)?;
+                    t.check(PtfmRef == 0.0, "PtfmRef", &format!("must be zero when PtfmLdMod is \"{w}\""), PtfmRef)?;
                     floating = Some(Self::floating(&mut t, ctx, TwrDraft)?);
                 } else {
                     PtfmLdMod = crate::input::grammar::parse_int(&w)
                         .and_then(|v| i32::try_from(v).ok())
                         .ok_or_else(|| InputError::expected(t.path(), t.lines.get("PtfmLdMod"), "PtfmLdMod", "integer or FltngPtfmLd", &w))?;
-                    check(&t, PtfmLdMod == 0 || PtfmLdMod == 1, "PtfmLdMod", "must be 0 or 1", PtfmLdMod)?;
+                    t.check(PtfmLdMod == 0 || PtfmLdMod == 1, "PtfmLdMod", "must be 0 or 1", PtfmLdMod)?;
                 }
             }
             m => {
@@ -583,17 +565,17 @@ impl PlatformFile {
 
     fn monopile(t: &mut Tracked<'_>, ctx: &PtfmContext) -> Result<Monopile, InputError> {
         let TwrLdMod = t.int32("TwrLdMod")?;
-        check(t, (0..=2).contains(&TwrLdMod), "TwrLdMod", "must be 0, 1, or 2", TwrLdMod)?;
+        t.check((0..=2).contains(&TwrLdMod), "TwrLdMod", "must be 0, 1, or 2", TwrLdMod)?;
         let (mut d, mut ca, mut cd) = (None, None, None);
         if TwrLdMod == 1 {
             let v = t.real("TwrDiam")?;
-            check(t, v >= 0.0, "TwrDiam", "must not be negative", v)?;
+            t.check(v >= 0.0, "TwrDiam", "must not be negative", v)?;
             d = Some(v);
             let v = t.real("TwrCA")?;
-            check(t, v >= 0.0, "TwrCA", "must not be negative", v)?;
+            t.check(v >= 0.0, "TwrCA", "must not be negative", v)?;
             ca = Some(v);
             let v = t.real("TwrCD")?;
-            check(t, v >= 0.0, "TwrCD", "must not be negative", v)?;
+            t.check(v >= 0.0, "TwrCD", "must not be negative", v)?;
             cd = Some(v);
         } else {
             for n in ["TwrDiam", "TwrCA", "TwrCD"] {
@@ -609,31 +591,31 @@ impl PlatformFile {
 
     fn floating(t: &mut Tracked<'_>, ctx: &PtfmContext, twr_draft: f64) -> Result<Floating, InputError> {
         let WAMITFile = t.string("WAMITFile")?;
-        check(t, !WAMITFile.trim().is_empty(), "WAMITFile", "must not be an empty string", "\"\"")?;
+        t.check(!WAMITFile.trim().is_empty(), "WAMITFile", "must not be an empty string", "\"\"")?;
         let PtfmVol0 = t.real("PtfmVol0")?;
-        check(t, PtfmVol0 >= 0.0, "PtfmVol0", "must not be negative", PtfmVol0)?;
+        t.check(PtfmVol0 >= 0.0, "PtfmVol0", "must not be negative", PtfmVol0)?;
         let pn = t.int("PtfmNodes")?;
-        check(t, pn >= 0, "PtfmNodes", "must not be less than 0", pn)?;
+        t.check(pn >= 0, "PtfmNodes", "must not be less than 0", pn)?;
         let PtfmDraft = t.real("PtfmDraft")?;
-        check(t, PtfmDraft >= 0.0, "PtfmDraft", "must not be negative", PtfmDraft)?;
+        t.check(PtfmDraft >= 0.0, "PtfmDraft", "must not be negative", PtfmDraft)?;
         let PtfmDiam = t.real("PtfmDiam")?;
-        check(t, PtfmDiam >= 0.0, "PtfmDiam", "must not be negative", PtfmDiam)?;
+        t.check(PtfmDiam >= 0.0, "PtfmDiam", "must not be negative", PtfmDiam)?;
         let PtfmCD = t.real("PtfmCD")?;
-        check(t, PtfmCD >= 0.0, "PtfmCD", "must not be negative", PtfmCD)?;
+        t.check(PtfmCD >= 0.0, "PtfmCD", "must not be negative", PtfmCD)?;
         let RdtnTMax = t.real("RdtnTMax")?;
-        check(t, RdtnTMax >= 0.0, "RdtnTMax", "must not be negative", RdtnTMax)?;
+        t.check(RdtnTMax >= 0.0, "RdtnTMax", "must not be negative", RdtnTMax)?;
         let RdtnDT = t.real("RdtnDT")?;
-        check(t, RdtnDT > 0.0, "RdtnDT", "must be greater than zero", RdtnDT)?;
+        t.check(RdtnDT > 0.0, "RdtnDT", "must be greater than zero", RdtnDT)?;
 
         t.com("mooring lines")?;
         let nl = t.int("NumLines")?;
-        check(t, nl >= 0, "NumLines", "must not be less than zero", nl)?;
+        t.check(nl >= 0, "NumLines", "must not be less than zero", nl)?;
         let NumLines = nl as usize;
         let mut LineMod = 0;
         let mut lines = Vec::new();
         if NumLines > 0 {
             LineMod = t.int32("LineMod")?;
-            check(t, LineMod == 1 || LineMod == 2, "LineMod", "must be 1 or 2", LineMod)?;
+            t.check(LineMod == 1 || LineMod == 2, "LineMod", "must be 1 or 2", LineMod)?;
             t.com("mooring line parameter names")?;
             t.com("mooring line parameter units")?;
             if LineMod == 1 {
@@ -653,7 +635,7 @@ impl PlatformFile {
                         (r[11] > 0.0, "LTenTol", "must be greater than zero".into(), r[11]),
                     ];
                     for (ok, c, msg, x) in checks {
-                        check(t, ok, &v(c), &msg, x)?;
+                        t.check(ok, &v(c), &msg, x)?;
                     }
                     lines.push(MooringLine {
                         LRadAnch: r[0],
@@ -680,9 +662,7 @@ impl PlatformFile {
         t.com("waves")?;
         let waves = waves(t, ctx, false, PtfmDraft)?;
         for (i, l) in lines.iter().enumerate() {
-            check(
-                t,
-                waves.WtrDpth >= l.LDpthAnch,
+            t.check(waves.WtrDpth >= l.LDpthAnch,
                 "WtrDpth",
                 &format!("must not be less than LDpthAnch({}) ({})", i + 1, l.LDpthAnch),
                 waves.WtrDpth,

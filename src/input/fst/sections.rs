@@ -4,7 +4,7 @@
 //! read so far, in FAST's order (so that the first error of a bad deck is FAST's first).
 #![allow(non_snake_case)]
 
-use super::{is_v701_channel, Chk, DeckRevision, OutChannel, OutFileFmt, PrimaryFile, D2R, MAX_OUT_PTS, RPM2RPS};
+use super::{is_v701_channel, DeckRevision, OutChannel, OutFileFmt, PrimaryFile, D2R, MAX_OUT_PTS, RPM2RPS};
 use crate::error::InputError;
 use crate::input::grammar::{SourceFile, Tracked};
 
@@ -39,21 +39,21 @@ pub(super) fn simulation_control(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Re
     }
     f.Echo = t.logical("Echo")?;
     f.ADAMSPrep = t.int32("ADAMSPrep")?;
-    let c = Chk { t };
-    c.ok((1..=3).contains(&f.ADAMSPrep), "ADAMSPrep", "must be 1, 2, or 3", f.ADAMSPrep)?;
+    let c = &*t;
+    c.check((1..=3).contains(&f.ADAMSPrep), "ADAMSPrep", "must be 1, 2, or 3", f.ADAMSPrep)?;
     f.AnalMode = t.int32("AnalMode")?;
-    Chk { t }.ok((1..=2).contains(&f.AnalMode), "AnalMode", "must be 1 or 2", f.AnalMode)?;
+    t.check((1..=2).contains(&f.AnalMode), "AnalMode", "must be 1 or 2", f.AnalMode)?;
     let nb = t.int("NumBl")?;
-    Chk { t }.ok((2..=3).contains(&nb), "NumBl", "must be either 2 or 3", nb)?;
+    t.check((2..=3).contains(&nb), "NumBl", "must be either 2 or 3", nb)?;
     f.NumBl = nb as usize;
     f.TMax = t.real("TMax")?;
     // v7.00's range; v7.02 (told further down) allows more without text output.
-    Chk { t }.ok(f.TMax >= 0.0, "TMax", "must be between 0.0 and 9999.999 (inclusive)", f.TMax)?;
+    t.check(f.TMax >= 0.0, "TMax", "must be between 0.0 and 9999.999 (inclusive)", f.TMax)?;
     f.DT = t.real("DT")?;
-    Chk { t }.ok(f.DT > 0.0, "DT", "must be greater than 0", f.DT)?;
+    t.check(f.DT > 0.0, "DT", "must be greater than 0", f.DT)?;
     // FAST tests DT against TMax*EPSILON of its 4-byte reals.
     let eps_limit = f.TMax * f32::EPSILON as f64;
-    Chk { t }.ok(f.DT > eps_limit, "DT", &format!("must be greater than {eps_limit:e} seconds"), f.DT)?;
+    t.check(f.DT > eps_limit, "DT", &format!("must be greater than {eps_limit:e} seconds"), f.DT)?;
     Ok(())
 }
 
@@ -62,25 +62,25 @@ pub(super) fn turbine_control(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Resul
     // Turbine control.
     t.com("turbine control parameters")?;
     f.YCMode = t.int32("YCMode")?;
-    Chk { t }.ok(
+    t.check(
         (0..=1).contains(&f.YCMode),
         "YCMode",
         "must be 0 or 1 (2, Simulink, needs FAST interfaced with Simulink)",
         f.YCMode,
     )?;
     f.TYCOn = t.real("TYCOn")?;
-    Chk { t }.nonneg(f.TYCOn, "TYCOn")?;
+    t.nonneg(f.TYCOn, "TYCOn")?;
     f.PCMode = t.int32("PCMode")?;
-    Chk { t }.ok(
+    t.check(
         (0..=1).contains(&f.PCMode),
         "PCMode",
         "must be 0 or 1 (2, Simulink, needs FAST interfaced with Simulink)",
         f.PCMode,
     )?;
     f.TPCOn = t.real("TPCOn")?;
-    Chk { t }.nonneg(f.TPCOn, "TPCOn")?;
+    t.nonneg(f.TPCOn, "TPCOn")?;
     f.VSContrl = t.int32("VSContrl")?;
-    Chk { t }.ok(
+    t.check(
         (0..=2).contains(&f.VSContrl),
         "VSContrl",
         "must be 0, 1, or 2 (3, Simulink, needs FAST interfaced with Simulink)",
@@ -88,17 +88,17 @@ pub(super) fn turbine_control(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Resul
     )?;
     let vs_rtgnsp = t.real("VS_RtGnSp")?;
     if f.VSContrl == 1 {
-        Chk { t }.positive(vs_rtgnsp, "VS_RtGnSp")?;
+        t.positive(vs_rtgnsp, "VS_RtGnSp")?;
     }
     f.VS_RtTq = t.real("VS_RtTq")?;
     if f.VSContrl == 1 {
-        Chk { t }.nonneg(f.VS_RtTq, "VS_RtTq")?;
+        t.nonneg(f.VS_RtTq, "VS_RtTq")?;
     }
     let vs_rgn2k = t.real("VS_Rgn2K")?;
     if f.VSContrl == 1 {
-        let c = Chk { t };
+        let c = &*t;
         c.nonneg(vs_rgn2k, "VS_Rgn2K")?;
-        c.ok(
+        c.check(
             vs_rgn2k * vs_rtgnsp * vs_rtgnsp <= f.VS_RtTq,
             "VS_Rgn2K",
             "VS_Rgn2K*VS_RtGnSp^2 must not be greater than VS_RtTq",
@@ -107,45 +107,45 @@ pub(super) fn turbine_control(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Resul
     }
     f.VS_SlPc = t.real("VS_SlPc")?;
     if f.VSContrl == 1 {
-        Chk { t }.positive(f.VS_SlPc, "VS_SlPc")?;
+        t.positive(f.VS_SlPc, "VS_SlPc")?;
     }
     f.GenModel = t.int32("GenModel")?;
-    Chk { t }.ok((1..=3).contains(&f.GenModel), "GenModel", "must be either 1, 2, or 3", f.GenModel)?;
+    t.check((1..=3).contains(&f.GenModel), "GenModel", "must be either 1, 2, or 3", f.GenModel)?;
     f.GenTiStr = t.logical("GenTiStr")?;
     f.GenTiStp = t.logical("GenTiStp")?;
     let spd_gen_on = t.real("SpdGenOn")?;
-    Chk { t }.nonneg(spd_gen_on, "SpdGenOn")?;
+    t.nonneg(spd_gen_on, "SpdGenOn")?;
     f.TimGenOn = t.real("TimGenOn")?;
-    Chk { t }.nonneg(f.TimGenOn, "TimGenOn")?;
+    t.nonneg(f.TimGenOn, "TimGenOn")?;
     f.TimGenOf = t.real("TimGenOf")?;
-    Chk { t }.nonneg(f.TimGenOf, "TimGenOf")?;
+    t.nonneg(f.TimGenOf, "TimGenOf")?;
     f.HSSBrMode = t.int32("HSSBrMode")?;
-    Chk { t }.ok((1..=2).contains(&f.HSSBrMode), "HSSBrMode", "must be 1 or 2", f.HSSBrMode)?;
+    t.check((1..=2).contains(&f.HSSBrMode), "HSSBrMode", "must be 1 or 2", f.HSSBrMode)?;
     f.THSSBrDp = t.real("THSSBrDp")?;
-    Chk { t }.nonneg(f.THSSBrDp, "THSSBrDp")?;
+    t.nonneg(f.THSSBrDp, "THSSBrDp")?;
     let l = t.skip_var("TiDynBrk")?;
     f.TiDynBrk = crate::input::grammar::items(l).first().and_then(|i| crate::input::grammar::parse_real(i.text));
 
     f.TTpBrDp = blade_reals(t, "TTpBrDp", f.NumBl)?;
     for (k, v) in f.TTpBrDp.iter().enumerate() {
-        Chk { t }.nonneg(*v, &format!("TTpBrDp({})", k + 1))?;
+        t.nonneg(*v, &format!("TTpBrDp({})", k + 1))?;
     }
     let tbdepisp = blade_reals(t, "TBDepISp", f.NumBl)?;
     for (k, v) in tbdepisp.iter().enumerate() {
-        Chk { t }.nonneg(*v, &format!("TBDepISp({})", k + 1))?;
+        t.nonneg(*v, &format!("TBDepISp({})", k + 1))?;
     }
     f.TYawManS = t.real("TYawManS")?;
-    Chk { t }.nonneg(f.TYawManS, "TYawManS")?;
+    t.nonneg(f.TYawManS, "TYawManS")?;
     f.TYawManE = t.real("TYawManE")?;
-    Chk { t }.ok(f.TYawManE >= f.TYawManS, "TYawManE", "must not be less than TYawManS", f.TYawManE)?;
+    t.check(f.TYawManE >= f.TYawManS, "TYawManE", "must not be less than TYawManS", f.TYawManE)?;
     let nacyawf = t.real("NacYawF")?;
     f.TPitManS = blade_reals(t, "TPitManS", f.NumBl)?;
     for (k, v) in f.TPitManS.iter().enumerate() {
-        Chk { t }.nonneg(*v, &format!("TPitManS({})", k + 1))?;
+        t.nonneg(*v, &format!("TPitManS({})", k + 1))?;
     }
     f.TPitManE = blade_reals(t, "TPitManE", f.NumBl)?;
     for (k, v) in f.TPitManE.iter().enumerate() {
-        Chk { t }.ok(
+        t.check(
             *v >= f.TPitManS[k],
             &format!("TPitManE({})", k + 1),
             &format!("must not be less than TPitManS({})", k + 1),
@@ -154,7 +154,7 @@ pub(super) fn turbine_control(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Resul
     }
     let blpitch = blade_reals(t, "BlPitch", f.NumBl)?;
     for (k, v) in blpitch.iter().enumerate() {
-        Chk { t }.angle180(*v, &format!("BlPitch({})", k + 1))?;
+        t.angle180(*v, &format!("BlPitch({})", k + 1))?;
     }
     let blpitchf = blade_reals(t, "BlPitchF", f.NumBl)?;
     // Optional controller-library lines (names as OpenFAST's ServoDyn), which FAST v7 lacks.
@@ -175,7 +175,7 @@ pub(super) fn environmental_conditions(t: &mut Tracked<'_>, f: &mut PrimaryFile)
     // Environmental conditions.
     t.com("environmental conditions")?;
     f.Gravity = t.real("Gravity")?;
-    Chk { t }.nonneg(f.Gravity, "Gravity")?;
+    t.nonneg(f.Gravity, "Gravity")?;
     Ok(())
 }
 
@@ -213,7 +213,7 @@ pub(super) fn feature_flags(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Result<
     }
     f.CompAero = t.logical("CompAero")?;
     f.CompNoise = t.logical("CompNoise")?;
-    Chk { t }.ok(!f.CompNoise || f.CompAero, "CompNoise", "requires CompAero to be True", f.CompNoise)?;
+    t.check(!f.CompNoise || f.CompAero, "CompNoise", "requires CompAero to be True", f.CompNoise)?;
     if f.CompNoise && f.AnalMode == 2 {
         log::info!("{}: noise is not computed during linearization, even though CompNoise is enabled", f.path.display());
     }
@@ -228,23 +228,23 @@ pub(super) fn initial_conditions(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Re
     f.IPDefl = t.real("IPDefl")?;
     let teetdefl = if f.NumBl == 2 {
         let v = t.real("TeetDefl")?;
-        Chk { t }.angle180(v, "TeetDefl")?;
+        t.angle180(v, "TeetDefl")?;
         v
     } else {
         t.skip_var("TeetDefl")?;
         0.0
     };
     f.Azimuth = t.real("Azimuth")?;
-    Chk { t }.ok(
+    t.check(
         (0.0..360.0).contains(&f.Azimuth),
         "Azimuth",
         "must be greater or equal to 0 and less than 360",
         f.Azimuth,
     )?;
     let rotspeed = t.real("RotSpeed")?;
-    Chk { t }.nonneg(rotspeed, "RotSpeed")?;
+    t.nonneg(rotspeed, "RotSpeed")?;
     let nacyaw = t.real("NacYaw")?;
-    Chk { t }.angle180(nacyaw, "NacYaw")?;
+    t.angle180(nacyaw, "NacYaw")?;
     f.TTDspFA = t.real("TTDspFA")?;
     f.TTDspSS = t.real("TTDspSS")?;
     f.TeetDefl = teetdefl * D2R;
@@ -258,9 +258,9 @@ pub(super) fn turbine_configuration(t: &mut Tracked<'_>, f: &mut PrimaryFile) ->
     // Turbine configuration.
     t.com("turbine configuration")?;
     f.TipRad = t.real("TipRad")?;
-    Chk { t }.ok(f.TipRad >= 0.0, "TipRad", "must be greater than 0", f.TipRad)?;
+    t.check(f.TipRad >= 0.0, "TipRad", "must be greater than 0", f.TipRad)?;
     f.HubRad = t.real("HubRad")?;
-    Chk { t }.ok(
+    t.check(
         f.HubRad >= 0.0 && f.HubRad < f.TipRad,
         "HubRad",
         "must be between 0 (inclusive) and TipRad (exclusive)",
@@ -275,20 +275,20 @@ pub(super) fn turbine_configuration(t: &mut Tracked<'_>, f: &mut PrimaryFile) ->
     f.NacCMyn = t.real("NacCMyn")?;
     f.NacCMzn = t.real("NacCMzn")?;
     f.TowerHt = t.real("TowerHt")?;
-    Chk { t }.positive(f.TowerHt, "TowerHt")?;
+    t.positive(f.TowerHt, "TowerHt")?;
     f.Twr2Shft = t.real("Twr2Shft")?;
-    Chk { t }.ok(f.Twr2Shft >= 0.0, "Twr2Shft", "cannot be negative", f.Twr2Shft)?;
+    t.check(f.Twr2Shft >= 0.0, "Twr2Shft", "cannot be negative", f.Twr2Shft)?;
     f.TwrRBHt = t.real("TwrRBHt")?;
-    Chk { t }.ok(
+    t.check(
         f.TwrRBHt >= 0.0,
         "TwrRBHt",
         "must be greater or equal to 0 and less than TowerHt + TwrDraft",
         f.TwrRBHt,
     )?;
     let shfttilt = t.real("ShftTilt")?;
-    Chk { t }.ok((-90.0..=90.0).contains(&shfttilt), "ShftTilt", "must be between -90 and 90 (inclusive)", shfttilt)?;
+    t.check((-90.0..=90.0).contains(&shfttilt), "ShftTilt", "must be between -90 and 90 (inclusive)", shfttilt)?;
     let hh = f.TowerHt + f.Twr2Shft + f.OverHang * (shfttilt * D2R).sin();
-    Chk { t }.ok(
+    t.check(
         hh > f.TipRad,
         "ShftTilt",
         "TowerHt + Twr2Shft + OverHang*SIN(ShftTilt) must be greater than TipRad",
@@ -296,7 +296,7 @@ pub(super) fn turbine_configuration(t: &mut Tracked<'_>, f: &mut PrimaryFile) ->
     )?;
     let delta3 = if f.NumBl == 2 {
         let v = t.real("Delta3")?;
-        Chk { t }.ok(v > -90.0 && v < 90.0, "Delta3", "must be between -90 and 90 (exclusive)", v)?;
+        t.check(v > -90.0 && v < 90.0, "Delta3", "must be between -90 and 90 (exclusive)", v)?;
         v
     } else {
         t.skip_var("Delta3")?;
@@ -304,7 +304,7 @@ pub(super) fn turbine_configuration(t: &mut Tracked<'_>, f: &mut PrimaryFile) ->
     };
     let precone = blade_reals(t, "PreCone", f.NumBl)?;
     for (k, v) in precone.iter().enumerate() {
-        Chk { t }.ok(
+        t.check(
             *v > -90.0 && *v < 90.0,
             &format!("PreCone({})", k + 1),
             "must be between -90 and 90 degrees (exclusive)",
@@ -312,7 +312,7 @@ pub(super) fn turbine_configuration(t: &mut Tracked<'_>, f: &mut PrimaryFile) ->
         )?;
     }
     f.AzimB1Up = t.real("AzimB1Up")?;
-    Chk { t }.ok((0.0..=360.0).contains(&f.AzimB1Up), "AzimB1Up", "must be between 0 and 360 (inclusive)", f.AzimB1Up)?;
+    t.check((0.0..=360.0).contains(&f.AzimB1Up), "AzimB1Up", "must be between 0 and 360 (inclusive)", f.AzimB1Up)?;
     f.ShftTilt = shfttilt * D2R;
     f.Delta3 = delta3 * D2R;
     f.PreCone = deg(&precone);
@@ -324,21 +324,21 @@ pub(super) fn mass_and_inertia(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Resu
     // Mass and inertia.
     t.com("mass and inertia")?;
     f.YawBrMass = t.real("YawBrMass")?;
-    Chk { t }.nonneg(f.YawBrMass, "YawBrMass")?;
+    t.nonneg(f.YawBrMass, "YawBrMass")?;
     f.NacMass = t.real("NacMass")?;
-    Chk { t }.nonneg(f.NacMass, "NacMass")?;
+    t.nonneg(f.NacMass, "NacMass")?;
     f.HubMass = t.real("HubMass")?;
-    Chk { t }.nonneg(f.HubMass, "HubMass")?;
+    t.nonneg(f.HubMass, "HubMass")?;
     f.TipMass = blade_reals(t, "TipMass", f.NumBl)?;
     for (k, v) in f.TipMass.iter().enumerate() {
-        Chk { t }.nonneg(*v, &format!("TipMass({})", k + 1))?;
+        t.nonneg(*v, &format!("TipMass({})", k + 1))?;
     }
     f.NacYIner = t.real("NacYIner")?;
-    Chk { t }.nonneg(f.NacYIner, "NacYIner")?;
+    t.nonneg(f.NacYIner, "NacYIner")?;
     f.GenIner = t.real("GenIner")?;
-    Chk { t }.nonneg(f.GenIner, "GenIner")?;
+    t.nonneg(f.GenIner, "GenIner")?;
     f.HubIner = t.real("HubIner")?;
-    Chk { t }.nonneg(f.HubIner, "HubIner")?;
+    t.nonneg(f.HubIner, "HubIner")?;
     Ok(())
 }
 
@@ -347,27 +347,27 @@ pub(super) fn drivetrain(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Result<(),
     // Drivetrain.
     t.com("drivetrain parameters")?;
     let gboxeff = t.real("GBoxEff")?;
-    Chk { t }.ok(
+    t.check(
         gboxeff > 0.0 && gboxeff <= 100.0,
         "GBoxEff",
         "must be greater than 0 and less than or equal to 100",
         gboxeff,
     )?;
     let geneff = t.real("GenEff")?;
-    Chk { t }.ok((0.0..=100.0).contains(&geneff), "GenEff", "must be between 0 and 100 (inclusive)", geneff)?;
+    t.check((0.0..=100.0).contains(&geneff), "GenEff", "must be between 0 and 100 (inclusive)", geneff)?;
     f.GBRatio = t.real("GBRatio")?;
-    Chk { t }.positive(f.GBRatio, "GBRatio")?;
+    t.positive(f.GBRatio, "GBRatio")?;
     f.GBRevers = t.logical("GBRevers")?;
     f.HSSBrTqF = t.real("HSSBrTqF")?;
-    Chk { t }.nonneg(f.HSSBrTqF, "HSSBrTqF")?;
+    t.nonneg(f.HSSBrTqF, "HSSBrTqF")?;
     f.HSSBrDT = t.real("HSSBrDT")?;
-    Chk { t }.nonneg(f.HSSBrDT, "HSSBrDT")?;
+    t.nonneg(f.HSSBrDT, "HSSBrDT")?;
     let l = t.skip_var("DynBrkFi")?;
     f.DynBrkFi = crate::input::grammar::items(l).first().map(|i| i.text.to_string()).unwrap_or_default();
     f.DTTorSpr = t.real("DTTorSpr")?;
-    Chk { t }.nonneg(f.DTTorSpr, "DTTorSpr")?;
+    t.nonneg(f.DTTorSpr, "DTTorSpr")?;
     f.DTTorDmp = t.real("DTTorDmp")?;
-    Chk { t }.nonneg(f.DTTorDmp, "DTTorDmp")?;
+    t.nonneg(f.DTTorDmp, "DTTorDmp")?;
     f.GBoxEff = gboxeff * 0.01;
     f.GenEff = geneff * 0.01;
     Ok(())
@@ -379,19 +379,19 @@ pub(super) fn induction_generators(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> 
     t.com("simple-induction-generator parameters")?;
     f.SIG_SlPc = t.real("SIG_SlPc")?;
     if f.GenModel == 1 {
-        Chk { t }.positive(f.SIG_SlPc, "SIG_SlPc")?;
+        t.positive(f.SIG_SlPc, "SIG_SlPc")?;
     }
     let sig_sysp = t.real("SIG_SySp")?;
     if f.GenModel == 1 {
-        Chk { t }.positive(sig_sysp, "SIG_SySp")?;
+        t.positive(sig_sysp, "SIG_SySp")?;
     }
     f.SIG_RtTq = t.real("SIG_RtTq")?;
     if f.GenModel == 1 {
-        Chk { t }.positive(f.SIG_RtTq, "SIG_RtTq")?;
+        t.positive(f.SIG_RtTq, "SIG_RtTq")?;
     }
     f.SIG_PORt = t.real("SIG_PORt")?;
     if f.GenModel == 1 {
-        Chk { t }.ok(f.SIG_PORt >= 1.0, "SIG_PORt", "must not be less than 1", f.SIG_PORt)?;
+        t.check(f.SIG_PORt >= 1.0, "SIG_PORt", "must not be less than 1", f.SIG_PORt)?;
     }
 
     // Thevenin-equivalent induction generator.
@@ -399,11 +399,11 @@ pub(super) fn induction_generators(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> 
     let tec = f.GenModel == 2;
     f.TEC_Freq = t.real("TEC_Freq")?;
     if tec {
-        Chk { t }.positive(f.TEC_Freq, "TEC_Freq")?;
+        t.positive(f.TEC_Freq, "TEC_Freq")?;
     }
     f.TEC_NPol = t.int32("TEC_NPol")?;
     if tec {
-        Chk { t }.ok(
+        t.check(
             f.TEC_NPol > 0 && f.TEC_NPol % 2 == 0,
             "TEC_NPol",
             "must be an even number greater than zero",
@@ -414,7 +414,7 @@ pub(super) fn induction_generators(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> 
     for (i, name) in ["TEC_SRes", "TEC_RRes", "TEC_VLL", "TEC_SLR", "TEC_RLR", "TEC_MR"].iter().enumerate() {
         tec_vals[i] = t.real(name)?;
         if tec {
-            Chk { t }.positive(tec_vals[i], name)?;
+            t.positive(tec_vals[i], name)?;
         }
     }
     [f.TEC_SRes, f.TEC_RRes, f.TEC_VLL, f.TEC_SLR, f.TEC_RLR, f.TEC_MR] = tec_vals;
@@ -427,26 +427,26 @@ pub(super) fn platform_tower_yaw(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Re
     // Platform.
     t.com("platform parameters")?;
     f.PtfmModel = t.int32("PtfmModel")?;
-    Chk { t }.ok((0..=3).contains(&f.PtfmModel), "PtfmModel", "must be either 0, 1, 2, or 3", f.PtfmModel)?;
+    t.check((0..=3).contains(&f.PtfmModel), "PtfmModel", "must be either 0, 1, 2, or 3", f.PtfmModel)?;
     f.PtfmFile = t.string("PtfmFile")?;
-    Chk { t }.ok(!f.PtfmFile.trim().is_empty() || f.PtfmModel == 0, "PtfmFile", "must not be an empty string", "\"\"")?;
+    t.check(!f.PtfmFile.trim().is_empty() || f.PtfmModel == 0, "PtfmFile", "must not be an empty string", "\"\"")?;
 
     // Tower.
     t.com("tower parameters")?;
     let tn = t.int("TwrNodes")?;
-    Chk { t }.ok(tn >= 1, "TwrNodes", "must not be less than 1", tn)?;
+    t.check(tn >= 1, "TwrNodes", "must not be less than 1", tn)?;
     f.TwrNodes = tn as usize;
     f.TwrFile = t.string("TwrFile")?;
-    Chk { t }.ok(!f.TwrFile.trim().is_empty(), "TwrFile", "must not be an empty string", "\"\"")?;
+    t.check(!f.TwrFile.trim().is_empty(), "TwrFile", "must not be an empty string", "\"\"")?;
 
     // Nacelle yaw.
     t.com("nacelle-yaw parameters")?;
     f.YawSpr = t.real("YawSpr")?;
-    Chk { t }.nonneg(f.YawSpr, "YawSpr")?;
+    t.nonneg(f.YawSpr, "YawSpr")?;
     f.YawDamp = t.real("YawDamp")?;
-    Chk { t }.nonneg(f.YawDamp, "YawDamp")?;
+    t.nonneg(f.YawDamp, "YawDamp")?;
     let yawneut = t.real("YawNeut")?;
-    Chk { t }.angle180(yawneut, "YawNeut")?;
+    t.angle180(yawneut, "YawNeut")?;
     f.YawNeut = yawneut * D2R;
     Ok(())
 }
@@ -463,7 +463,7 @@ pub(super) fn furling_teeter_tip_brakes(t: &mut Tracked<'_>, f: &mut PrimaryFile
         );
     }
     f.FurlFile = t.string("FurlFile")?;
-    Chk { t }.ok(!f.FurlFile.trim().is_empty() || !f.Furling, "FurlFile", "must not be an empty string", "\"\"")?;
+    t.check(!f.FurlFile.trim().is_empty() || !f.Furling, "FurlFile", "must not be an empty string", "\"\"")?;
 
     // Rotor teeter.
     t.com("rotor-teeter parameters")?;
@@ -472,14 +472,14 @@ pub(super) fn furling_teeter_tip_brakes(t: &mut Tracked<'_>, f: &mut PrimaryFile
     let teet_names = ["TeetDmpP", "TeetDmp", "TeetCDmp", "TeetSStP", "TeetHStP", "TeetSSSp", "TeetHSSp"];
     if f.NumBl == 2 {
         f.TeetMod = t.int32("TeetMod")?;
-        Chk { t }.ok((0..=2).contains(&f.TeetMod), "TeetMod", "must be 0, 1, or 2", f.TeetMod)?;
+        t.check((0..=2).contains(&f.TeetMod), "TeetMod", "must be 0, 1, or 2", f.TeetMod)?;
         for (i, name) in teet_names.iter().enumerate() {
             teet[i] = t.real(name)?;
-            let c = Chk { t };
+            let c = &*t;
             let v = teet[i];
             match *name {
-                "TeetDmpP" | "TeetSStP" => c.ok((0.0..=180.0).contains(&v), name, "must be between 0 and 180 (inclusive)", v)?,
-                "TeetHStP" => c.ok(
+                "TeetDmpP" | "TeetSStP" => c.check((0.0..=180.0).contains(&v), name, "must be between 0 and 180 (inclusive)", v)?,
+                "TeetHStP" => c.check(
                     v >= teet[3] && v <= 180.0,
                     name,
                     "must be between TeetSStP and 180 (inclusive)",
@@ -500,11 +500,11 @@ pub(super) fn furling_teeter_tip_brakes(t: &mut Tracked<'_>, f: &mut PrimaryFile
     // Tip brakes.
     t.com("tip-brake parameters")?;
     f.TBDrConN = t.real("TBDrConN")?;
-    Chk { t }.nonneg(f.TBDrConN, "TBDrConN")?;
+    t.nonneg(f.TBDrConN, "TBDrConN")?;
     f.TBDrConD = t.real("TBDrConD")?;
-    Chk { t }.ok(f.TBDrConD >= f.TBDrConN, "TBDrConD", "must not be less than TBDrConN", f.TBDrConD)?;
+    t.check(f.TBDrConD >= f.TBDrConN, "TBDrConD", "must not be less than TBDrConN", f.TBDrConD)?;
     f.TpBrDT = t.real("TpBrDT")?;
-    Chk { t }.nonneg(f.TpBrDT, "TpBrDT")?;
+    t.nonneg(f.TpBrDT, "TpBrDT")?;
     f.TeetDmpP = teetdmpp * D2R;
     f.TeetSStP = teetsstp * D2R;
     f.TeetHStP = teethstp * D2R;
@@ -520,28 +520,28 @@ pub(super) fn component_files(t: &mut Tracked<'_>, f: &mut PrimaryFile) -> Resul
         t.skip_var("BldFile(3)")?;
     }
     for (k, f) in f.BldFile.iter().enumerate() {
-        Chk { t }.ok(!f.trim().is_empty(), &format!("BldFile({})", k + 1), "must not be an empty string", "\"\"")?;
+        t.check(!f.trim().is_empty(), &format!("BldFile({})", k + 1), "must not be an empty string", "\"\"")?;
     }
 
     // AeroDyn.
     t.com("AeroDyn parameters")?;
     f.ADFile = t.string("ADFile")?;
-    Chk { t }.ok(!f.ADFile.trim().is_empty(), "ADFile", "must not be an empty string", "\"\"")?;
+    t.check(!f.ADFile.trim().is_empty(), "ADFile", "must not be an empty string", "\"\"")?;
 
     // Noise.
     t.com("Noise parameters")?;
     f.NoiseFile = t.string("NoiseFile")?;
-    Chk { t }.ok(!f.NoiseFile.trim().is_empty() || !f.CompNoise, "NoiseFile", "must not be an empty string", "\"\"")?;
+    t.check(!f.NoiseFile.trim().is_empty() || !f.CompNoise, "NoiseFile", "must not be an empty string", "\"\"")?;
 
     // ADAMS.
     t.com("ADAMS parameters")?;
     f.ADAMSFile = t.string("ADAMSFile")?;
-    Chk { t }.ok(!f.ADAMSFile.trim().is_empty() || f.ADAMSPrep == 1, "ADAMSFile", "must not be an empty string", "\"\"")?;
+    t.check(!f.ADAMSFile.trim().is_empty() || f.ADAMSPrep == 1, "ADAMSFile", "must not be an empty string", "\"\"")?;
 
     // Linearization.
     t.com("Linearization parameters")?;
     f.LinFile = t.string("LinFile")?;
-    Chk { t }.ok(!f.LinFile.trim().is_empty() || f.AnalMode == 1, "LinFile", "must not be an empty string", "\"\"")?;
+    t.check(!f.LinFile.trim().is_empty() || f.AnalMode == 1, "LinFile", "must not be an empty string", "\"\"")?;
     Ok(())
 }
 
@@ -577,25 +577,25 @@ pub(super) fn output(src: &SourceFile, t: &mut Tracked<'_>, f: &mut PrimaryFile)
     }
     f.TabDelim = t.logical("TabDelim")?;
     f.OutFmt = t.string("OutFmt")?;
-    Chk { t }.ok(!f.OutFmt.trim().is_empty(), "OutFmt", "must not be an empty string", "\"\"")?;
+    t.check(!f.OutFmt.trim().is_empty(), "OutFmt", "must not be an empty string", "\"\"")?;
     f.TStart = t.real("TStart")?;
-    Chk { t }.ok(f.TStart >= 0.0, "TStart", "must not be less than 0", f.TStart)?;
-    Chk { t }.ok(f.TMax >= f.TStart, "TStart", &format!("must not be greater than TMax ({})", f.TMax), f.TStart)?;
+    t.check(f.TStart >= 0.0, "TStart", "must not be less than 0", f.TStart)?;
+    t.check(f.TMax >= f.TStart, "TStart", &format!("must not be greater than TMax ({})", f.TMax), f.TStart)?;
     let df = t.int("DecFact")?;
-    Chk { t }.ok(df >= 1, "DecFact", "must be greater than 0", df)?;
+    t.check(df >= 1, "DecFact", "must be greater than 0", df)?;
     f.DecFact = df as usize;
     f.SttsTime = t.real("SttsTime")?;
-    Chk { t }.positive(f.SttsTime, "SttsTime")?;
+    t.positive(f.SttsTime, "SttsTime")?;
     f.NcIMUxn = t.real("NcIMUxn")?;
     f.NcIMUyn = t.real("NcIMUyn")?;
     f.NcIMUzn = t.real("NcIMUzn")?;
     f.ShftGagL = t.real("ShftGagL")?;
     let ntg = t.int("NTwGages")?;
-    Chk { t }.ok((0..=9).contains(&ntg), "NTwGages", "must be between 0 and 9 (inclusive)", ntg)?;
+    t.check((0..=9).contains(&ntg), "NTwGages", "must be between 0 and 9 (inclusive)", ntg)?;
     f.NTwGages = ntg as usize;
     f.TwrGagNd = t.int_row("TwrGagNd", f.NTwGages)?;
     for v in &f.TwrGagNd {
-        Chk { t }.ok(
+        t.check(
             *v >= 1 && *v <= f.TwrNodes as i64,
             "TwrGagNd",
             &format!("values must be between 1 and {} (TwrNodes, inclusive)", f.TwrNodes),
@@ -603,7 +603,7 @@ pub(super) fn output(src: &SourceFile, t: &mut Tracked<'_>, f: &mut PrimaryFile)
         )?;
     }
     let nbg = t.int("NBlGages")?;
-    Chk { t }.ok((0..=9).contains(&nbg), "NBlGages", "must be between 0 and 9 (inclusive)", nbg)?;
+    t.check((0..=9).contains(&nbg), "NBlGages", "must be between 0 and 9 (inclusive)", nbg)?;
     f.NBlGages = nbg as usize;
     f.BldGagNd = t.int_row("BldGagNd", f.NBlGages)?;
     t.com("output-parameters list")?;
