@@ -14,7 +14,6 @@ const MAX_FN_LINES: usize = 200;
 const ALLOWED_LONG_FNS: &[&str] = &[
     // Readers still to be cut into their files' sections, as input::fst was (#14, tidy):
     "src/input/aerodyn.rs::parse",
-    "src/input/airfoil.rs::parse",
     // SetParameters' per-file steps, still one function (#14, tidy):
     "src/model/from_deck.rs::from_files_with",
     // TurbSim's parameter checks (branch turbstudy works in src/turbsim):

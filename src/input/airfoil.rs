@@ -102,6 +102,24 @@ pub struct AirfoilFile {
     pub row_lines: Vec<usize>,
 }
 
+/// The header of an airfoil file as read ([`AirfoilFile::header`]).
+struct Header {
+    title: [String; 2],
+    n: usize,
+    met: Vec<f64>,
+    stall: Option<Vec<f64>>,
+    beddoes: Vec<Option<BeddoesParams>>,
+}
+
+/// The table rows as read ([`AirfoilFile::rows`]): angles (rad) and per table CL, CD, CM.
+struct Rows {
+    al: Vec<f64>,
+    cl: Vec<Vec<f64>>,
+    cd: Vec<Vec<f64>>,
+    cm: Vec<Vec<f64>>,
+    row_lines: Vec<usize>,
+}
+
 impl AirfoilFile {
     /// Reads an airfoil file on its own: the CM columns are taken as present when the first
     /// row holds at least `1 + 3 NTables` leading numbers, and the Beddoes lines are parsed
@@ -120,6 +138,33 @@ impl AirfoilFile {
 
     /// Parses an airfoil file already in memory (READFL).
     pub fn parse(src: &SourceFile, opts: AirfoilOptions) -> Result<AirfoilFile, InputError> {
+        let path = src.path.as_path();
+        let Header { title, n, met, stall, beddoes } = Self::header(src, opts)?;
+        let Rows { al, mut cl, mut cd, mut cm, row_lines } = Self::rows(src, opts, n)?;
+        let tables = (0..n)
+            .map(|t| AirfoilTable {
+                MulTabMet: met[t],
+                StallAngle: stall.as_ref().map(|s| s[t]),
+                beddoes: beddoes[t].clone(),
+                CL: std::mem::take(&mut cl[t]),
+                CD: std::mem::take(&mut cd[t]),
+                CM: std::mem::take(&mut cm[t]),
+            })
+            .collect();
+        Ok(AirfoilFile {
+            path: path.to_path_buf(),
+            Title: title,
+            NTables: n,
+            AL: al,
+            tables,
+            has_cm: opts.use_cm,
+            row_lines,
+        })
+    }
+
+    /// READFL's header, lines 1-14: title, NTables, MulTabMet, StallAngle and the
+    /// Beddoes-Leishman constants (required only with DSTALL).
+    fn header(src: &SourceFile, opts: AirfoilOptions) -> Result<Header, InputError> {
         let path = src.path.as_path();
         let line = |i: usize, var: &str| -> Result<&str, InputError> {
             src.lines.get(i).map(|s| s.as_str()).ok_or_else(|| {
@@ -196,7 +241,14 @@ impl AirfoilFile {
                 }
             })
             .collect();
+        Ok(Header { title, n, met, stall, beddoes })
+    }
 
+    /// READFL's table rows, to end of file: AL and each table's CL, CD (and CM), with
+    /// AeroDyn's checks (coefficients within 3, increasing angles, +-180 deg equal, full
+    /// coverage); an exactly repeated row is dropped.
+    fn rows(src: &SourceFile, opts: AirfoilOptions, n: usize) -> Result<Rows, InputError> {
+        let path = src.path.as_path();
         // The rows, to end of file.
         let per = if opts.use_cm { 3 } else { 2 };
         if !opts.use_cm && n > 1 && detect_cm(src) {
@@ -342,26 +394,7 @@ impl AirfoilFile {
                 ),
             ));
         }
-
-        let tables = (0..n)
-            .map(|t| AirfoilTable {
-                MulTabMet: met[t],
-                StallAngle: stall.as_ref().map(|s| s[t]),
-                beddoes: beddoes[t].clone(),
-                CL: std::mem::take(&mut cl[t]),
-                CD: std::mem::take(&mut cd[t]),
-                CM: std::mem::take(&mut cm[t]),
-            })
-            .collect();
-        Ok(AirfoilFile {
-            path: path.to_path_buf(),
-            Title: title,
-            NTables: n,
-            AL: al,
-            tables,
-            has_cm: opts.use_cm,
-            row_lines,
-        })
+        Ok(Rows { al, cl, cd, cm, row_lines })
     }
 
     /// Number of rows (AeroDyn's `NLIFT`).
