@@ -41,6 +41,7 @@ pub mod study;
 pub mod design;
 pub mod turbsim;
 pub mod lin;
+pub mod shared_data;
 
 pub use error::{Error, InputError, Result, SimError};
 

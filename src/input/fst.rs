@@ -27,6 +27,8 @@ use std::path::{Path, PathBuf};
 use crate::error::InputError;
 use crate::input::grammar::{LineMap, SourceFile, Tracked};
 
+mod sections;
+
 pub use crate::consts::{D2R, RPM2RPS};
 /// FAST's `MaxOutPts`: the most output channels a deck may list.
 pub const MAX_OUT_PTS: usize = 200;
@@ -41,9 +43,10 @@ pub struct OutChannel {
 }
 
 /// The FAST v7 primary-file revision whose layout a deck follows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord)]
 pub enum DeckRevision {
     /// v7.00.x: no `OutFileFmt` line, only v7.00's output channels.
+    #[default]
     V700,
     /// v7.01.x: v7.00's layout, with an output channel that v7.01 added.
     V701,
@@ -65,9 +68,10 @@ impl DeckRevision {
 pub use crate::channels::is_v701_channel;
 
 /// FAST v7.02's `OutFileFmt`: which tabular output files are written.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum OutFileFmt {
     /// 1: text `<RootName>.out` (also every deck without the line).
+    #[default]
     Text,
     /// 2: binary `<RootName>.outb`.
     Binary,
@@ -87,7 +91,8 @@ impl OutFileFmt {
 }
 
 /// The FAST v7 primary input file.
-#[derive(Debug, Clone, PartialEq)]
+/// `Default` is the empty file that [`PrimaryFile::parse`] fills section by section.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct PrimaryFile {
     /// The file as read.
     pub path: PathBuf,
@@ -430,34 +435,6 @@ pub struct PrimaryFile {
     pub revision: DeckRevision,
 }
 
-/// Range and sign checks in the words FAST uses.
-struct Chk<'t, 'a> {
-    t: &'t Tracked<'a>,
-}
-
-impl Chk<'_, '_> {
-    fn fail(&self, name: &str, msg: impl Into<String>) -> InputError {
-        self.t.invalid(name, msg)
-    }
-    fn ok(&self, cond: bool, name: &str, msg: &str, v: impl std::fmt::Display) -> Result<(), InputError> {
-        if cond {
-            Ok(())
-        } else {
-            Err(self.fail(name, format!("{msg}, found {v}")))
-        }
-    }
-    fn nonneg(&self, v: f64, name: &str) -> Result<(), InputError> {
-        self.ok(v >= 0.0, name, "must not be negative", v)
-    }
-    fn positive(&self, v: f64, name: &str) -> Result<(), InputError> {
-        self.ok(v > 0.0, name, "must be greater than 0", v)
-    }
-    /// -180 < v <= 180.
-    fn angle180(&self, v: f64, name: &str) -> Result<(), InputError> {
-        self.ok(v > -180.0 && v <= 180.0, name, "must be greater than -180 and less than or equal to 180", v)
-    }
-}
-
 impl PrimaryFile {
     /// Reads and checks a primary file (`GetPrimary`), converting units as `Input()` does.
     pub fn read(path: &Path) -> Result<Self, InputError> {
@@ -467,715 +444,28 @@ impl PrimaryFile {
 
     /// Reads a primary file already in memory.
     pub fn parse(src: &SourceFile) -> Result<Self, InputError> {
-        let mut t = Tracked::new(src);
         if src.lines.is_empty() {
             return Err(InputError::invalid(&src.path, None, "FTitle", "expected, found an empty file"));
         }
-
-        // Header: two lines skipped, the title, one line skipped (`READ (UnIn,'(//,A,/)')`).
-        t.cur.skip(2, "FTitle")?;
-        let (_, title) = t.cur.line("FTitle")?;
-        let FTitle = title.trim().to_string();
-        t.lines.insert("FTitle", t.cur.last_line_no());
-        t.cur.skip(1, "FTitle")?;
-
-        // Simulation control (FAST echoes this comment indented, in the echo header).
-        let c = t.com("simulation control parameters")?;
-        if let Some(last) = t.echo.last_mut() {
-            *last = format!("  {}", c.trim_end());
-        }
-        let Echo = t.logical("Echo")?;
-        let ADAMSPrep = t.int32("ADAMSPrep")?;
-        let c = Chk { t: &t };
-        c.ok((1..=3).contains(&ADAMSPrep), "ADAMSPrep", "must be 1, 2, or 3", ADAMSPrep)?;
-        let AnalMode = t.int32("AnalMode")?;
-        Chk { t: &t }.ok((1..=2).contains(&AnalMode), "AnalMode", "must be 1 or 2", AnalMode)?;
-        let nb = t.int("NumBl")?;
-        Chk { t: &t }.ok((2..=3).contains(&nb), "NumBl", "must be either 2 or 3", nb)?;
-        let NumBl = nb as usize;
-        let TMax = t.real("TMax")?;
-        // v7.00's range; v7.02 (told further down) allows more without text output.
-        Chk { t: &t }.ok(TMax >= 0.0, "TMax", "must be between 0.0 and 9999.999 (inclusive)", TMax)?;
-        let DT = t.real("DT")?;
-        Chk { t: &t }.ok(DT > 0.0, "DT", "must be greater than 0", DT)?;
-        // FAST tests DT against TMax*EPSILON of its 4-byte reals.
-        let eps_limit = TMax * f32::EPSILON as f64;
-        Chk { t: &t }.ok(DT > eps_limit, "DT", &format!("must be greater than {eps_limit:e} seconds"), DT)?;
-
-        // Turbine control.
-        t.com("turbine control parameters")?;
-        let YCMode = t.int32("YCMode")?;
-        Chk { t: &t }.ok(
-            (0..=1).contains(&YCMode),
-            "YCMode",
-            "must be 0 or 1 (2, Simulink, needs FAST interfaced with Simulink)",
-            YCMode,
-        )?;
-        let TYCOn = t.real("TYCOn")?;
-        Chk { t: &t }.nonneg(TYCOn, "TYCOn")?;
-        let PCMode = t.int32("PCMode")?;
-        Chk { t: &t }.ok(
-            (0..=1).contains(&PCMode),
-            "PCMode",
-            "must be 0 or 1 (2, Simulink, needs FAST interfaced with Simulink)",
-            PCMode,
-        )?;
-        let TPCOn = t.real("TPCOn")?;
-        Chk { t: &t }.nonneg(TPCOn, "TPCOn")?;
-        let VSContrl = t.int32("VSContrl")?;
-        Chk { t: &t }.ok(
-            (0..=2).contains(&VSContrl),
-            "VSContrl",
-            "must be 0, 1, or 2 (3, Simulink, needs FAST interfaced with Simulink)",
-            VSContrl,
-        )?;
-        let vs_rtgnsp = t.real("VS_RtGnSp")?;
-        if VSContrl == 1 {
-            Chk { t: &t }.positive(vs_rtgnsp, "VS_RtGnSp")?;
-        }
-        let VS_RtTq = t.real("VS_RtTq")?;
-        if VSContrl == 1 {
-            Chk { t: &t }.nonneg(VS_RtTq, "VS_RtTq")?;
-        }
-        let vs_rgn2k = t.real("VS_Rgn2K")?;
-        if VSContrl == 1 {
-            let c = Chk { t: &t };
-            c.nonneg(vs_rgn2k, "VS_Rgn2K")?;
-            c.ok(
-                vs_rgn2k * vs_rtgnsp * vs_rtgnsp <= VS_RtTq,
-                "VS_Rgn2K",
-                "VS_Rgn2K*VS_RtGnSp^2 must not be greater than VS_RtTq",
-                vs_rgn2k * vs_rtgnsp * vs_rtgnsp,
-            )?;
-        }
-        let VS_SlPc = t.real("VS_SlPc")?;
-        if VSContrl == 1 {
-            Chk { t: &t }.positive(VS_SlPc, "VS_SlPc")?;
-        }
-        let GenModel = t.int32("GenModel")?;
-        Chk { t: &t }.ok((1..=3).contains(&GenModel), "GenModel", "must be either 1, 2, or 3", GenModel)?;
-        let GenTiStr = t.logical("GenTiStr")?;
-        let GenTiStp = t.logical("GenTiStp")?;
-        let spd_gen_on = t.real("SpdGenOn")?;
-        Chk { t: &t }.nonneg(spd_gen_on, "SpdGenOn")?;
-        let TimGenOn = t.real("TimGenOn")?;
-        Chk { t: &t }.nonneg(TimGenOn, "TimGenOn")?;
-        let TimGenOf = t.real("TimGenOf")?;
-        Chk { t: &t }.nonneg(TimGenOf, "TimGenOf")?;
-        let HSSBrMode = t.int32("HSSBrMode")?;
-        Chk { t: &t }.ok((1..=2).contains(&HSSBrMode), "HSSBrMode", "must be 1 or 2", HSSBrMode)?;
-        let THSSBrDp = t.real("THSSBrDp")?;
-        Chk { t: &t }.nonneg(THSSBrDp, "THSSBrDp")?;
-        let l = t.skip_var("TiDynBrk")?;
-        let TiDynBrk = crate::input::grammar::items(l).first().and_then(|i| crate::input::grammar::parse_real(i.text));
-
-        let TTpBrDp = blade_reals(&mut t, "TTpBrDp", NumBl)?;
-        for (k, v) in TTpBrDp.iter().enumerate() {
-            Chk { t: &t }.nonneg(*v, &format!("TTpBrDp({})", k + 1))?;
-        }
-        let tbdepisp = blade_reals(&mut t, "TBDepISp", NumBl)?;
-        for (k, v) in tbdepisp.iter().enumerate() {
-            Chk { t: &t }.nonneg(*v, &format!("TBDepISp({})", k + 1))?;
-        }
-        let TYawManS = t.real("TYawManS")?;
-        Chk { t: &t }.nonneg(TYawManS, "TYawManS")?;
-        let TYawManE = t.real("TYawManE")?;
-        Chk { t: &t }.ok(TYawManE >= TYawManS, "TYawManE", "must not be less than TYawManS", TYawManE)?;
-        let nacyawf = t.real("NacYawF")?;
-        let TPitManS = blade_reals(&mut t, "TPitManS", NumBl)?;
-        for (k, v) in TPitManS.iter().enumerate() {
-            Chk { t: &t }.nonneg(*v, &format!("TPitManS({})", k + 1))?;
-        }
-        let TPitManE = blade_reals(&mut t, "TPitManE", NumBl)?;
-        for (k, v) in TPitManE.iter().enumerate() {
-            Chk { t: &t }.ok(
-                *v >= TPitManS[k],
-                &format!("TPitManE({})", k + 1),
-                &format!("must not be less than TPitManS({})", k + 1),
-                v,
-            )?;
-        }
-        let blpitch = blade_reals(&mut t, "BlPitch", NumBl)?;
-        for (k, v) in blpitch.iter().enumerate() {
-            Chk { t: &t }.angle180(*v, &format!("BlPitch({})", k + 1))?;
-        }
-        let blpitchf = blade_reals(&mut t, "BlPitchF", NumBl)?;
-        // Optional controller-library lines (names as OpenFAST's ServoDyn), which FAST v7 lacks.
-        let DLL_FileName = if t.cur.peek_label().is_some_and(|l| l.eq_ignore_ascii_case("DLL_FileName")) { Some(t.string("DLL_FileName")?) } else { None };
-        let DLL_InFile = if DLL_FileName.is_some() && t.cur.peek_label().is_some_and(|l| l.eq_ignore_ascii_case("DLL_InFile")) { Some(t.string("DLL_InFile")?) } else { None };
-
-        // Environmental conditions.
-        t.com("environmental conditions")?;
-        let Gravity = t.real("Gravity")?;
-        Chk { t: &t }.nonneg(Gravity, "Gravity")?;
-
-        // Feature flags.
-        t.com("degree of freedom switches")?;
-        let FlapDOF1 = t.logical("FlapDOF1")?;
-        let FlapDOF2 = t.logical("FlapDOF2")?;
-        if FlapDOF2 && !FlapDOF1 {
-            log::warn!("{}: 2nd blade flap mode is enabled without the 1st (recommended only for debugging)", src.path.display());
-        }
-        let EdgeDOF = t.logical("EdgeDOF")?;
-        let TorsDOF = if t.cur.peek_label().is_some_and(|l| l.eq_ignore_ascii_case("TorsDOF")) {
-            t.logical("TorsDOF")?
-        } else {
-            false
-        };
-        let TeetDOF = if NumBl == 2 { t.logical("TeetDOF")? } else { t.skip_var("TeetDOF").map(|_| false)? };
-        let DrTrDOF = t.logical("DrTrDOF")?;
-        let GenDOF = t.logical("GenDOF")?;
-        let YawDOF = t.logical("YawDOF")?;
-        let TwFADOF1 = t.logical("TwFADOF1")?;
-        let TwFADOF2 = t.logical("TwFADOF2")?;
-        if TwFADOF2 && !TwFADOF1 {
-            log::warn!("{}: 2nd tower fore-aft mode is enabled without the 1st (recommended only for debugging)", src.path.display());
-        }
-        let TwSSDOF1 = t.logical("TwSSDOF1")?;
-        let TwSSDOF2 = t.logical("TwSSDOF2")?;
-        if TwSSDOF2 && !TwSSDOF1 {
-            log::warn!(
-                "{}: 2nd tower side-to-side mode is enabled without the 1st (recommended only for debugging)",
-                src.path.display()
-            );
-        }
-        let CompAero = t.logical("CompAero")?;
-        let CompNoise = t.logical("CompNoise")?;
-        Chk { t: &t }.ok(!CompNoise || CompAero, "CompNoise", "requires CompAero to be True", CompNoise)?;
-        if CompNoise && AnalMode == 2 {
-            log::info!("{}: noise is not computed during linearization, even though CompNoise is enabled", src.path.display());
-        }
-
-        // Initial conditions.
-        t.com("initial conditions")?;
-        let OoPDefl = t.real("OoPDefl")?;
-        let IPDefl = t.real("IPDefl")?;
-        let teetdefl = if NumBl == 2 {
-            let v = t.real("TeetDefl")?;
-            Chk { t: &t }.angle180(v, "TeetDefl")?;
-            v
-        } else {
-            t.skip_var("TeetDefl")?;
-            0.0
-        };
-        let Azimuth = t.real("Azimuth")?;
-        Chk { t: &t }.ok(
-            (0.0..360.0).contains(&Azimuth),
-            "Azimuth",
-            "must be greater or equal to 0 and less than 360",
-            Azimuth,
-        )?;
-        let rotspeed = t.real("RotSpeed")?;
-        Chk { t: &t }.nonneg(rotspeed, "RotSpeed")?;
-        let nacyaw = t.real("NacYaw")?;
-        Chk { t: &t }.angle180(nacyaw, "NacYaw")?;
-        let TTDspFA = t.real("TTDspFA")?;
-        let TTDspSS = t.real("TTDspSS")?;
-
-        // Turbine configuration.
-        t.com("turbine configuration")?;
-        let TipRad = t.real("TipRad")?;
-        Chk { t: &t }.ok(TipRad >= 0.0, "TipRad", "must be greater than 0", TipRad)?;
-        let HubRad = t.real("HubRad")?;
-        Chk { t: &t }.ok(
-            HubRad >= 0.0 && HubRad < TipRad,
-            "HubRad",
-            "must be between 0 (inclusive) and TipRad (exclusive)",
-            HubRad,
-        )?;
-        let l = t.skip_var("PSpnElN")?;
-        let PSpnElN = crate::input::grammar::items(l).first().and_then(|i| crate::input::grammar::parse_int(i.text));
-        let UndSling = if NumBl == 2 { t.real("UndSling")? } else { t.skip_var("UndSling").map(|_| 0.0)? };
-        let HubCM = t.real("HubCM")?;
-        let OverHang = t.real("OverHang")?;
-        let NacCMxn = t.real("NacCMxn")?;
-        let NacCMyn = t.real("NacCMyn")?;
-        let NacCMzn = t.real("NacCMzn")?;
-        let TowerHt = t.real("TowerHt")?;
-        Chk { t: &t }.positive(TowerHt, "TowerHt")?;
-        let Twr2Shft = t.real("Twr2Shft")?;
-        Chk { t: &t }.ok(Twr2Shft >= 0.0, "Twr2Shft", "cannot be negative", Twr2Shft)?;
-        let TwrRBHt = t.real("TwrRBHt")?;
-        Chk { t: &t }.ok(
-            TwrRBHt >= 0.0,
-            "TwrRBHt",
-            "must be greater or equal to 0 and less than TowerHt + TwrDraft",
-            TwrRBHt,
-        )?;
-        let shfttilt = t.real("ShftTilt")?;
-        Chk { t: &t }.ok((-90.0..=90.0).contains(&shfttilt), "ShftTilt", "must be between -90 and 90 (inclusive)", shfttilt)?;
-        let hh = TowerHt + Twr2Shft + OverHang * (shfttilt * D2R).sin();
-        Chk { t: &t }.ok(
-            hh > TipRad,
-            "ShftTilt",
-            "TowerHt + Twr2Shft + OverHang*SIN(ShftTilt) must be greater than TipRad",
-            hh,
-        )?;
-        let delta3 = if NumBl == 2 {
-            let v = t.real("Delta3")?;
-            Chk { t: &t }.ok(v > -90.0 && v < 90.0, "Delta3", "must be between -90 and 90 (exclusive)", v)?;
-            v
-        } else {
-            t.skip_var("Delta3")?;
-            0.0
-        };
-        let precone = blade_reals(&mut t, "PreCone", NumBl)?;
-        for (k, v) in precone.iter().enumerate() {
-            Chk { t: &t }.ok(
-                *v > -90.0 && *v < 90.0,
-                &format!("PreCone({})", k + 1),
-                "must be between -90 and 90 degrees (exclusive)",
-                v,
-            )?;
-        }
-        let AzimB1Up = t.real("AzimB1Up")?;
-        Chk { t: &t }.ok((0.0..=360.0).contains(&AzimB1Up), "AzimB1Up", "must be between 0 and 360 (inclusive)", AzimB1Up)?;
-
-        // Mass and inertia.
-        t.com("mass and inertia")?;
-        let YawBrMass = t.real("YawBrMass")?;
-        Chk { t: &t }.nonneg(YawBrMass, "YawBrMass")?;
-        let NacMass = t.real("NacMass")?;
-        Chk { t: &t }.nonneg(NacMass, "NacMass")?;
-        let HubMass = t.real("HubMass")?;
-        Chk { t: &t }.nonneg(HubMass, "HubMass")?;
-        let TipMass = blade_reals(&mut t, "TipMass", NumBl)?;
-        for (k, v) in TipMass.iter().enumerate() {
-            Chk { t: &t }.nonneg(*v, &format!("TipMass({})", k + 1))?;
-        }
-        let NacYIner = t.real("NacYIner")?;
-        Chk { t: &t }.nonneg(NacYIner, "NacYIner")?;
-        let GenIner = t.real("GenIner")?;
-        Chk { t: &t }.nonneg(GenIner, "GenIner")?;
-        let HubIner = t.real("HubIner")?;
-        Chk { t: &t }.nonneg(HubIner, "HubIner")?;
-
-        // Drivetrain.
-        t.com("drivetrain parameters")?;
-        let gboxeff = t.real("GBoxEff")?;
-        Chk { t: &t }.ok(
-            gboxeff > 0.0 && gboxeff <= 100.0,
-            "GBoxEff",
-            "must be greater than 0 and less than or equal to 100",
-            gboxeff,
-        )?;
-        let geneff = t.real("GenEff")?;
-        Chk { t: &t }.ok((0.0..=100.0).contains(&geneff), "GenEff", "must be between 0 and 100 (inclusive)", geneff)?;
-        let GBRatio = t.real("GBRatio")?;
-        Chk { t: &t }.positive(GBRatio, "GBRatio")?;
-        let GBRevers = t.logical("GBRevers")?;
-        let HSSBrTqF = t.real("HSSBrTqF")?;
-        Chk { t: &t }.nonneg(HSSBrTqF, "HSSBrTqF")?;
-        let HSSBrDT = t.real("HSSBrDT")?;
-        Chk { t: &t }.nonneg(HSSBrDT, "HSSBrDT")?;
-        let l = t.skip_var("DynBrkFi")?;
-        let DynBrkFi = crate::input::grammar::items(l).first().map(|i| i.text.to_string()).unwrap_or_default();
-        let DTTorSpr = t.real("DTTorSpr")?;
-        Chk { t: &t }.nonneg(DTTorSpr, "DTTorSpr")?;
-        let DTTorDmp = t.real("DTTorDmp")?;
-        Chk { t: &t }.nonneg(DTTorDmp, "DTTorDmp")?;
-
-        // Simple induction generator.
-        t.com("simple-induction-generator parameters")?;
-        let SIG_SlPc = t.real("SIG_SlPc")?;
-        if GenModel == 1 {
-            Chk { t: &t }.positive(SIG_SlPc, "SIG_SlPc")?;
-        }
-        let sig_sysp = t.real("SIG_SySp")?;
-        if GenModel == 1 {
-            Chk { t: &t }.positive(sig_sysp, "SIG_SySp")?;
-        }
-        let SIG_RtTq = t.real("SIG_RtTq")?;
-        if GenModel == 1 {
-            Chk { t: &t }.positive(SIG_RtTq, "SIG_RtTq")?;
-        }
-        let SIG_PORt = t.real("SIG_PORt")?;
-        if GenModel == 1 {
-            Chk { t: &t }.ok(SIG_PORt >= 1.0, "SIG_PORt", "must not be less than 1", SIG_PORt)?;
-        }
-
-        // Thevenin-equivalent induction generator.
-        t.com("Thevenin-equivalent induction-generator parameters")?;
-        let tec = GenModel == 2;
-        let TEC_Freq = t.real("TEC_Freq")?;
-        if tec {
-            Chk { t: &t }.positive(TEC_Freq, "TEC_Freq")?;
-        }
-        let TEC_NPol = t.int32("TEC_NPol")?;
-        if tec {
-            Chk { t: &t }.ok(
-                TEC_NPol > 0 && TEC_NPol % 2 == 0,
-                "TEC_NPol",
-                "must be an even number greater than zero",
-                TEC_NPol,
-            )?;
-        }
-        let mut tec_vals = [0.0; 6];
-        for (i, name) in ["TEC_SRes", "TEC_RRes", "TEC_VLL", "TEC_SLR", "TEC_RLR", "TEC_MR"].iter().enumerate() {
-            tec_vals[i] = t.real(name)?;
-            if tec {
-                Chk { t: &t }.positive(tec_vals[i], name)?;
-            }
-        }
-        let [TEC_SRes, TEC_RRes, TEC_VLL, TEC_SLR, TEC_RLR, TEC_MR] = tec_vals;
-
-        // Platform.
-        t.com("platform parameters")?;
-        let PtfmModel = t.int32("PtfmModel")?;
-        Chk { t: &t }.ok((0..=3).contains(&PtfmModel), "PtfmModel", "must be either 0, 1, 2, or 3", PtfmModel)?;
-        let PtfmFile = t.string("PtfmFile")?;
-        Chk { t: &t }.ok(!PtfmFile.trim().is_empty() || PtfmModel == 0, "PtfmFile", "must not be an empty string", "\"\"")?;
-
-        // Tower.
-        t.com("tower parameters")?;
-        let tn = t.int("TwrNodes")?;
-        Chk { t: &t }.ok(tn >= 1, "TwrNodes", "must not be less than 1", tn)?;
-        let TwrNodes = tn as usize;
-        let TwrFile = t.string("TwrFile")?;
-        Chk { t: &t }.ok(!TwrFile.trim().is_empty(), "TwrFile", "must not be an empty string", "\"\"")?;
-
-        // Nacelle yaw.
-        t.com("nacelle-yaw parameters")?;
-        let YawSpr = t.real("YawSpr")?;
-        Chk { t: &t }.nonneg(YawSpr, "YawSpr")?;
-        let YawDamp = t.real("YawDamp")?;
-        Chk { t: &t }.nonneg(YawDamp, "YawDamp")?;
-        let yawneut = t.real("YawNeut")?;
-        Chk { t: &t }.angle180(yawneut, "YawNeut")?;
-
-        // Furling.
-        t.com("furling parameters")?;
-        let Furling = t.logical("Furling")?;
-        if Furling && OverHang > 0.0 {
-            log::warn!(
-                "{}: Furling = True with a downwind rotor (OverHang > 0); check for possible errors in the input files",
-                src.path.display()
-            );
-        }
-        let FurlFile = t.string("FurlFile")?;
-        Chk { t: &t }.ok(!FurlFile.trim().is_empty() || !Furling, "FurlFile", "must not be an empty string", "\"\"")?;
-
-        // Rotor teeter.
-        t.com("rotor-teeter parameters")?;
-        let mut teet = [0.0f64; 7];
-        let mut TeetMod = 0;
-        let teet_names = ["TeetDmpP", "TeetDmp", "TeetCDmp", "TeetSStP", "TeetHStP", "TeetSSSp", "TeetHSSp"];
-        if NumBl == 2 {
-            TeetMod = t.int32("TeetMod")?;
-            Chk { t: &t }.ok((0..=2).contains(&TeetMod), "TeetMod", "must be 0, 1, or 2", TeetMod)?;
-            for (i, name) in teet_names.iter().enumerate() {
-                teet[i] = t.real(name)?;
-                let c = Chk { t: &t };
-                let v = teet[i];
-                match *name {
-                    "TeetDmpP" | "TeetSStP" => c.ok((0.0..=180.0).contains(&v), name, "must be between 0 and 180 (inclusive)", v)?,
-                    "TeetHStP" => c.ok(
-                        v >= teet[3] && v <= 180.0,
-                        name,
-                        "must be between TeetSStP and 180 (inclusive)",
-                        v,
-                    )?,
-                    _ => c.nonneg(v, name)?,
-                }
-            }
-        } else {
-            t.skip_var("TeetMod")?;
-            for name in teet_names {
-                t.skip_var(name)?;
-            }
-        }
-        let [teetdmpp, TeetDmp, TeetCDmp, teetsstp, teethstp, TeetSSSp, TeetHSSp] = teet;
-
-        // Tip brakes.
-        t.com("tip-brake parameters")?;
-        let TBDrConN = t.real("TBDrConN")?;
-        Chk { t: &t }.nonneg(TBDrConN, "TBDrConN")?;
-        let TBDrConD = t.real("TBDrConD")?;
-        Chk { t: &t }.ok(TBDrConD >= TBDrConN, "TBDrConD", "must not be less than TBDrConN", TBDrConD)?;
-        let TpBrDT = t.real("TpBrDT")?;
-        Chk { t: &t }.nonneg(TpBrDT, "TpBrDT")?;
-
-        // Blades.
-        t.com("blade parameters")?;
-        let BldFile = t.string_lines("BldFile", NumBl)?;
-        if NumBl == 2 {
-            t.skip_var("BldFile(3)")?;
-        }
-        for (k, f) in BldFile.iter().enumerate() {
-            Chk { t: &t }.ok(!f.trim().is_empty(), &format!("BldFile({})", k + 1), "must not be an empty string", "\"\"")?;
-        }
-
-        // AeroDyn.
-        t.com("AeroDyn parameters")?;
-        let ADFile = t.string("ADFile")?;
-        Chk { t: &t }.ok(!ADFile.trim().is_empty(), "ADFile", "must not be an empty string", "\"\"")?;
-
-        // Noise.
-        t.com("Noise parameters")?;
-        let NoiseFile = t.string("NoiseFile")?;
-        Chk { t: &t }.ok(!NoiseFile.trim().is_empty() || !CompNoise, "NoiseFile", "must not be an empty string", "\"\"")?;
-
-        // ADAMS.
-        t.com("ADAMS parameters")?;
-        let ADAMSFile = t.string("ADAMSFile")?;
-        Chk { t: &t }.ok(!ADAMSFile.trim().is_empty() || ADAMSPrep == 1, "ADAMSFile", "must not be an empty string", "\"\"")?;
-
-        // Linearization.
-        t.com("Linearization parameters")?;
-        let LinFile = t.string("LinFile")?;
-        Chk { t: &t }.ok(!LinFile.trim().is_empty() || AnalMode == 1, "LinFile", "must not be an empty string", "\"\"")?;
-
-        // Output.
-        t.com("output parameters")?;
-        let SumPrint = t.logical("SumPrint")?;
-        // v7.02's OutFileFmt: an integer where v7.00 has the TabDelim logical.
-        let v702 = t.cur.peek_line().and_then(|l| crate::input::grammar::items(l).into_iter().next())
-            .is_some_and(|i| !i.quoted && crate::input::grammar::parse_int(i.text).is_some());
-        let (revision, OutFileFmt) = if v702 {
-            let f = t.int("OutFileFmt")?;
-            let fmt = match f {
-                1 => OutFileFmt::Text,
-                2 => OutFileFmt::Binary,
-                3 => OutFileFmt::Both,
-                _ => return Err(t.invalid("OutFileFmt", format!("must be 1, 2, or 3, found {f}"))),
-            };
-            (DeckRevision::V702, fmt)
-        } else {
-            (DeckRevision::V700, OutFileFmt::Text)
-        };
-        if revision == DeckRevision::V700 || OutFileFmt.text() {
-            let (name, msg) = if revision == DeckRevision::V700 {
-                ("TMax", "must be between 0.0 and 9999.999 (inclusive)")
-            } else {
-                ("TMax", "must not exceed 9999.999 seconds with text tabular output files (OutFileFmt 1 or 3)")
-            };
-            if TMax > 9999.999 {
-                return Err(InputError::invalid(&src.path, t.lines.get(name), name, format!("{msg}, found {TMax}")));
-            }
-        }
-        let TabDelim = t.logical("TabDelim")?;
-        let OutFmt = t.string("OutFmt")?;
-        Chk { t: &t }.ok(!OutFmt.trim().is_empty(), "OutFmt", "must not be an empty string", "\"\"")?;
-        let TStart = t.real("TStart")?;
-        Chk { t: &t }.ok(TStart >= 0.0, "TStart", "must not be less than 0", TStart)?;
-        Chk { t: &t }.ok(TMax >= TStart, "TStart", &format!("must not be greater than TMax ({TMax})"), TStart)?;
-        let df = t.int("DecFact")?;
-        Chk { t: &t }.ok(df >= 1, "DecFact", "must be greater than 0", df)?;
-        let DecFact = df as usize;
-        let SttsTime = t.real("SttsTime")?;
-        Chk { t: &t }.positive(SttsTime, "SttsTime")?;
-        let NcIMUxn = t.real("NcIMUxn")?;
-        let NcIMUyn = t.real("NcIMUyn")?;
-        let NcIMUzn = t.real("NcIMUzn")?;
-        let ShftGagL = t.real("ShftGagL")?;
-        let ntg = t.int("NTwGages")?;
-        Chk { t: &t }.ok((0..=9).contains(&ntg), "NTwGages", "must be between 0 and 9 (inclusive)", ntg)?;
-        let NTwGages = ntg as usize;
-        let TwrGagNd = t.int_row("TwrGagNd", NTwGages)?;
-        for v in &TwrGagNd {
-            Chk { t: &t }.ok(
-                *v >= 1 && *v <= TwrNodes as i64,
-                "TwrGagNd",
-                &format!("values must be between 1 and {TwrNodes} (TwrNodes, inclusive)"),
-                v,
-            )?;
-        }
-        let nbg = t.int("NBlGages")?;
-        Chk { t: &t }.ok((0..=9).contains(&nbg), "NBlGages", "must be between 0 and 9 (inclusive)", nbg)?;
-        let NBlGages = nbg as usize;
-        let BldGagNd = t.int_row("BldGagNd", NBlGages)?;
-        t.com("output-parameters list")?;
-        let list_start = t.cur.line_no();
-        let list = t.cur.out_list("OutList")?;
-        // FAST echoes each OutList line it reads (ReadCVar), the END line included.
-        for l in &src.lines[list_start - 1..t.cur.line_no() - 1] {
-            if let Some(first) = crate::input::grammar::items(l).first() {
-                t.echo.push(format!("{:15}OutList        - Output list", ""));
-                t.echo.push(format!("  \"{}\"", first.text));
-            }
-        }
-        let OutList: Vec<OutChannel> = list.into_iter().map(|(name, line)| OutChannel { name, line }).collect();
-        if let Some(first) = OutList.first() {
-            t.lines.insert("OutList", first.line);
-        }
-        if OutList.len() > MAX_OUT_PTS {
-            let ch = &OutList[MAX_OUT_PTS];
-            return Err(InputError::invalid(
-                &src.path,
-                Some(ch.line),
-                "OutList",
-                format!("the maximum number of output channels allowed is {MAX_OUT_PTS}, found {}", OutList.len()),
-            ));
-        }
-        let revision = if revision == DeckRevision::V700 && OutList.iter().any(|c| is_v701_channel(&c.name)) {
-            DeckRevision::V701
-        } else {
-            revision
-        };
-        if OutList.is_empty() && AnalMode == 1 {
-            return Err(InputError::invalid(
-                &src.path,
-                Some(t.cur.last_line_no().max(1)),
-                "OutList",
-                "must list at least one output channel for a time-marching simulation (none specified)",
-            ));
-        }
-
-        // Unit conversions of `Input()`.
-        let VS_RtGnSp = vs_rtgnsp * RPM2RPS;
-        let VS_Rgn2K = vs_rgn2k / (RPM2RPS * RPM2RPS);
-        let deg = |v: &Vec<f64>| v.iter().map(|x| x * D2R).collect::<Vec<_>>();
-
-        Ok(PrimaryFile {
-            path: src.path.clone(),
-            echo: t.echo,
-            lines: t.lines,
-            FTitle,
-            Echo,
-            ADAMSPrep,
-            AnalMode,
-            NumBl,
-            TMax,
-            DT,
-            YCMode,
-            TYCOn,
-            PCMode,
-            TPCOn,
-            VSContrl,
-            VS_RtGnSp,
-            VS_RtTq,
-            VS_Rgn2K,
-            VS_SlPc,
-            GenModel,
-            GenTiStr,
-            GenTiStp,
-            SpdGenOn: spd_gen_on * RPM2RPS,
-            TimGenOn,
-            TimGenOf,
-            HSSBrMode,
-            THSSBrDp,
-            TiDynBrk,
-            TTpBrDp,
-            TBDepISp: tbdepisp.iter().map(|x| x * RPM2RPS).collect(),
-            TYawManS,
-            TYawManE,
-            NacYawF: nacyawf * D2R,
-            TPitManS,
-            TPitManE,
-            BlPitch: deg(&blpitch),
-            BlPitchF: deg(&blpitchf),
-            DLL_FileName,
-            DLL_InFile,
-            Gravity,
-            FlapDOF1,
-            FlapDOF2,
-            EdgeDOF,
-            TorsDOF,
-            TeetDOF,
-            DrTrDOF,
-            GenDOF,
-            YawDOF,
-            TwFADOF1,
-            TwFADOF2,
-            TwSSDOF1,
-            TwSSDOF2,
-            CompAero,
-            CompNoise,
-            OoPDefl,
-            IPDefl,
-            TeetDefl: teetdefl * D2R,
-            Azimuth,
-            RotSpeed: rotspeed * RPM2RPS,
-            NacYaw: nacyaw * D2R,
-            TTDspFA,
-            TTDspSS,
-            TipRad,
-            HubRad,
-            PSpnElN,
-            UndSling,
-            HubCM,
-            OverHang,
-            NacCMxn,
-            NacCMyn,
-            NacCMzn,
-            TowerHt,
-            Twr2Shft,
-            TwrRBHt,
-            ShftTilt: shfttilt * D2R,
-            Delta3: delta3 * D2R,
-            PreCone: deg(&precone),
-            AzimB1Up,
-            YawBrMass,
-            NacMass,
-            HubMass,
-            TipMass,
-            NacYIner,
-            GenIner,
-            HubIner,
-            GBoxEff: gboxeff * 0.01,
-            GenEff: geneff * 0.01,
-            GBRatio,
-            GBRevers,
-            HSSBrTqF,
-            HSSBrDT,
-            DynBrkFi,
-            DTTorSpr,
-            DTTorDmp,
-            SIG_SlPc,
-            SIG_SySp: sig_sysp * RPM2RPS,
-            SIG_RtTq,
-            SIG_PORt,
-            TEC_Freq,
-            TEC_NPol,
-            TEC_SRes,
-            TEC_RRes,
-            TEC_VLL,
-            TEC_SLR,
-            TEC_RLR,
-            TEC_MR,
-            PtfmModel,
-            PtfmFile,
-            TwrNodes,
-            TwrFile,
-            YawSpr,
-            YawDamp,
-            YawNeut: yawneut * D2R,
-            Furling,
-            FurlFile,
-            TeetMod,
-            TeetDmpP: teetdmpp * D2R,
-            TeetDmp,
-            TeetCDmp,
-            TeetSStP: teetsstp * D2R,
-            TeetHStP: teethstp * D2R,
-            TeetSSSp,
-            TeetHSSp,
-            TBDrConN,
-            TBDrConD,
-            TpBrDT,
-            BldFile,
-            ADFile,
-            NoiseFile,
-            ADAMSFile,
-            LinFile,
-            SumPrint,
-            OutFileFmt,
-            TabDelim,
-            OutFmt,
-            TStart,
-            DecFact,
-            SttsTime,
-            NcIMUxn,
-            NcIMUyn,
-            NcIMUzn,
-            ShftGagL,
-            NTwGages,
-            TwrGagNd,
-            NBlGages,
-            BldGagNd,
-            OutList,
-            revision,
-        })
+        let mut t = Tracked::new(src);
+        let mut f = PrimaryFile { path: src.path.clone(), ..PrimaryFile::default() };
+        let t = &mut t;
+        sections::simulation_control(t, &mut f)?;
+        sections::turbine_control(t, &mut f)?;
+        sections::environmental_conditions(t, &mut f)?;
+        sections::feature_flags(t, &mut f)?;
+        sections::initial_conditions(t, &mut f)?;
+        sections::turbine_configuration(t, &mut f)?;
+        sections::mass_and_inertia(t, &mut f)?;
+        sections::drivetrain(t, &mut f)?;
+        sections::induction_generators(t, &mut f)?;
+        sections::platform_tower_yaw(t, &mut f)?;
+        sections::furling_teeter_tip_brakes(t, &mut f)?;
+        sections::component_files(t, &mut f)?;
+        sections::output(src, t, &mut f)?;
+        f.echo = std::mem::take(&mut t.echo);
+        f.lines = std::mem::take(&mut t.lines);
+        Ok(f)
     }
 
     /// The line a variable was read from (`Name` or `Name(i)`), if it was.
@@ -1210,16 +500,6 @@ impl PrimaryFile {
             String::new(),
         ]
     }
-}
-
-/// One value per blade on consecutive lines (FAST `ReadAryLines` with NumBl), then, for a
-/// 2-blader, the unused 3rd-blade line skipped.
-fn blade_reals(t: &mut Tracked<'_>, name: &str, num_bl: usize) -> Result<Vec<f64>, InputError> {
-    let v = t.real_lines(name, num_bl)?;
-    if num_bl == 2 {
-        t.skip_var(&format!("{name}(3)"))?;
-    }
-    Ok(v)
 }
 
 #[cfg(test)]

@@ -32,7 +32,7 @@ pub struct Args {
 
 fn bench_turbsim(files: &[PathBuf]) -> curvefast::Result<ExitCode> {
     use curvefast::turbsim::{generate, params::Params};
-    println!("threads: {}", rayon::current_num_threads());
+    outln!("threads: {}", rayon::current_num_threads());
     for f in files {
         let inp = curvefast::input::turbsim::TurbSimInput::read(f)?;
         let t0 = std::time::Instant::now();
@@ -41,7 +41,7 @@ fn bench_turbsim(files: &[PathBuf]) -> curvefast::Result<ExitCode> {
         generate::scale_iec(&p, &mut field);
         let total = t0.elapsed().as_secs_f64();
         let g = &p.grid;
-        println!(
+        outln!(
             "{}: {}x{} grid, {} points, {} steps, {} frequencies: {:.3} s wall (phases {:.3} s, coherence+Cholesky {:.3} s, FFT {:.3} s)",
             f.display(),
             g.ny,
@@ -88,7 +88,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
             Ok(o) => {
                 let r = o.report;
                 let s = &r.stages;
-                println!(
+                outln!(
                     "Test{n:02}: wall {:.3} s{cpu}, simulated {:.2} s, ratio {:.1}, {:.1} us/step ({} steps, {} RtHS calls)",
                     r.wall.as_secs_f64(),
                     r.simulated,
@@ -98,10 +98,10 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
                     s.rths_evaluations
                 );
                 let stages: Vec<String> = Stage::ALL.iter().map(|&st| format!("{} {:.3} s", st.name(), s.time(st).as_secs_f64())).collect();
-                println!("        {}", stages.join(", "));
+                outln!("        {}", stages.join(", "));
             }
             Err(e) => {
-                println!("Test{n:02}: {e}");
+                outln!("Test{n:02}: {e}");
                 code = ExitCode::FAILURE;
             }
         }

@@ -17,9 +17,9 @@ pub struct Args {
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let e = curvefast::lin::eigen_of_file(&args.lin)?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&e).map_err(|err| curvefast::Error::Unsupported(err.to_string()))?);
+        outln!("{}", serde_json::to_string_pretty(&e).map_err(|err| curvefast::Error::Unsupported(err.to_string()))?);
     } else {
-        print!("{}", e.summary());
+        out!("{}", e.summary());
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -49,10 +49,10 @@ pub(crate) fn stop_on_signals() -> Option<Arc<AtomicUsize>> {
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     if curvefast::lin::is_linearization_deck(&args.deck) {
         let o = curvefast::lin::linearize_deck(&args.deck, args.out_dir.as_deref())?;
-        println!("{}: linearized model ({} DOFs, {} azimuth steps) written to {}", args.deck.display(), o.model.n_dof(), o.model.azimuths.len(), o.lin_file.display());
+        outln!("{}: linearized model ({} DOFs, {} azimuth steps) written to {}", args.deck.display(), o.model.n_dof(), o.model.azimuths.len(), o.lin_file.display());
         if let Some(e) = &o.eig_file {
-            println!("{}", std::fs::read_to_string(e).unwrap_or_default());
-            println!("eigenanalysis written to {}", e.display());
+            outln!("{}", std::fs::read_to_string(e).unwrap_or_default());
+            outln!("eigenanalysis written to {}", e.display());
         }
         return Ok(ExitCode::SUCCESS);
     }
@@ -68,7 +68,7 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         r => r?,
     };
     let r = &outcome.report;
-    println!(
+    outln!(
         "{}: {:.3} s simulated in {:.3} s ({:.1}x real time), {} rows written to {}",
         args.deck.display(),
         r.simulated,
