@@ -2,7 +2,7 @@
 //! turbine in steady wind (the variations change results with the FAST v7 dynamics: blade mass
 //! and wind speed).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use curvefast::study::edit::column_values;
