@@ -294,7 +294,7 @@ impl AeroDyn {
     /// AD_Init from the AeroDyn input file as the readers loaded it, the wind read from the file
     /// it names (see [`Wind::read`] with `input.Wind`) and the initial turbine configuration.
     pub fn init(input: &crate::input::aerodyn::AeroDynInput, wind: Wind, config: &AeroConfig) -> Result<AeroDyn> {
-        AeroDyn::new(AeroParams::from_input(input)?, wind, config)
+        AeroDyn::new(AeroParams::from_model(&crate::model::aerodyn::AeroDynModel::from_input(input, None)?), wind, config)
     }
 
     /// [`AeroDyn::init`] reading the wind file the input names.

@@ -98,6 +98,7 @@ impl Turbine {
             tailaero: TailAero::default(),
             constants: Constants::default(),
             output: OutputParams::default(),
+            aerodyn: None,
         }
     }
 

@@ -428,13 +428,19 @@ impl Turbine {
             }
         };
         let blades: Vec<&BladeFile> = deck.blades.iter().collect();
-        Turbine::from_files_with(
+        let mut t = Turbine::from_files_with(
             &deck.primary,
             &deck.tower,
             &blades,
             deck.furl.as_ref(),
             deck.platform.as_ref(),
             &AeroNodes::from_aerodyn(ad),
-        )
+        )?;
+        if t.features.CompAero {
+            let mut a = super::aerodyn::AeroDynModel::from_input(ad, Some(&deck.primary))?;
+            a.curvefast = deck.blades.iter().any(|b| b.curve_ext.is_some());
+            t.aerodyn = Some(a);
+        }
+        Ok(t)
     }
 }

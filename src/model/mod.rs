@@ -21,6 +21,7 @@
 //! | `yaw`, `rfurl`, `tfurl`, `teeter`, `tipbrakes` | NacelleYaw, RotorFurling, TailFurling, TeeterVars, TipBrakes | |
 //! | `platform`, `env`, `init`, `sim`, `tailaero`, `constants` | Platform, EnvCond, InitCond, SimCont, TailAero, Constants | Gravity, AirDens, RotSpeed, DT, TwoPiNB |
 //! | `output` | Output | NcIMUxn, ShftGagL, BldGagNd, OutList |
+//! | `aerodyn` | AeroDyn's modules as AD_GetInput fills them ([`aerodyn`]) | element table, airfoil sets, StallMod, TLModel, TwrShad |
 //!
 //! Units are FAST's after Input(): SI, angles in radians and speeds in rad/s, efficiencies as
 //! fractions. Two angles stay in degrees because FAST keeps them so: `conf.AzimB1Up` and
@@ -33,6 +34,7 @@
 
 #![allow(non_snake_case, non_upper_case_globals)]
 
+pub mod aerodyn;
 pub mod build;
 pub mod coeff;
 pub mod curve;
@@ -75,4 +77,6 @@ pub struct Turbine {
     pub tailaero: TailAero,
     pub constants: Constants,
     pub output: OutputParams,
+    /// The validated AeroDyn inputs; `None` when CompAero = False (FAST then runs no AD_Init).
+    pub aerodyn: Option<aerodyn::AeroDynModel>,
 }

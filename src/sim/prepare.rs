@@ -12,7 +12,7 @@
 use std::path::Path;
 
 use super::deck_forcing::DeckForcing;
-use super::driver::{is_curvefast, sweep_aero_flags, InitialState, Perturbation};
+use super::driver::{sweep_aero_flags, InitialState, Perturbation};
 use super::{check_supported, MemorySink, RunConfig, Simulation};
 use crate::aero::{AeroConfig, AeroDyn};
 use crate::control::bladed::ControllerSpec;
@@ -144,17 +144,9 @@ fn build_parts(deck: &Deck, perturbation: &Perturbation, controller: Option<&Con
     let aero = if fst.CompAero {
         let mut cfg = AeroConfig::fast_initial(&turbine.conf.PreCone, turbine.conf.HubRad, turbine.conf.TipRad);
         cfg.sweep_aero = sweep_aero_flags(deck)?;
-        let mut params = crate::aero::AeroParams::from_input(ad_in)?;
-        let cite = |name: &str| match fst.line_of(name) {
-            Some(l) => format!("{name}, {}:{l}", fst.path.display()),
-            None => format!("{name} of {}", fst.path.display()),
-        };
-        params.source.hub_rad = cite("HubRad");
-        params.source.tip_rad = cite("TipRad");
-        if is_curvefast(deck) {
-            // Larwood (2009) appendix C: CurveFAST raised AeroDyn's DYNIN switch from 8 to 9 m/s.
-            params.dynin_min_mean_wind = crate::aero::params::DYNIN_MIN_MEAN_WIND_CURVEFAST;
-        }
+        let params = crate::aero::AeroParams::from_turbine(&turbine).ok_or_else(|| {
+            crate::Error::Unsupported("CompAero = True but the turbine holds no AeroDyn inputs".into())
+        })?;
         Some(AeroDyn::new(params, crate::inflow::Wind::read(&ad_in.Wind)?, &cfg)?)
     } else {
         None
