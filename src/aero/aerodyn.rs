@@ -101,12 +101,13 @@ pub struct AeroOutputs {
     pub sweep: Vec<f64>,
 }
 
-/// The AeroDyn module: parameters, wind, states and outputs.
+/// The parameters AD_Init derives (OpenFAST "parameters" besides [`AeroParams`]): fixed for the
+/// run once the rotor's initial configuration is known.
 #[derive(Debug, Clone)]
-pub struct AeroDyn {
-    pub params: AeroParams,
+struct AeroDerived {
+    /// The airfoil tables as the look-ups use them.
     ftables: Vec<FTables>,
-    wind: Wind,
+    /// The tower influence model.
     tower: Tower,
     nb: usize,
     nelm: usize,
@@ -114,8 +115,20 @@ pub struct AeroDyn {
     r: f64,
     hub_radius: f64,
     rhub: f64,
+    /// Tip- and hub-loss constants per element.
     tlcnst: Vec<f64>,
     hlcnst: Vec<f64>,
+    /// CurveFAST SweepAero per blade: divide CD by cos²Λ (eq. 3.26).
+    sweep_aero: Vec<bool>,
+}
+
+/// The AeroDyn module: parameters, wind, states and outputs.
+#[derive(Debug, Clone)]
+pub struct AeroDyn {
+    pub params: AeroParams,
+    /// The parameters AD_Init derives from `params` and the initial configuration.
+    derived: AeroDerived,
+    wind: Wind,
     /// The AD_Init configuration.
     init_config: AeroConfig,
     pub states: AeroStates,
@@ -127,8 +140,6 @@ pub struct AeroDyn {
     alpha_hints: Vec<usize>,
     pub linearize: bool,
     strike_warned: Cell<bool>,
-    /// CurveFAST SweepAero per blade: divide CD by cos²Λ (eq. 3.26).
-    sweep_aero: Vec<bool>,
     sweep_warned: bool,
 }
 
@@ -241,16 +252,8 @@ impl AeroDyn {
         }
         let sweep_aero = (0..nb).map(|k| config.sweep_aero.get(k).copied().unwrap_or(false)).collect();
         Ok(AeroDyn {
-            ftables,
+            derived: AeroDerived { ftables, tower, nb, nelm, r, hub_radius, rhub, tlcnst, hlcnst, sweep_aero },
             wind,
-            tower,
-            nb,
-            nelm,
-            r,
-            hub_radius,
-            rhub,
-            tlcnst,
-            hlcnst,
             init_config: config.clone(),
             states: AeroStates {
                 a: vec![0.0; n],
@@ -285,7 +288,6 @@ impl AeroDyn {
             alpha_hints: vec![0; n],
             linearize: false,
             strike_warned: Cell::new(false),
-            sweep_aero,
             sweep_warned: false,
             params,
         })
@@ -304,28 +306,28 @@ impl AeroDyn {
     }
 
     pub fn num_blades(&self) -> usize {
-        self.nb
+        self.derived.nb
     }
     pub fn num_elements(&self) -> usize {
-        self.nelm
+        self.derived.nelm
     }
     /// Rotor radius R = TipRadius cos(precone) (m), as the `.opt` reports it.
     pub fn rotor_radius(&self) -> f64 {
-        self.r
+        self.derived.r
     }
     /// Hub radius along the span (m).
     pub fn hub_radius(&self) -> f64 {
-        self.hub_radius
+        self.derived.hub_radius
     }
     /// Hub radius projected on the rotor plane (RHub, m), as the `.opt` reports it.
     pub fn hub_radius_projected(&self) -> f64 {
-        self.rhub
+        self.derived.rhub
     }
     pub fn tip_loss_constants(&self) -> &[f64] {
-        &self.tlcnst
+        &self.derived.tlcnst
     }
     pub fn hub_loss_constants(&self) -> &[f64] {
-        &self.hlcnst
+        &self.derived.hlcnst
     }
     /// AD_GetConstant('RefHt'), ('AirDensity'), ('KinVisc'), ('DTAero').
     pub fn ref_ht(&self) -> f64 {
@@ -364,15 +366,15 @@ impl AeroDyn {
     }
     /// AD_GetCurrentValue('W2', blade, element) (0-based indices).
     pub fn w2(&self, blade: usize, element: usize) -> f64 {
-        self.outputs.w2[blade * self.nelm + element]
+        self.outputs.w2[blade * self.derived.nelm + element]
     }
     /// AD_GetCurrentValue('Alpha', blade, element) in radians (0-based indices).
     pub fn alpha(&self, blade: usize, element: usize) -> f64 {
-        self.outputs.alpha[blade * self.nelm + element]
+        self.outputs.alpha[blade * self.derived.nelm + element]
     }
     /// Axial and tangential induction factors of an element.
     pub fn induction(&self, blade: usize, element: usize) -> (f64, f64) {
-        let i = blade * self.nelm + element;
+        let i = blade * self.derived.nelm + element;
         (self.states.a[i], self.states.ap[i])
     }
     pub fn printed_elements(&self) -> &[ElementOutput] {
@@ -387,12 +389,12 @@ impl AeroDyn {
     }
     /// Whether blade `blade` (0-based) has CurveFAST's sweep-corrected drag (SweepAero).
     pub fn sweep_aero(&self, blade: usize) -> bool {
-        self.sweep_aero.get(blade).copied().unwrap_or(false)
+        self.derived.sweep_aero.get(blade).copied().unwrap_or(false)
     }
     /// The local sweep angle Λ (rad) of the last load calculation (0-based indices); zero on a
     /// blade without SweepAero.
     pub fn sweep_angle(&self, blade: usize, element: usize) -> f64 {
-        self.outputs.sweep[blade * self.nelm + element]
+        self.outputs.sweep[blade * self.derived.nelm + element]
     }
 
     /// AD_GetUndisturbedWind.
@@ -413,14 +415,14 @@ impl AeroDyn {
     /// The tower effect on the undisturbed wind `v` at `position`.
     fn disturbed(&self, mut v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
         let mut warned = self.strike_warned.get();
-        self.tower.disturb(&mut v, position, self.params.ref_ht, self.params.kin_visc, &mut warned);
+        self.derived.tower.disturb(&mut v, position, self.params.ref_ht, self.params.kin_visc, &mut warned);
         self.strike_warned.set(warned);
         v
     }
 
     /// ADIntrfaceOptions%SetMulTabLoc / MulTabLoc for one element (0-based indices).
     pub fn set_multab_loc(&mut self, blade: usize, element: usize, value: Option<f64>) {
-        self.set_multab[blade * self.nelm + element] = value;
+        self.set_multab[blade * self.derived.nelm + element] = value;
     }
 
     /// The element markers AD_Init returns: positions relative to the blade root along the
@@ -433,13 +435,13 @@ impl AeroDyn {
             .map(|e| {
                 let (s, c) = e.twist.sin_cos();
                 Marker {
-                    position: Vector3::new(0.0, 0.0, e.relm - self.hub_radius),
+                    position: Vector3::new(0.0, 0.0, e.relm - self.derived.hub_radius),
                     orientation: Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
                     ..Default::default()
                 }
             })
             .collect();
-        vec![per_blade; self.nb]
+        vec![per_blade; self.derived.nb]
     }
 
     /// Whether [`AeroDyn::calculate_loads`] at `time` computes new loads (the first call, or
@@ -462,13 +464,13 @@ impl AeroDyn {
     /// DTAero has elapsed since the last calculation (or on the first call, or when linearizing)
     /// and returned unchanged otherwise.
     pub fn calculate_loads(&mut self, time: f64, markers: &AeroMarkers) -> Result<&AeroLoads> {
-        if markers.blade.len() != self.nb
-            || markers.blade.iter().any(|b| b.len() != self.nelm)
-            || markers.blade_root.len() != self.nb
+        if markers.blade.len() != self.derived.nb
+            || markers.blade.iter().any(|b| b.len() != self.derived.nelm)
+            || markers.blade_root.len() != self.derived.nb
         {
             return Err(Error::Unsupported(format!(
                 "AeroDyn markers must be {} blades x {} elements with {} blade roots",
-                self.nb, self.nelm, self.nb
+                self.derived.nb, self.derived.nelm, self.derived.nb
             )));
         }
         let new_step = self.is_new_step(time);
@@ -499,7 +501,7 @@ impl AeroDyn {
         rs.yaw_vel = (w_rf_nac * r_rf[1] + w_nac_twr * r_nac[1] + w_twr * r_twr[1]) * syaw
             - (w_rf_nac * r_rf[0] + w_nac_twr * r_nac[0] + w_twr * r_twr[0]) * cyaw;
 
-        rs.avg_infl = rs.sum_infl * 2.0 / (self.r * self.r * self.nb as f64);
+        rs.avg_infl = rs.sum_infl * 2.0 / (self.derived.r * self.derived.r * self.derived.nb as f64);
         rs.sum_infl = 0.0;
 
         // DiskVel
@@ -526,7 +528,7 @@ impl AeroDyn {
 
         let wake = self.params.wake != WakeModel::None;
         if wake && st.dyn_infl {
-            let flow = RotorFlow { r: self.r, revs: rs.revs, rho: self.params.rho, dt: st.dt, vrotor: rs.vrotor };
+            let flow = RotorFlow { r: self.derived.r, revs: rs.revs, rho: self.params.rho, dt: st.dt, vrotor: rs.vrotor };
             if st.dyn_init && time > 0.0 {
                 let mean_a = st.a.iter().sum::<f64>() / st.a.len() as f64;
                 st.dynin.infinit(&flow, mean_a).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), e.to_string()))?;
@@ -541,25 +543,25 @@ impl AeroDyn {
             }
         }
 
-        let two_pi_nb = 2.0 * PI / self.nb as f64;
+        let two_pi_nb = 2.0 * PI / self.derived.nb as f64;
         // Fixed over the call (and the run): hoisted out of the element loop.
         let reynolds_on = self.reynolds_active();
         let wind_zero = DynInflow::wind_azimuth_zero(&self.states.rotor.vrotor);
         let wind_now = self.wind.at_time(time);
-        for ib in 0..self.nb {
+        for ib in 0..self.derived.nb {
             let root_row0 = markers.blade_root[ib].axis(0);
             let h2 = hub.axis(2);
             let psi = (-h2.dot(&rf.axis(1))).atan2(h2.dot(&rf.axis(2))) + PI + ib as f64 * two_pi_nb;
             // The azimuthal half of the mode shapes is the same for all the blade's elements.
             let mut harmonics: Option<ModeShape> = None;
-            for j in 0..self.nelm {
+            for j in 0..self.derived.nelm {
                 let m = &markers.blade[ib][j];
                 let (e0, e1) = (m.axis(0), m.axis(1));
                 let pitnow = -(-root_row0.dot(&e1)).atan2(root_row0.dot(&e0));
                 let (spitch, cpitch) = pitnow.sin_cos();
                 let d = m.position - hub.position;
                 let rlocal = (d.dot(&hub.axis(1)).powi(2) + d.dot(&hub.axis(2)).powi(2)).sqrt();
-                if let Some(v) = self.set_multab[ib * self.nelm + j] {
+                if let Some(v) = self.set_multab[ib * self.derived.nelm + j] {
                     self.states.multab_loc = v;
                 }
                 let pos = [m.position[0], m.position[1], m.position[2]];
@@ -575,13 +577,13 @@ impl AeroDyn {
                 let nvec = cpitch * e0 + spitch * e1;
                 let vnw = nvec.dot(&v);
                 let vnb = -nvec.dot(&m.translation_vel);
-                let cd_factor = if self.sweep_aero[ib] { self.sweep_cd_factor(time, ib, j, markers)? } else { 1.0 };
+                let cd_factor = if self.derived.sweep_aero[ib] { self.sweep_cd_factor(time, ib, j, markers)? } else { 1.0 };
                 // VINDINF and GetRM share the element's mode shapes (GetRM runs whenever
                 // either flag is set, so xphi's radius check fails exactly where it did).
                 let shape = if self.states.dyn_infl || self.states.dyn_init {
                     let h = *harmonics.get_or_insert_with(|| ModeShape::harmonics(psi, wind_zero));
                     Some(
-                        h.at_radius(rlocal, self.r)
+                        h.at_radius(rlocal, self.derived.r)
                             .map_err(|e| sim_err(time, self.params.source.element_name(ib, j), e.to_string()))?,
                     )
                 } else {
@@ -589,13 +591,13 @@ impl AeroDyn {
                 };
                 let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, cd_factor, shape.as_ref(), reynolds_on)?;
                 if let Some(shape) = &shape {
-                    self.states.dynin.get_rm(ib, j, self.r, dfn, dft, self.params.wake == WakeModel::Swirl, shape);
+                    self.states.dynin.get_rm(ib, j, self.derived.r, dfn, dft, self.params.wake == WakeModel::Swirl, shape);
                 }
                 let dr = self.params.elements[j].dr;
                 let l = &mut self.outputs.loads.blade[ib][j];
                 l.force = Vector3::new((dfn * cpitch + dft * spitch) / dr, (dfn * spitch - dft * cpitch) / dr, 0.0);
                 l.moment = Vector3::new(0.0, 0.0, pma / dr);
-                if ib == 0 && j + 1 == self.nelm {
+                if ib == 0 && j + 1 == self.derived.nelm {
                     self.outputs.v_last_element = vel;
                 }
                 if self.params.elements[j].print_wind {
@@ -614,7 +616,7 @@ impl AeroDyn {
     /// verified and stops past 60°.
     fn sweep_cd_factor(&mut self, time: f64, ib: usize, j: usize, markers: &AeroMarkers) -> Result<f64> {
         let s = sweep_correction(&markers.blade_root[ib], &markers.hub.position, &markers.blade[ib][j]);
-        self.outputs.sweep[ib * self.nelm + j] = s.lambda;
+        self.outputs.sweep[ib * self.derived.nelm + j] = s.lambda;
         let deg = s.lambda.to_degrees().abs();
         if deg > MAX_SWEEP_DEG {
             return Err(sim_err(
@@ -653,7 +655,7 @@ impl AeroDyn {
         shape: Option<&ModeShape>,
         reynolds_on: bool,
     ) -> Result<(f64, f64, f64)> {
-        let idx = ib * self.nelm + j;
+        let idx = ib * self.derived.nelm + j;
         let e = self.params.elements[j];
         let foil = &self.params.airfoils[e.foil];
         let st = &mut self.states;
@@ -665,7 +667,7 @@ impl AeroDyn {
         if rlocal < 0.01 {
             st.a[idx] = 0.0;
             st.ap[idx] = 0.0;
-        } else if st.dyn_infl && self.r * st.rotor.revs < 2.0 {
+        } else if st.dyn_infl && self.derived.r * st.rotor.revs < 2.0 {
             st.a[idx] = 0.0;
             st.ap[idx] = 0.0;
             st.dyn_init = true;
@@ -687,13 +689,13 @@ impl AeroDyn {
                     vnrotor2,
                     pitnow,
                     rlocal,
-                    r: self.r,
+                    r: self.derived.r,
                     chord: e.chord,
-                    num_blades: self.nb,
+                    num_blades: self.derived.nb,
                     j,
-                    nelm: self.nelm,
-                    tlcnst: self.tlcnst[j],
-                    hlcnst: self.hlcnst[j],
+                    nelm: self.derived.nelm,
+                    tlcnst: self.derived.tlcnst[j],
+                    hlcnst: self.derived.hlcnst[j],
                 };
                 let models = InductionModels {
                     tip: self.params.tip_loss_active(),
@@ -733,7 +735,7 @@ impl AeroDyn {
                 }
                 if st.rotor.skew {
                     let rs = &st.rotor;
-                    st.a[idx] = skew_correction(st.a[idx], rlocal, self.r, psi, rs.angflw, rs.sdel, rs.cdel);
+                    st.a[idx] = skew_correction(st.a[idx], rlocal, self.derived.r, psi, rs.angflw, rs.sdel, rs.cdel);
                 }
             }
         } else {
@@ -757,14 +759,14 @@ impl AeroDyn {
         };
         let (cla, cda_table, mut cma) = if self.params.stall == StallModel::Beddoes {
             if initial {
-                beddoes::init(&mut st.beddoes[idx], foil, &self.ftables[e.foil], alpha, &mut st.multab_loc);
+                beddoes::init(&mut st.beddoes[idx], foil, &self.derived.ftables[e.foil], alpha, &mut st.multab_loc);
                 clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
             } else {
                 beddoes::coefficients(
                     &mut st.beddoes[idx],
                     &mut st.beddoes_global,
                     foil,
-                    &self.ftables[e.foil],
+                    &self.derived.ftables[e.foil],
                     w2,
                     alpha,
                     e.chord,
