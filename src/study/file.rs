@@ -448,37 +448,7 @@ impl Study {
         let set = settings(&raw.set, "set")?;
         let set_aerodyn = settings(&raw.set_aerodyn, "set_aerodyn")?;
 
-        let mut variations = Vec::new();
-        for v in &raw.vary {
-            let r = v.get_ref();
-            let change = match r.what.to_ascii_lowercase().as_str() {
-                "gj" => Change::BladeGj,
-                "sweep_exponent" => Change::SweepExponent,
-                "tip_sweep" => Change::TipSweep,
-                "column" => {
-                    let (Some(file), Some(column)) = (&r.file, &r.column) else {
-                        return Err(err(v.span(), "vary", "what = \"column\" needs file and column".into()));
-                    };
-                    Change::Column { file: file.clone(), column: column.clone() }
-                }
-                other => {
-                    return Err(err(v.span(), "what", format!("must be gj, sweep_exponent, tip_sweep or column, found \"{other}\"")));
-                }
-            };
-            if !matches!(change, Change::Column { .. }) && (r.file.is_some() || r.column.is_some()) {
-                return Err(err(v.span(), "vary", format!("file and column apply to what = \"column\" only, not \"{}\"", r.what)));
-            }
-            if r.factors.is_empty() || r.factors.iter().any(|f| !(*f > 0.0) || !f.is_finite()) {
-                return Err(err(v.span(), "factors", format!("must be one or more factors > 0, found {:?}", r.factors)));
-            }
-            let name = r.name.clone().unwrap_or_else(|| match &change {
-                Change::BladeGj => "Torsional stiffness".into(),
-                Change::SweepExponent => "Sweep exponent".into(),
-                Change::TipSweep => "Tip sweep".into(),
-                Change::Column { file, column } => format!("{column} of {file}"),
-            });
-            variations.push(Variation { name, change, factors: r.factors.clone(), line: line_of(text, v.span().start) });
-        }
+        let variations = variations(path, text, &raw.vary)?;
         Ok(Study {
             path: path.to_path_buf(),
             title: raw.title.unwrap_or_else(|| stem.clone()),
@@ -503,6 +473,43 @@ impl Study {
             decks: super::decks::parse_decks(path, text, &raw.deck)?,
         })
     }
+}
+
+/// The `[[vary]]` entries: each a blade or deck change and its factors.
+fn variations(path: &Path, text: &str, vary: &[Spanned<RawVary>]) -> Result<Vec<Variation>, InputError> {
+    let err = |span: std::ops::Range<usize>, key: &str, msg: String| InputError::invalid(path, Some(line_of(text, span.start)), key, msg);
+    let mut variations = Vec::new();
+    for v in vary {
+        let r = v.get_ref();
+        let change = match r.what.to_ascii_lowercase().as_str() {
+            "gj" => Change::BladeGj,
+            "sweep_exponent" => Change::SweepExponent,
+            "tip_sweep" => Change::TipSweep,
+            "column" => {
+                let (Some(file), Some(column)) = (&r.file, &r.column) else {
+                    return Err(err(v.span(), "vary", "what = \"column\" needs file and column".into()));
+                };
+                Change::Column { file: file.clone(), column: column.clone() }
+            }
+            other => {
+                return Err(err(v.span(), "what", format!("must be gj, sweep_exponent, tip_sweep or column, found \"{other}\"")));
+            }
+        };
+        if !matches!(change, Change::Column { .. }) && (r.file.is_some() || r.column.is_some()) {
+            return Err(err(v.span(), "vary", format!("file and column apply to what = \"column\" only, not \"{}\"", r.what)));
+        }
+        if r.factors.is_empty() || r.factors.iter().any(|f| !(*f > 0.0) || !f.is_finite()) {
+            return Err(err(v.span(), "factors", format!("must be one or more factors > 0, found {:?}", r.factors)));
+        }
+        let name = r.name.clone().unwrap_or_else(|| match &change {
+            Change::BladeGj => "Torsional stiffness".into(),
+            Change::SweepExponent => "Sweep exponent".into(),
+            Change::TipSweep => "Tip sweep".into(),
+            Change::Column { file, column } => format!("{column} of {file}"),
+        });
+        variations.push(Variation { name, change, factors: r.factors.clone(), line: line_of(text, v.span().start) });
+    }
+    Ok(variations)
 }
 
 /// The line of `key = ...` inside the `[section]` table (for values TOML's spans do not reach).
