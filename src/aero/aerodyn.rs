@@ -55,7 +55,10 @@ pub struct RotorState {
     pub sum_infl: f64,
 }
 
-/// AeroDyn states (OpenFAST "states"): induction, Beddoes and dynamic inflow, plus the step clock.
+/// AeroDyn's states (x): what carries from one aerodynamic step to the next and changes the
+/// loads: induction, Beddoes, dynamic inflow, the rotor values and the step clock. AeroDyn 12
+/// advances them inside AD_CalculateLoads (the induction iteration starts from the last
+/// step's factors), so [`calculate_loads`] writes them on a new step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AeroStates {
     /// Axial and tangential induction factors, [blade * nelm + element].
@@ -82,8 +85,44 @@ pub struct AeroStates {
     /// (the 5 MW deck's root cylinders), so such an element takes the CMA of the element
     /// computed before it.
     pub elemfrc_cma: f64,
-    vinderr_count: usize,
-    nonconverged_warned: bool,
+}
+
+/// AeroDyn's other states: the warning latches (each warning is logged once, or a few
+/// times); they never change the loads.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct AeroOtherStates {
+    /// VIND's high-velocity warnings given so far (at most 5 are logged).
+    pub vinderr_count: usize,
+    /// VIND's non-convergence warning given.
+    pub nonconverged_warned: bool,
+    /// The tower-strike warning given (also by [`AeroDyn::wind_with_disturbance`], which reads
+    /// the module only, hence the cell).
+    pub strike_warned: Cell<bool>,
+    /// CurveFAST: the warning for a sweep angle past the verified range given.
+    pub sweep_warned: bool,
+}
+
+/// AeroDyn's workspace: search hints and scratch of one load calculation; any content gives
+/// the same loads, so it is no state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroWorkspace {
+    /// Per element, the alpha-table bin of its last Beddoes look-up.
+    pub alpha_hints: Vec<usize>,
+}
+
+/// AeroDyn's inputs (u) for one load calculation (AD_CalculateLoads' arguments): the time,
+/// the element and rotor motions, the wind, and ADIntrfaceOptions.
+#[derive(Debug, Clone, Copy)]
+pub struct AeroInputs<'a> {
+    pub time: f64,
+    /// The markers (InputMarkers, ADInterfaceComponents), checked against the rotor's size.
+    pub markers: &'a AeroMarkers,
+    pub wind: &'a Wind,
+    /// ADIntrfaceOptions%SetMulTabLoc / MulTabLoc per element, [blade * nelm + element].
+    pub set_multab: &'a [Option<f64>],
+    /// ADIntrfaceOptions%LinearizeFlag: recompute the loads at every call, also at the time of
+    /// the last calculation (the states then step by zero time).
+    pub linearize: bool,
 }
 
 /// AeroDyn outputs besides the loads.
@@ -109,7 +148,7 @@ pub struct AeroOutputs {
 /// The parameters AD_Init derives (OpenFAST "parameters" besides [`AeroParams`]): fixed for the
 /// run once the rotor's initial configuration is known.
 #[derive(Debug, Clone)]
-struct AeroDerived {
+pub struct AeroDerived {
     /// The airfoil tables as the look-ups use them.
     ftables: Vec<FTables>,
     /// The tower influence model.
@@ -127,7 +166,9 @@ struct AeroDerived {
     sweep_aero: Vec<bool>,
 }
 
-/// The AeroDyn module: parameters, wind, states and outputs.
+/// The AeroDyn module: parameters (`params`, `derived`), states, other states, workspace and
+/// outputs, with the wind and the interface options that make up its inputs;
+/// [`AeroDyn::calculate_loads`] calls [`calculate_loads`] on them.
 #[derive(Debug, Clone)]
 pub struct AeroDyn {
     pub params: AeroParams,
@@ -137,15 +178,12 @@ pub struct AeroDyn {
     /// The AD_Init configuration.
     init_config: AeroConfig,
     pub states: AeroStates,
+    pub other: AeroOtherStates,
+    ws: AeroWorkspace,
     pub outputs: AeroOutputs,
     /// ADIntrfaceOptions: per-element MulTabLoc settings and the linearization flag.
     set_multab: Vec<Option<f64>>,
-    /// Per element, the alpha-table bin of its last Beddoes look-up: only a search hint (any
-    /// value gives the same loads), so it stays out of the states.
-    alpha_hints: Vec<usize>,
     pub linearize: bool,
-    strike_warned: Cell<bool>,
-    sweep_warned: bool,
 }
 
 /// OutsideTable as a sentence: the angle, the airfoil file and its range.
@@ -277,9 +315,9 @@ impl AeroDyn {
                 dt: 0.0,
                 no_loads_calculated: true,
                 elemfrc_cma: 0.0,
-                vinderr_count: 0,
-                nonconverged_warned: false,
             },
+            other: AeroOtherStates::default(),
+            ws: AeroWorkspace { alpha_hints: vec![0; n] },
             outputs: AeroOutputs {
                 loads,
                 alpha: vec![0.0; n],
@@ -291,10 +329,7 @@ impl AeroDyn {
                 sweep: vec![0.0; n],
             },
             set_multab: vec![None; n],
-            alpha_hints: vec![0; n],
             linearize: false,
-            strike_warned: Cell::new(false),
-            sweep_warned: false,
             params,
         })
     }
@@ -311,6 +346,10 @@ impl AeroDyn {
         AeroDyn::init(input, wind, config)
     }
 
+    /// The parameters AD_Init derived (the `d` of [`calculate_loads`]).
+    pub fn derived(&self) -> &AeroDerived {
+        &self.derived
+    }
     pub fn num_blades(&self) -> usize {
         self.derived.nb
     }
@@ -419,11 +458,8 @@ impl AeroDyn {
     }
 
     /// The tower effect on the undisturbed wind `v` at `position`.
-    fn disturbed(&self, mut v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
-        let mut warned = self.strike_warned.get();
-        self.derived.tower.disturb(&mut v, position, self.params.ref_ht, self.params.kin_visc, &mut warned);
-        self.strike_warned.set(warned);
-        v
+    fn disturbed(&self, v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
+        disturb(&self.params, &self.derived, &self.other.strike_warned, v, position)
     }
 
     /// ADIntrfaceOptions%SetMulTabLoc / MulTabLoc for one element (0-based indices).
@@ -455,9 +491,7 @@ impl AeroDyn {
     /// linearizing it computes them in any case.
     #[inline]
     pub fn is_new_step(&self, time: f64) -> bool {
-        let one_plus_eps = 1.0 + f32::EPSILON as f64;
-        let st = &self.states;
-        st.no_loads_calculated || time * one_plus_eps - st.old_time >= self.params.dt_aero
+        is_new_step(&self.params, &self.states, time)
     }
 
     /// Whether [`AeroDyn::calculate_loads`] at `time` reads the markers at all.
@@ -468,171 +502,229 @@ impl AeroDyn {
 
     /// AD_CalculateLoads: the loads per unit length on every element at `time`, recomputed when
     /// DTAero has elapsed since the last calculation (or on the first call, or when linearizing)
-    /// and returned unchanged otherwise.
+    /// and returned unchanged otherwise: [`calculate_loads`] on the module's parameters, states,
+    /// other states, workspace and outputs, with the markers, the wind and the interface options.
     pub fn calculate_loads(&mut self, time: f64, markers: &AeroMarkers) -> Result<&AeroLoads> {
-        if markers.blade.len() != self.derived.nb
-            || markers.blade.iter().any(|b| b.len() != self.derived.nelm)
-            || markers.blade_root.len() != self.derived.nb
-        {
-            return Err(Error::Unsupported(format!(
-                "AeroDyn markers must be {} blades x {} elements with {} blade roots",
-                self.derived.nb, self.derived.nelm, self.derived.nb
-            )));
-        }
-        let new_step = self.is_new_step(time);
-        let st = &mut self.states;
-        if new_step {
-            st.dt = time - st.old_time;
-            st.old_time = time;
-        } else if !self.linearize {
-            return Ok(&self.outputs.loads);
-        }
-        st.time = time;
+        let u = AeroInputs { time, markers, wind: &self.wind, set_multab: &self.set_multab, linearize: self.linearize };
+        calculate_loads(&self.params, &self.derived, &mut self.states, &u, &mut self.other, &mut self.ws, &mut self.outputs)
+    }
+}
 
-        let hub = &markers.hub;
-        let rf = &markers.rotor_furl;
-        let rs = &mut st.rotor;
-        rs.revs = (hub.rotation_vel - rf.rotation_vel).dot(&hub.axis(0)).abs();
-        let o = &rf.orientation;
-        rs.yaw_ang = (-o[(0, 1)]).atan2(o[(0, 0)]);
-        let (syaw, cyaw) = rs.yaw_ang.sin_cos();
-        rs.tilt = o[(0, 2)].atan2((o[(0, 0)] * o[(0, 0)] + o[(0, 1)] * o[(0, 1)]).sqrt());
-        let (stilt, ctilt) = rs.tilt.sin_cos();
-        let w_rf_nac = rf.rotation_vel[2] - markers.nacelle.rotation_vel[2];
-        let w_nac_twr = markers.nacelle.rotation_vel[2] - markers.tower.rotation_vel[2];
-        let w_twr = markers.tower.rotation_vel[2];
-        let r_rf = hub.position - rf.position;
-        let r_nac = hub.position - markers.nacelle.position;
-        let r_twr = hub.position - markers.tower.position;
-        rs.yaw_vel = (w_rf_nac * r_rf[1] + w_nac_twr * r_nac[1] + w_twr * r_twr[1]) * syaw
-            - (w_rf_nac * r_rf[0] + w_nac_twr * r_nac[0] + w_twr * r_twr[0]) * cyaw;
+/// [`calculate_loads`]'s arguments borrowed for the element calculations.
+struct LoadsCall<'a> {
+    p: &'a AeroParams,
+    d: &'a AeroDerived,
+    x: &'a mut AeroStates,
+    other: &'a mut AeroOtherStates,
+    ws: &'a mut AeroWorkspace,
+    y: &'a mut AeroOutputs,
+}
 
-        rs.avg_infl = rs.sum_infl * 2.0 / (self.derived.r * self.derived.r * self.derived.nb as f64);
-        rs.sum_infl = 0.0;
+/// Whether AD_CalculateLoads at `time` computes new loads: the first call, or DTAero elapsed
+/// since the last calculation.
+#[inline]
+fn is_new_step(p: &AeroParams, x: &AeroStates, time: f64) -> bool {
+    let one_plus_eps = 1.0 + f32::EPSILON as f64;
+    x.no_loads_calculated || time * one_plus_eps - x.old_time >= p.dt_aero
+}
 
-        // DiskVel
-        let av = self.wind.disk_velocity(time);
-        let vxy = av[0] * cyaw - av[1] * syaw;
-        rs.vrotor = [vxy * ctilt + av[2] * stilt, av[0] * syaw + av[1] * cyaw + rs.yaw_vel, -vxy * stilt + av[2] * ctilt];
-        if !st.dyn_infl {
-            let vinplane = (rs.vrotor[1] * rs.vrotor[1] + rs.vrotor[2] * rs.vrotor[2]).sqrt();
-            if vinplane >= 1.0e-3 {
-                rs.skew = true;
-                rs.sdel = rs.vrotor[1] / vinplane;
-                rs.cdel = -rs.vrotor[2] / vinplane;
-                rs.angflw = (rs.vrotor[0] - rs.avg_infl).abs().atan2(vinplane);
-            } else {
-                rs.skew = false;
-            }
+/// The tower effect (AD_WindVelocityWithDisturbance's TwrShadow/NewTower) on the undisturbed
+/// wind `v` at `position`; latches the tower-strike warning in `strike_warned`.
+fn disturb(p: &AeroParams, d: &AeroDerived, strike_warned: &Cell<bool>, mut v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
+    let mut warned = strike_warned.get();
+    d.tower.disturb(&mut v, position, p.ref_ht, p.kin_visc, &mut warned);
+    strike_warned.set(warned);
+    v
+}
+
+/// AeroDyn's Reynolds switch: RENUM with at least one multi-table file.
+fn reynolds_active(p: &AeroParams) -> bool {
+    p.multi_tab == MultiTab::ReNum && p.airfoils.iter().any(|f| f.num_tables() > 1)
+}
+
+/// AD_CalculateLoads with its arguments: the parameters read (`p`) and derived by AD_Init
+/// (`d`), the states `x`, the inputs `u`, the other states `other`, the workspace `ws` and the
+/// outputs `y`. On a new step (the first call, or DTAero elapsed since the last calculation;
+/// at every call when `u.linearize`) it advances `x` to `u.time`, writes the loads and the
+/// element outputs into `y` and may set the warning latches in `other`; otherwise it returns
+/// the loads of `y` untouched. From equal `x`, `u` and `other` it gives the same `y` bit for
+/// bit, whatever `ws` holds.
+pub fn calculate_loads<'y>(
+    p: &AeroParams,
+    d: &AeroDerived,
+    x: &mut AeroStates,
+    u: &AeroInputs,
+    other: &mut AeroOtherStates,
+    ws: &mut AeroWorkspace,
+    y: &'y mut AeroOutputs,
+) -> Result<&'y AeroLoads> {
+    let (time, markers) = (u.time, u.markers);
+    if markers.blade.len() != d.nb
+        || markers.blade.iter().any(|b| b.len() != d.nelm)
+        || markers.blade_root.len() != d.nb
+    {
+        return Err(Error::Unsupported(format!(
+            "AeroDyn markers must be {} blades x {} elements with {} blade roots",
+            d.nb, d.nelm, d.nb
+        )));
+    }
+    let new_step = is_new_step(p, x, time);
+    let st = &mut *x;
+    if new_step {
+        st.dt = time - st.old_time;
+        st.old_time = time;
+    } else if !u.linearize {
+        return Ok(&y.loads);
+    }
+    st.time = time;
+
+    let hub = &markers.hub;
+    let rf = &markers.rotor_furl;
+    let rs = &mut st.rotor;
+    rs.revs = (hub.rotation_vel - rf.rotation_vel).dot(&hub.axis(0)).abs();
+    let o = &rf.orientation;
+    rs.yaw_ang = (-o[(0, 1)]).atan2(o[(0, 0)]);
+    let (syaw, cyaw) = rs.yaw_ang.sin_cos();
+    rs.tilt = o[(0, 2)].atan2((o[(0, 0)] * o[(0, 0)] + o[(0, 1)] * o[(0, 1)]).sqrt());
+    let (stilt, ctilt) = rs.tilt.sin_cos();
+    let w_rf_nac = rf.rotation_vel[2] - markers.nacelle.rotation_vel[2];
+    let w_nac_twr = markers.nacelle.rotation_vel[2] - markers.tower.rotation_vel[2];
+    let w_twr = markers.tower.rotation_vel[2];
+    let r_rf = hub.position - rf.position;
+    let r_nac = hub.position - markers.nacelle.position;
+    let r_twr = hub.position - markers.tower.position;
+    rs.yaw_vel = (w_rf_nac * r_rf[1] + w_nac_twr * r_nac[1] + w_twr * r_twr[1]) * syaw
+        - (w_rf_nac * r_rf[0] + w_nac_twr * r_nac[0] + w_twr * r_twr[0]) * cyaw;
+
+    rs.avg_infl = rs.sum_infl * 2.0 / (d.r * d.r * d.nb as f64);
+    rs.sum_infl = 0.0;
+
+    // DiskVel
+    let av = u.wind.disk_velocity(time);
+    let vxy = av[0] * cyaw - av[1] * syaw;
+    rs.vrotor = [vxy * ctilt + av[2] * stilt, av[0] * syaw + av[1] * cyaw + rs.yaw_vel, -vxy * stilt + av[2] * ctilt];
+    if !st.dyn_infl {
+        let vinplane = (rs.vrotor[1] * rs.vrotor[1] + rs.vrotor[2] * rs.vrotor[2]).sqrt();
+        if vinplane >= 1.0e-3 {
+            rs.skew = true;
+            rs.sdel = rs.vrotor[1] / vinplane;
+            rs.cdel = -rs.vrotor[2] / vinplane;
+            rs.angflw = (rs.vrotor[0] - rs.avg_infl).abs().atan2(vinplane);
+        } else {
+            rs.skew = false;
         }
-
-        if self.params.stall == StallModel::Beddoes {
-            for b in st.beddoes.iter_mut() {
-                b.update();
-            }
-        }
-
-        let wake = self.params.wake != WakeModel::None;
-        if wake && st.dyn_infl {
-            let flow = RotorFlow { r: self.derived.r, revs: rs.revs, rho: self.params.rho, dt: st.dt, vrotor: rs.vrotor };
-            if st.dyn_init && time > 0.0 {
-                let mean_a = st.a.iter().sum::<f64>() / st.a.len() as f64;
-                st.dynin.infinit(&flow, mean_a).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), e.to_string()))?;
-                st.dynin.reset_old();
-                st.dyn_init = false;
-                rs.skew = false;
-            }
-            st.dynin.infupdt();
-            st.dynin.get_phi_lq();
-            if time > 1.0 {
-                st.dynin.infdist(&flow).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), e.to_string()))?;
-            }
-        }
-
-        let two_pi_nb = 2.0 * PI / self.derived.nb as f64;
-        // Fixed over the call (and the run): hoisted out of the element loop.
-        let reynolds_on = self.reynolds_active();
-        let wind_zero = DynInflow::wind_azimuth_zero(&self.states.rotor.vrotor);
-        let wind_now = self.wind.at_time(time);
-        for ib in 0..self.derived.nb {
-            let root_row0 = markers.blade_root[ib].axis(0);
-            let h2 = hub.axis(2);
-            let psi = (-h2.dot(&rf.axis(1))).atan2(h2.dot(&rf.axis(2))) + PI + ib as f64 * two_pi_nb;
-            // The azimuthal half of the mode shapes is the same for all the blade's elements.
-            let mut harmonics: Option<ModeShape> = None;
-            for j in 0..self.derived.nelm {
-                let m = &markers.blade[ib][j];
-                let (e0, e1) = (m.axis(0), m.axis(1));
-                let pitnow = -(-root_row0.dot(&e1)).atan2(root_row0.dot(&e0));
-                let (spitch, cpitch) = pitnow.sin_cos();
-                let d = m.position - hub.position;
-                let rlocal = (d.dot(&hub.axis(1)).powi(2) + d.dot(&hub.axis(2)).powi(2)).sqrt();
-                if let Some(v) = self.set_multab[ib * self.derived.nelm + j] {
-                    self.states.multab_loc = v;
-                }
-                let pos = [m.position[0], m.position[1], m.position[2]];
-                let vel = self
-                    .wind
-                    .velocity_at(&wind_now, &pos)
-                    .map(|v| self.disturbed(v, &pos))
-                    .map_err(|e| sim_err(time, self.params.source.element_name(ib, j), e))?;
-                let v = Vector3::new(vel[0], vel[1], vel[2]);
-                let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);
-                let tvec = -spitch * e0 + cpitch * e1;
-                let vt = tvec.dot(&(v - m.translation_vel));
-                let nvec = cpitch * e0 + spitch * e1;
-                let vnw = nvec.dot(&v);
-                let vnb = -nvec.dot(&m.translation_vel);
-                let cd_factor = if self.derived.sweep_aero[ib] { self.sweep_cd_factor(time, ib, j, markers)? } else { 1.0 };
-                // VINDINF and GetRM share the element's mode shapes (GetRM runs whenever
-                // either flag is set, so xphi's radius check fails exactly where it did).
-                let shape = if self.states.dyn_infl || self.states.dyn_init {
-                    let h = *harmonics.get_or_insert_with(|| ModeShape::harmonics(psi, wind_zero));
-                    Some(
-                        h.at_radius(rlocal, self.derived.r)
-                            .map_err(|e| sim_err(time, self.params.source.element_name(ib, j), e.to_string()))?,
-                    )
-                } else {
-                    None
-                };
-                let (dfn, dft, pma) = self.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, cd_factor, shape.as_ref(), reynolds_on)?;
-                if let Some(shape) = &shape {
-                    self.states.dynin.get_rm(ib, j, self.derived.r, dfn, dft, self.params.wake == WakeModel::Swirl, shape);
-                }
-                let dr = self.params.elements[j].dr;
-                let l = &mut self.outputs.loads.blade[ib][j];
-                l.force = Vector3::new((dfn * cpitch + dft * spitch) / dr, (dfn * spitch - dft * cpitch) / dr, 0.0);
-                l.moment = Vector3::new(0.0, 0.0, pma / dr);
-                if ib == 0 && j + 1 == self.derived.nelm {
-                    self.outputs.v_last_element = vel;
-                }
-                if self.params.elements[j].print_wind {
-                    if let Ok(k) = self.outputs.wind_elements.binary_search(&j) {
-                        self.outputs.wind_at_elements[ib][k] = vel;
-                    }
-                }
-            }
-        }
-        self.states.no_loads_calculated = false;
-        Ok(&self.outputs.loads)
     }
 
+    if p.stall == StallModel::Beddoes {
+        for b in st.beddoes.iter_mut() {
+            b.update();
+        }
+    }
+
+    let wake = p.wake != WakeModel::None;
+    if wake && st.dyn_infl {
+        let flow = RotorFlow { r: d.r, revs: rs.revs, rho: p.rho, dt: st.dt, vrotor: rs.vrotor };
+        if st.dyn_init && time > 0.0 {
+            let mean_a = st.a.iter().sum::<f64>() / st.a.len() as f64;
+            st.dynin.infinit(&flow, mean_a).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), e.to_string()))?;
+            st.dynin.reset_old();
+            st.dyn_init = false;
+            rs.skew = false;
+        }
+        st.dynin.infupdt();
+        st.dynin.get_phi_lq();
+        if time > 1.0 {
+            st.dynin.infdist(&flow).map_err(|e| sim_err(time, "AeroDyn dynamic inflow".into(), e.to_string()))?;
+        }
+    }
+
+    let two_pi_nb = 2.0 * PI / d.nb as f64;
+    // Fixed over the call (and the run): hoisted out of the element loop.
+    let reynolds_on = reynolds_active(p);
+    let wind_zero = DynInflow::wind_azimuth_zero(&x.rotor.vrotor);
+    let mut c = LoadsCall { p, d, x: &mut *x, other: &mut *other, ws: &mut *ws, y: &mut *y };
+    let wind_now = u.wind.at_time(time);
+    for ib in 0..d.nb {
+        let root_row0 = markers.blade_root[ib].axis(0);
+        let h2 = hub.axis(2);
+        let psi = (-h2.dot(&rf.axis(1))).atan2(h2.dot(&rf.axis(2))) + PI + ib as f64 * two_pi_nb;
+        // The azimuthal half of the mode shapes is the same for all the blade's elements.
+        let mut harmonics: Option<ModeShape> = None;
+        for j in 0..d.nelm {
+            let m = &markers.blade[ib][j];
+            let (e0, e1) = (m.axis(0), m.axis(1));
+            let pitnow = -(-root_row0.dot(&e1)).atan2(root_row0.dot(&e0));
+            let (spitch, cpitch) = pitnow.sin_cos();
+            let dpos = m.position - hub.position;
+            let rlocal = (dpos.dot(&hub.axis(1)).powi(2) + dpos.dot(&hub.axis(2)).powi(2)).sqrt();
+            if let Some(v) = u.set_multab[ib * d.nelm + j] {
+                c.x.multab_loc = v;
+            }
+            let pos = [m.position[0], m.position[1], m.position[2]];
+            let vel = u
+                .wind
+                .velocity_at(&wind_now, &pos)
+                .map(|v| disturb(p, d, &c.other.strike_warned, v, &pos))
+                .map_err(|e| sim_err(time, p.source.element_name(ib, j), e))?;
+            let v = Vector3::new(vel[0], vel[1], vel[2]);
+            let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);
+            let tvec = -spitch * e0 + cpitch * e1;
+            let vt = tvec.dot(&(v - m.translation_vel));
+            let nvec = cpitch * e0 + spitch * e1;
+            let vnw = nvec.dot(&v);
+            let vnb = -nvec.dot(&m.translation_vel);
+            let cd_factor = if d.sweep_aero[ib] { c.sweep_cd_factor(time, ib, j, markers)? } else { 1.0 };
+            // VINDINF and GetRM share the element's mode shapes (GetRM runs whenever
+            // either flag is set, so xphi's radius check fails exactly where it did).
+            let shape = if c.x.dyn_infl || c.x.dyn_init {
+                let h = *harmonics.get_or_insert_with(|| ModeShape::harmonics(psi, wind_zero));
+                Some(
+                    h.at_radius(rlocal, d.r)
+                        .map_err(|e| sim_err(time, p.source.element_name(ib, j), e.to_string()))?,
+                )
+            } else {
+                None
+            };
+            let (dfn, dft, pma) = c.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, cd_factor, shape.as_ref(), reynolds_on)?;
+            if let Some(shape) = &shape {
+                c.x.dynin.get_rm(ib, j, d.r, dfn, dft, p.wake == WakeModel::Swirl, shape);
+            }
+            let dr = p.elements[j].dr;
+            let l = &mut c.y.loads.blade[ib][j];
+            l.force = Vector3::new((dfn * cpitch + dft * spitch) / dr, (dfn * spitch - dft * cpitch) / dr, 0.0);
+            l.moment = Vector3::new(0.0, 0.0, pma / dr);
+            if ib == 0 && j + 1 == d.nelm {
+                c.y.v_last_element = vel;
+            }
+            if p.elements[j].print_wind {
+                if let Ok(k) = c.y.wind_elements.binary_search(&j) {
+                    c.y.wind_at_elements[ib][k] = vel;
+                }
+            }
+        }
+    }
+    x.no_loads_calculated = false;
+    Ok(&y.loads)
+}
+
+
+impl LoadsCall<'_> {
     /// CurveFAST eq. 3.26: the factor 1/cos²Λ on the drag coefficient of element `j` of blade
     /// `ib` (see [`sweep_correction`]), saving Λ; warns once past the 20° the dissertation
     /// verified and stops past 60°.
     fn sweep_cd_factor(&mut self, time: f64, ib: usize, j: usize, markers: &AeroMarkers) -> Result<f64> {
         let s = sweep_correction(&markers.blade_root[ib], &markers.hub.position, &markers.blade[ib][j]);
-        self.outputs.sweep[ib * self.derived.nelm + j] = s.lambda;
+        self.y.sweep[ib * self.d.nelm + j] = s.lambda;
         let deg = s.lambda.to_degrees().abs();
         if deg > MAX_SWEEP_DEG {
             return Err(sim_err(
                 time,
-                self.params.source.element_name(ib, j),
+                self.p.source.element_name(ib, j),
                 format!("local sweep angle {deg:.1} deg exceeds the {MAX_SWEEP_DEG} deg limit of the sweep correction (SweepAero)"),
             ));
         }
-        if deg > VERIFIED_SWEEP_DEG && !self.sweep_warned {
-            self.sweep_warned = true;
+        if deg > VERIFIED_SWEEP_DEG && !self.other.sweep_warned {
+            self.other.sweep_warned = true;
             log::warn!(
                 "local sweep angle {deg:.1} deg at blade {} element {} (t = {time} s) is past the {VERIFIED_SWEEP_DEG} deg to which the sweep correction was verified",
                 ib + 1,
@@ -661,19 +753,19 @@ impl AeroDyn {
         shape: Option<&ModeShape>,
         reynolds_on: bool,
     ) -> Result<(f64, f64, f64)> {
-        let idx = ib * self.derived.nelm + j;
-        let e = self.params.elements[j];
-        let foil = &self.params.airfoils[e.foil];
-        let st = &mut self.states;
+        let idx = ib * self.d.nelm + j;
+        let e = self.p.elements[j];
+        let foil = &self.p.airfoils[e.foil];
+        let st = &mut *self.x;
         let time = st.time;
         let initial = st.no_loads_calculated;
-        let wake = self.params.wake != WakeModel::None;
-        let swirl = self.params.wake == WakeModel::Swirl;
-        let what = || self.params.source.element_name(ib, j);
+        let wake = self.p.wake != WakeModel::None;
+        let swirl = self.p.wake == WakeModel::Swirl;
+        let what = || self.p.source.element_name(ib, j);
         if rlocal < 0.01 {
             st.a[idx] = 0.0;
             st.ap[idx] = 0.0;
-        } else if st.dyn_infl && self.derived.r * st.rotor.revs < 2.0 {
+        } else if st.dyn_infl && self.d.r * st.rotor.revs < 2.0 {
             st.a[idx] = 0.0;
             st.ap[idx] = 0.0;
             st.dyn_init = true;
@@ -684,7 +776,7 @@ impl AeroDyn {
                 st.a[idx] = a;
                 vt = vt_new;
             } else {
-                let (drag_axial, drag_tangential) = match self.params.inflow {
+                let (drag_axial, drag_tangential) = match self.p.inflow {
                     InflowModel::Equil { drag_axial, drag_tangential } => (drag_axial, drag_tangential),
                     InflowModel::Dynin => (false, false),
                 };
@@ -695,21 +787,21 @@ impl AeroDyn {
                     vnrotor2,
                     pitnow,
                     rlocal,
-                    r: self.derived.r,
+                    r: self.d.r,
                     chord: e.chord,
-                    num_blades: self.derived.nb,
+                    num_blades: self.d.nb,
                     j,
-                    nelm: self.derived.nelm,
-                    tlcnst: self.derived.tlcnst[j],
-                    hlcnst: self.derived.hlcnst[j],
+                    nelm: self.d.nelm,
+                    tlcnst: self.d.tlcnst[j],
+                    hlcnst: self.d.hlcnst[j],
                 };
                 let models = InductionModels {
-                    tip: self.params.tip_loss_active(),
-                    hub: self.params.hub_loss_active(),
+                    tip: self.p.tip_loss_active(),
+                    hub: self.p.hub_loss_active(),
                     swirl,
                     equil_dt: drag_tangential,
                     eq_aid_mult: if drag_axial { 1.0 } else { 0.0 },
-                    atoler: self.params.atoler,
+                    atoler: self.p.atoler,
                     cd_factor,
                 };
                 let (mut a, mut ap) = (st.a[idx], st.ap[idx]);
@@ -729,19 +821,19 @@ impl AeroDyn {
                 st.a[idx] = a;
                 st.ap[idx] = ap;
                 match outcome {
-                    VindOutcome::HighVelocity if st.vinderr_count < 5 => {
-                        st.vinderr_count += 1;
+                    VindOutcome::HighVelocity if self.other.vinderr_count < 5 => {
+                        self.other.vinderr_count += 1;
                         log::warn!("high velocity during induction factor calculation at blade {} element {} (VNW = {vnw}, VNB = {vnb}, VT = {vt})", ib + 1, j + 1);
                     }
-                    VindOutcome::NotConverged if !st.nonconverged_warned => {
-                        st.nonconverged_warned = true;
+                    VindOutcome::NotConverged if !self.other.nonconverged_warned => {
+                        self.other.nonconverged_warned = true;
                         log::warn!("induction factor did not converge at blade {} element {}; previous factors used", ib + 1, j + 1);
                     }
                     _ => {}
                 }
                 if st.rotor.skew {
                     let rs = &st.rotor;
-                    st.a[idx] = skew_correction(st.a[idx], rlocal, self.derived.r, psi, rs.angflw, rs.sdel, rs.cdel);
+                    st.a[idx] = skew_correction(st.a[idx], rlocal, self.d.r, psi, rs.angflw, rs.sdel, rs.cdel);
                 }
             }
         } else {
@@ -753,32 +845,32 @@ impl AeroDyn {
         st.rotor.sum_infl += vinduced * rlocal * e.dr;
         let phi = vn.atan2(vt);
         let alpha = mpi2pi(phi - pitnow);
-        self.outputs.alpha[idx] = alpha;
+        self.y.alpha[idx] = alpha;
         let w2 = vn * vn + vt * vt;
-        self.outputs.w2[idx] = w2;
-        let renum = reynolds(w2.sqrt(), e.chord, self.params.kin_visc);
+        self.y.w2[idx] = w2;
+        let renum = reynolds(w2.sqrt(), e.chord, self.p.kin_visc);
         if reynolds_on {
             st.multab_loc = renum;
         }
         let table_err = |o: super::airfoil::OutsideTable| {
             sim_err(time, what(), outside_table(&o, foil))
         };
-        let (cla, cda_table, mut cma) = if self.params.stall == StallModel::Beddoes {
+        let (cla, cda_table, mut cma) = if self.p.stall == StallModel::Beddoes {
             if initial {
-                beddoes::init(&mut st.beddoes[idx], foil, &self.derived.ftables[e.foil], alpha, &mut st.multab_loc);
+                beddoes::init(&mut st.beddoes[idx], foil, &self.d.ftables[e.foil], alpha, &mut st.multab_loc);
                 clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?
             } else {
                 beddoes::coefficients(
                     &mut st.beddoes[idx],
                     &mut st.beddoes_global,
                     foil,
-                    &self.derived.ftables[e.foil],
+                    &self.d.ftables[e.foil],
                     w2,
                     alpha,
                     e.chord,
                     st.dt,
                     &mut st.multab_loc,
-                    &mut self.alpha_hints[idx],
+                    &mut self.ws.alpha_hints[idx],
                 )
                 .map_err(|er| sim_err(time, what(), er.to_string()))
                 .map(|(cl, cd, cm)| (cl, cd, cm.unwrap_or(st.elemfrc_cma)))?
@@ -789,11 +881,11 @@ impl AeroDyn {
         // Eq. 3.26 (CurveFAST): the drag acts on the full relative velocity; x * 1.0 == x keeps
         // AeroDyn's numbers bit for bit when the correction is off.
         let cda = cda_table * cd_factor;
-        let qa = 0.5 * self.params.rho * w2 * e.dr * e.chord;
+        let qa = 0.5 * self.p.rho * w2 * e.dr * e.chord;
         let (sphi, cphi) = phi.sin_cos();
         let dfn = (cla * cphi + cda * sphi) * qa;
         let dft = (cla * sphi - cda * cphi) * qa;
-        let pma = if self.params.use_cm {
+        let pma = if self.p.use_cm {
             cma * qa * e.chord
         } else {
             cma = 0.0;
@@ -801,12 +893,12 @@ impl AeroDyn {
         };
         st.elemfrc_cma = cma;
         if ib == 0 && e.print {
-            if let Some(o) = self.outputs.printed.iter_mut().find(|o| o.element == j + 1) {
+            if let Some(o) = self.y.printed.iter_mut().find(|o| o.element == j + 1) {
                 let (sa, ca) = alpha.sin_cos();
                 *o = ElementOutput {
                     element: j + 1,
                     alpha_deg: alpha.to_degrees(),
-                    dyn_pres: 0.5 * self.params.rho * w2,
+                    dyn_pres: 0.5 * self.p.rho * w2,
                     cl: cla,
                     cd: cda,
                     cn: cla * ca + cda * sa,
@@ -825,12 +917,7 @@ impl AeroDyn {
         Ok((dfn, dft, pma))
     }
 
-    /// AeroDyn's Reynolds switch: RENUM with at least one multi-table file.
-    fn reynolds_active(&self) -> bool {
-        self.params.multi_tab == MultiTab::ReNum && self.params.airfoils.iter().any(|f| f.num_tables() > 1)
-    }
 }
-
 /// CheckRComp: RELM and DR must describe contiguous elements from the hub to the tip. Errors
 /// name the AeroDyn file, the element's line and the structural radii it is checked against.
 fn check_r_comp(p: &AeroParams, hub_radius: f64, tip_radius: f64) -> Result<()> {

@@ -22,7 +22,7 @@ pub mod output;
 pub mod bench;
 pub mod sweep;
 
-pub use aerodyn::{AeroDyn, AeroOutputs, AeroStates, ElementOutput, RotorState};
+pub use aerodyn::{calculate_loads, AeroDerived, AeroDyn, AeroInputs, AeroOtherStates, AeroOutputs, AeroStates, AeroWorkspace, ElementOutput, RotorState};
 
 #[cfg(test)]
 mod tests;

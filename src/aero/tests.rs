@@ -584,3 +584,55 @@ fn beddoes_zero_lift_slope_keeps_the_previous_elements_cm() {
         last_tip_cm = cm[1][1];
     }
 }
+
+/// The `calculate_loads(p, d, x, u, other, ws, y)` form: on copies of the module's states it
+/// gives the module's loads and states; the workspace's content does not matter; equal
+/// arguments give equal outputs; LinearizeFlag recomputes at the time of the last step.
+#[test]
+fn calculate_loads_is_a_function_of_its_arguments() {
+    use super::aerodyn::{calculate_loads, AeroInputs, AeroWorkspace};
+    let els = elements(4, 1.0, 11.0, (1.0, 0.5), (10.0, 0.0));
+    let mut p = params(els.clone(), equil(), WakeModel::Swirl, StallModel::Beddoes);
+    p.dt_aero = 0.01;
+    let rr = rotor(3, 1.0, 11.0, 60.0, 2.0);
+    let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
+    let mut m = rr.new_markers(4);
+    for i in 0..20 {
+        let t = i as f64 * 0.01;
+        rr.fill_markers(2.0 * PI * t, &els, &mut m);
+        ad.calculate_loads(t, &m).unwrap();
+    }
+    let t = 0.2;
+    rr.fill_markers(2.0 * PI * t, &els, &mut m);
+    let n = 3 * 4;
+    let set_multab = vec![None; n];
+    let (x0, other0, y0) = (ad.states.clone(), ad.other.clone(), ad.outputs.clone());
+    let run = |x: &mut super::AeroStates, u: &AeroInputs, hint: usize| {
+        let (mut other, mut y) = (other0.clone(), y0.clone());
+        let mut ws = AeroWorkspace { alpha_hints: vec![hint; n] };
+        calculate_loads(&ad.params, ad.derived(), x, u, &mut other, &mut ws, &mut y).unwrap();
+        y
+    };
+    let u = AeroInputs { time: t, markers: &m, wind: ad.wind(), set_multab: &set_multab, linearize: false };
+    let (mut x1, mut x2) = (x0.clone(), x0.clone());
+    let y1 = run(&mut x1, &u, 0);
+    let y2 = run(&mut x2, &u, 7);
+    assert_eq!((&x1, &y1), (&x2, &y2), "the workspace is no state");
+    assert_ne!(y1.loads, y0.loads, "a new step");
+    // Same time again: held, unless linearizing.
+    rr.fill_markers(2.0 * PI * t + 0.1, &els, &mut m);
+    let u = AeroInputs { time: t, markers: &m, wind: ad.wind(), set_multab: &set_multab, linearize: false };
+    let mut x3 = x1.clone();
+    assert_eq!(run(&mut x3, &u, 0).loads, y0.loads, "held within DTAero (y as given)");
+    assert_eq!(x3, x1);
+    let u = AeroInputs { linearize: true, ..u };
+    let (mut x4, mut x5) = (x1.clone(), x1.clone());
+    let (y4, y5) = (run(&mut x4, &u, 0), run(&mut x5, &u, 3));
+    assert_eq!((&x4, &y4), (&x5, &y5), "equal arguments, equal outputs");
+    assert_ne!(y4.loads, y1.loads, "linearizing recomputes at the same time");
+    // The module's own call is the same function.
+    rr.fill_markers(2.0 * PI * t, &els, &mut m);
+    let l = ad.calculate_loads(t, &m).unwrap().clone();
+    assert_eq!((l, &ad.states), (y1.loads.clone(), &x1));
+    assert_eq!(ad.outputs, y1);
+}
