@@ -96,6 +96,56 @@ pub fn prepare(deck: &Path, inputs: &Path, case: &str, out_dir: &Path) -> crate:
     Ok(primary)
 }
 
+/// The DISCON cases (references in `regression/fast-v7.02-nrel5mw-discon/CASE.out`): the
+/// wind files of [`CASES`], the deck's own controllers (PCMode 1, VSContrl 2: the deck's
+/// `DISCON.f90`, loaded as a Bladed-style library), TMax 90 s, ADAMSPrep 1. Writes case `case`
+/// into `out_dir`; returns the primary file, `5MW_discon_<case>.fst`.
+pub fn prepare_discon(deck: &Path, inputs: &Path, case: &str, out_dir: &Path) -> crate::Result<PathBuf> {
+    let (_, wind) = CASES
+        .iter()
+        .find(|(c, _)| *c == case)
+        .ok_or_else(|| crate::Error::Unsupported(format!("no NREL 5 MW case \"{case}\"")))?;
+    crate::input::paths::copy_tree(deck, out_dir).map_err(|e| crate::Error::io(out_dir, e))?;
+    let from = inputs.join(wind);
+    std::fs::copy(&from, out_dir.join("wind.hh")).map_err(|e| crate::Error::io(&from, e))?;
+    let bad = |e: String| crate::Error::Unsupported(format!("{}: {e}", deck.display()));
+    let mut fst = latin1(&deck.join(PRIMARY))?;
+    for (label, value) in [("TMax", "90.0"), ("ADAMSPrep", "1")] {
+        fst = set_value(&fst, label, value).map_err(bad)?;
+    }
+    let primary = out_dir.join(format!("5MW_discon_{case}.fst"));
+    write_latin1(&primary, &fst)?;
+    let ad_name = "NRELOffshrBsline5MW_AeroDyn.ipt";
+    let ad = set_value(&latin1(&deck.join(ad_name))?, "WindFile", "\"wind.hh\"").map_err(bad)?;
+    write_latin1(&out_dir.join(ad_name), &ad)?;
+    Ok(primary)
+}
+
+/// The controller the DISCON references were made with: the deck folder's `DISCON.f90`
+/// (fetched with the deck, so never in this repository) compiled by gfortran into
+/// `out_dir/libdiscon.so`, as `tests/control_nrel5mw.rs` does. `Err` says what is missing
+/// (the source, gfortran) or how the compiler failed.
+pub fn compile_discon(deck: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+    let src = deck.join("DISCON.f90");
+    if !src.is_file() {
+        return Err(format!("{} not found", src.display()));
+    }
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let lib = out_dir.join("libdiscon.so");
+    let out = std::process::Command::new("gfortran")
+        .args(["-shared", "-fPIC", "-O2", "-ffree-line-length-none", "-J"])
+        .arg(out_dir)
+        .arg("-o")
+        .arg(&lib)
+        .arg(&src)
+        .output()
+        .map_err(|e| format!("gfortran not found ({e}), needed to compile {}", src.display()))?;
+    if !out.status.success() {
+        return Err(format!("gfortran failed on {}: {}", src.display(), String::from_utf8_lossy(&out.stderr).trim()));
+    }
+    Ok(lib)
+}
+
 /// The v7.01 channel cases: the gust case (60 s, every 20th step written) with nine blade
 /// gages (nodes 1, 3, ... 17) and nine tower gages (nodes 2, 4, ... 18), and as OutList part
 /// `part` (0, 1 or 2) of the 453 channels FAST v7.01 added, in catalogue order.

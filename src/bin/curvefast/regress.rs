@@ -137,9 +137,19 @@ struct Scored {
 /// Worst normalised RMS and maximum errors over the channels (post::compare, the default
 /// range floors), judged channel by channel with the tolerance rule (post::tolerance).
 fn score(reference: &Path, new: &Path, test: u32, rule: &Classification) -> Result<Scored, String> {
+    score_with(reference, new, test, rule, &CompareOptions::default())
+}
+
+/// [`score`] with the comparison's options (e.g. a time tolerance for decimated references).
+fn score_with(reference: &Path, new: &Path, test: u32, rule: &Classification, opts: &CompareOptions) -> Result<Scored, String> {
     let r = OutFile::read(reference).map_err(|e| e.to_string())?;
     let n = OutFile::read(new).map_err(|e| e.to_string())?;
-    let c = compare(&r, &n, &CompareOptions::default());
+    let c = compare(&r, &n, opts);
+    let rows = r.columns.first().map_or(0, Vec::len);
+    if opts.time_tol > CompareOptions::default().time_tol && c.time.samples != rows {
+        // A decimated reference: every one of its rows must have found its sample.
+        return Err(format!("{} of {rows} reference rows matched in {}", c.time.samples, new.display()));
+    }
     if !c.problems.is_empty() || !c.missing.is_empty() {
         let mut why = c.problems.clone();
         if !c.missing.is_empty() {
@@ -268,6 +278,8 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     std::fs::remove_dir_all(&scratch).ok();
     if args.tests.is_empty() {
         failed |= nrel5mw(&root, &scratch, args.json, &mut scores);
+        std::fs::remove_dir_all(&scratch).ok();
+        failed |= nrel5mw_discon(&root, &scratch, args.json, &mut scores);
         std::fs::remove_dir_all(&scratch).ok();
     }
     if args.json {
@@ -460,6 +472,59 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
         }
         if !json {
             s.print(&format!("{name:<13}"));
+        }
+        std::fs::remove_dir_all(&dir).ok();
+        scores.push(s);
+    }
+    failed
+}
+
+/// The NREL 5 MW cases with the deck's own controller, its `DISCON.f90` compiled by gfortran
+/// and loaded as a Bladed-style library (sim::nrel5mw::prepare_discon), against FAST v7.02 +
+/// the same DISCON (regression/fast-v7.02-nrel5mw-discon/, every fourth row: FAST prints the
+/// time to the millisecond, so rows match within 1.1 ms). Skipped loudly, naming what is
+/// missing, without the deck, its DISCON.f90 or gfortran. Returns whether a case failed.
+fn nrel5mw_discon(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>) -> bool {
+    use curvefast::control::bladed::ControllerSpec;
+    use curvefast::sim::nrel5mw;
+    let n = nrel5mw::CASES.len();
+    let Some(deck) = nrel5mw::find_deck(root) else {
+        let looked: Vec<String> = nrel5mw::deck_candidates(root).iter().map(|p| p.display().to_string()).collect();
+        eprintln!("*** NREL 5 MW deck ({}) not found in {}: its {n} DISCON cases were NOT run ***", nrel5mw::PRIMARY, looked.join(", "));
+        return false;
+    };
+    let lib = match nrel5mw::compile_discon(&deck, &scratch.join("discon")) {
+        Ok(lib) => lib,
+        Err(why) => {
+            eprintln!("*** the deck's DISCON controller cannot be built ({why}): the {n} NREL 5 MW DISCON cases were NOT run ***");
+            return false;
+        }
+    };
+    let refs = root.join("regression/fast-v7.02-nrel5mw-discon");
+    let inputs = root.join("regression/fast-v7.02-nrel5mw/inputs");
+    let opts = CompareOptions { time_tol: 1.1e-3, ..Default::default() };
+    let mut failed = false;
+    for (case, _) in nrel5mw::CASES {
+        let name = format!("5MW_discon_{case}");
+        let mut s = TestScore::new(&name);
+        let dir = scratch.join(&name);
+        let run_opts = RunOptions { controller: Some(ControllerSpec::from_arg(&lib.to_string_lossy())), ..Default::default() };
+        let run = nrel5mw::prepare_discon(&deck, &inputs, case, &dir).and_then(|fst| run_deck(&fst, &run_opts));
+        match run.map_err(|e| e.to_string()).and_then(|o| {
+            s.wall_s = Some(o.report.wall.as_secs_f64());
+            score_with(&refs.join(format!("{case}.out")), &o.out_file, 0, &Classification::default(), &opts)
+        }) {
+            Ok(sc) => {
+                failed |= !s.take_score(sc);
+            }
+            Err(m) => {
+                failed = true;
+                s.status = "error".into();
+                s.message = Some(m);
+            }
+        }
+        if !json {
+            s.print(&format!("{name:<20}"));
         }
         std::fs::remove_dir_all(&dir).ok();
         scores.push(s);
