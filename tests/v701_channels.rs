@@ -2,9 +2,13 @@
 //! v7.02.00b built from source (regression/fast-v7.02-nrel5mw-v701/): three cases, each the
 //! gust case with nine blade and nine tower gages and a third of the channels as its OutList
 //! (sim::nrel5mw::prepare_v701_channels). Every channel is held to the scoreboard's 1% RMS /
-//! 5% max of range, with two exceptions stated where they apply ([`AXIAL_FLOOR`],
-//! [`LOOSER`]). The deck is not in this repository: without it these tests say so loudly and
-//! check nothing else.
+//! 5% max of range, with one exception stated where it applies ([`AXIAL_FLOOR`]). The deck
+//! is not in this repository: without it these tests say so loudly and check nothing else.
+//!
+//! `QD2_Yaw` (the stiff yaw spring's acceleration) is the closest call: 0.70% RMS / 3.7% max
+//! in part 3. That is FAST's own reproducibility: the local FAST v7.02 build run twice on the
+//! same deck differs by up to 2.2% RMS / 16% max of range on it (README, "FAST v7.01/v7.02
+//! decks"); the output decimation (DecFact 20) changes nothing in either program.
 
 use std::path::PathBuf;
 
@@ -19,11 +23,6 @@ use curvefast::sim::nrel5mw;
 /// whole deflection (1e-7..1e-5 m) is of that size, and the 1e-6 m default floor would judge
 /// FAST's rounding.
 const AXIAL_FLOOR: f64 = 5e-5;
-
-/// Channels held to 2% RMS / 10% max, with the reason: `QD2_Yaw`, the acceleration of the
-/// stiff yaw spring (the 5 MW deck's YawSpr), written every 20th step, differs from FAST's by up
-/// to 6.5% of range at single samples in the gust (RMS 0.94%); the same quantity as `YawAzn`.
-const LOOSER: [&str; 1] = ["QD2_Yaw"];
 
 fn axial(name: &str) -> bool {
     let u = name.to_ascii_uppercase();
@@ -61,14 +60,11 @@ fn part_matches_fast_v702(part: usize) {
         assert!(s.new_units.is_none(), "{}: units {} here, {} in FAST v7.02", s.name, s.new_units.as_deref().unwrap_or(""), s.units);
     }
     let floored = compare(&r, &n, &CompareOptions { floor_abs: AXIAL_FLOOR, ..CompareOptions::default() });
-    let looser = compare(&r, &n, &CompareOptions { tol_rms: 0.02, tol_max: 0.10, ..CompareOptions::default() });
     assert!(c.missing.is_empty() && c.problems.is_empty() && c.time.not_covered == 0, "{}", c.summary());
     let mut failed = Vec::new();
     for (i, s) in c.channels.iter().enumerate() {
         let ok = if axial(&s.name) {
             floored.channels[i].pass
-        } else if LOOSER.iter().any(|l| l.eq_ignore_ascii_case(&s.name)) {
-            looser.channels[i].pass
         } else {
             s.pass
         };
