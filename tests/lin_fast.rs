@@ -443,3 +443,56 @@ fn mbc_of_a_two_bladed_model_is_refused_at_its_line() {
     let e = curvefast::lin::eigen_of_file(&two).unwrap_err().to_string();
     assert!(e.contains("two.lin:31") && e.contains("Row/column") && e.contains("3 blades"), "{e}");
 }
+
+// ---------------------------------------------------------------- the scoreboard's Test14 row
+
+/// `curvefast regress --tests 14 --root ROOT`: exit code and stdout.
+fn regress14(root: &Path) -> (Option<i32>, String) {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_curvefast"))
+        .args(["regress", "--tests", "14", "--root"])
+        .arg(root)
+        .env("RUST_LOG", "error")
+        .output()
+        .unwrap();
+    (o.status.code(), String::from_utf8_lossy(&o.stdout).to_string())
+}
+
+/// A project root whose `Test14.eig` has mode `mode` (1-based) scaled by `factor`.
+fn root_with_eig(mode: usize, factor: f64) -> tempfile::TempDir {
+    let d = tempfile::tempdir().unwrap();
+    copy_dir(&root().join("legacy_inputs/fast-v7.00.01a-certtest"), &d.path().join("legacy_inputs/fast-v7.00.01a-certtest"));
+    let refs = d.path().join("regression/fast-v7.00.01a");
+    std::fs::create_dir_all(&refs).unwrap();
+    let t = std::fs::read_to_string(root().join("regression/fast-v7.00.01a/Test14.eig")).unwrap();
+    let at = t.find("ans =").unwrap();
+    let mut out = t[..at].to_string();
+    let mut k = 0;
+    for l in t[at..].lines() {
+        match l.trim().parse::<f64>() {
+            Ok(f) => {
+                k += 1;
+                out.push_str(&format!("      {}\n", if k == mode { f * factor } else { f }));
+            }
+            Err(_) => out.push_str(&format!("{l}\n")),
+        }
+    }
+    std::fs::write(refs.join("Test14.eig"), out).unwrap();
+    d
+}
+
+#[test]
+fn regress_scores_test14_frequencies_at_half_a_percent() {
+    // The project's own references: a passing row in the scoreboard's format.
+    let (code, out) = regress14(&root());
+    let row = out.lines().find(|l| l.starts_with("Test14 ")).unwrap_or_else(|| panic!("no Test14 row:\n{out}"));
+    assert!(row.starts_with("Test14  pass   freq ") && row.contains("14 modes, tolerance 0.5%"), "{row}");
+    assert_eq!(code, Some(0), "{out}");
+    // Mode 5 of the reference moved by 0.3%: still inside, and named as the worst mode.
+    let (code, out) = regress14(root_with_eig(5, 1.003).path());
+    assert_eq!(code, Some(0), "{out}");
+    assert!(out.contains("Test14  pass ") && out.contains("(mode 5 "), "{out}");
+    // By 0.7%: past 0.5%, the row fails and so does the exit code.
+    let (code, out) = regress14(root_with_eig(5, 1.007).path());
+    assert!(out.contains("Test14  fail ") && out.contains("(mode 5 "), "{out}");
+    assert_eq!(code, Some(1), "{out}");
+}

@@ -19,6 +19,7 @@ pub mod eom;
 pub mod linearize;
 pub mod mbc;
 pub mod read;
+pub mod score;
 pub mod steady;
 pub mod write;
 

@@ -5,7 +5,9 @@
 //! difference over the reference channel's range) and its channel. The exit code is non-zero
 //! when a test cannot run or some channel passes its tolerance: 1% RMS / 5% max, or 2% / 10%
 //! for the channels of Tests 07-09 that the ensemble classification in
-//! regression/chaotic-channels.tsv lists as chaotic (post::tolerance).
+//! regression/chaotic-channels.tsv lists as chaotic (post::tolerance). Test14 (AnalMode 2) is
+//! linearized instead and its MBC3 eigenanalysis scored against FAST's `Test14.eig`: the worst
+//! relative natural-frequency error and its mode, pass at 0.5% (lin::score).
 //!
 //! `--ensemble N` runs each test N + 1 times instead, member k from an initial state perturbed
 //! by k x 1e-6 rad of azimuth (sim::ensemble), and reports how the members score against the reference and
@@ -15,6 +17,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use curvefast::lin::score::{read_eig_reference, score_frequencies, FreqScore, FREQ_TOLERANCE};
 use curvefast::output::out_file::OutFile;
 use curvefast::post::compare::{compare, CompareOptions};
 use curvefast::post::tolerance::{judge, Classification, CHAOTIC_THRESHOLD, LOOSENED_TESTS};
@@ -67,6 +70,10 @@ pub enum Perturb {
 }
 
 const TIME_DOMAIN: [u32; 16] = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 15, 16, 17];
+/// The linearization CertTest, scored on its eigenanalysis.
+const LINEARIZATION: u32 = 14;
+/// The scoreboard's default: every CertTest, in order.
+const ALL_TESTS: [u32; 17] = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17];
 
 #[derive(Debug, serde::Serialize)]
 struct TestScore {
@@ -83,11 +90,13 @@ struct TestScore {
     loosened: Vec<String>,
     /// Channels beyond their tolerance.
     failing: Vec<String>,
+    /// Test14: the eigenanalysis against FAST's `Test14.eig`.
+    frequencies: Option<FreqScore>,
 }
 
 impl TestScore {
     fn new(test: &str) -> TestScore {
-        TestScore { test: test.to_string(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None, loosened: Vec::new(), failing: Vec::new() }
+        TestScore { test: test.to_string(), status: String::new(), message: None, rms: None, rms_channel: None, max: None, max_channel: None, channels: 0, wall_s: None, loosened: Vec::new(), failing: Vec::new(), frequencies: None }
     }
 
     /// Takes a [`Scored`] comparison; returns whether it passed.
@@ -101,6 +110,20 @@ impl TestScore {
     /// The scoreboard row (`label`: the test name as padded for the table), then the channels
     /// held to the chaotic rule and those beyond their tolerance.
     fn print(&self, label: &str) {
+        if let Some(f) = &self.frequencies {
+            outln!(
+                "{label} {:<5}  freq {:>8.4}% (mode {} {}: {:.5} Hz vs {:.5})  {} modes, tolerance {}%",
+                self.status,
+                100.0 * f.worst,
+                f.mode,
+                f.mode_name,
+                f.ours_hz,
+                f.reference_hz,
+                f.modes,
+                100.0 * FREQ_TOLERANCE
+            );
+            return;
+        }
         match (self.rms, self.max) {
             (Some(r), Some(m)) => outln!(
                 "{label} {:<5}  RMS {:>8.4}% ({})  max {:>8.4}% ({})  {} channels",
@@ -187,8 +210,10 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     let root = project_root(&args.root).map_err(curvefast::Error::Unsupported)?;
     let decks = root.join("legacy_inputs/fast-v7.00.01a-certtest");
     let refs = root.join("regression/fast-v7.00.01a");
-    let tests: Vec<u32> = if args.tests.is_empty() {
+    let tests: Vec<u32> = if args.tests.is_empty() && args.ensemble.is_some() {
         TIME_DOMAIN.to_vec()
+    } else if args.tests.is_empty() {
+        ALL_TESTS.to_vec()
     } else {
         let mut v = Vec::new();
         for t in &args.tests {
@@ -209,6 +234,10 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         };
         if !(args.scale.is_finite() && args.scale > 0.0) || members == 0 {
             return Err(curvefast::Error::Unsupported(format!("--ensemble {members} --scale {}: need N >= 1 and a positive scale", args.scale)));
+        }
+        if tests.contains(&LINEARIZATION) {
+            std::fs::remove_dir_all(&scratch).ok();
+            return Err(curvefast::Error::Unsupported("--ensemble: Test14 is a linearization, not a time series; leave it out of --tests".to_string()));
         }
         if let Some(out) = &args.write_classification {
             if tests.iter().any(|t| !LOOSENED_TESTS.contains(t)) || args.chaotic != CHAOTIC_THRESHOLD {
@@ -238,12 +267,18 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         let name = format!("Test{n:02}");
         let deck = scratch.join(format!("{name}.fst"));
         let mut s = TestScore::new(&name);
+        if n == LINEARIZATION {
+            failed |= !linearization(&deck, &refs.join(format!("{name}.eig")), &scratch, &mut s);
+            if !args.json {
+                s.print(&format!("{name} "));
+            }
+            scores.push(s);
+            continue;
+        }
         match run_deck(&deck, &RunOptions::default()) {
             Err(e) => {
-                // Linearization (Test14) is reported, not counted as a failure.
-                let expected = n == 14 && matches!(e, curvefast::Error::Unsupported(_));
-                s.status = if expected { "unsupported".into() } else { "error".into() };
-                failed |= !expected;
+                failed = true;
+                s.status = "error".into();
                 s.message = Some(e.to_string());
             }
             Ok(outcome) => {
@@ -274,6 +309,32 @@ pub fn main(args: Args) -> curvefast::Result<ExitCode> {
         outln!("{}", serde_json::to_string_pretty(&scores).unwrap_or_default());
     }
     Ok(if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS })
+}
+
+/// Test14: the deck linearized (lin::linearize_deck, files into `scratch`), its MBC3
+/// eigenanalysis scored against FAST's `reference` frequencies; returns whether it passed.
+fn linearization(deck: &Path, reference: &Path, scratch: &Path, s: &mut TestScore) -> bool {
+    let t0 = std::time::Instant::now();
+    let scored = read_eig_reference(reference).and_then(|f| {
+        let o = curvefast::lin::linearize_deck(deck, Some(scratch))?;
+        let e = curvefast::lin::mbc::eigenanalysis(&o.model)?;
+        score_frequencies(&e, &f, FREQ_TOLERANCE).map_err(|m| curvefast::Error::Inconsistent(format!("{}: {m}", reference.display())))
+    });
+    s.wall_s = Some(t0.elapsed().as_secs_f64());
+    match scored {
+        Ok(f) => {
+            s.status = if f.pass { "pass".into() } else { "fail".into() };
+            s.channels = f.modes;
+            let pass = f.pass;
+            s.frequencies = Some(f);
+            pass
+        }
+        Err(e) => {
+            s.status = "error".into();
+            s.message = Some(e.to_string());
+            false
+        }
+    }
 }
 
 /// `--ensemble`: per test, the ensemble's scores (text or JSON); fails as the scoreboard does
@@ -465,4 +526,15 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
         scores.push(s);
     }
     failed
+}
+
+#[cfg(test)]
+mod scoreboard_tests {
+    use super::*;
+
+    #[test]
+    fn the_default_scoreboard_lists_every_certtest_and_the_ensemble_only_time_domain_ones() {
+        assert_eq!(ALL_TESTS.to_vec(), (1..=17).collect::<Vec<u32>>());
+        assert!(ALL_TESTS.contains(&LINEARIZATION) && !TIME_DOMAIN.contains(&LINEARIZATION));
+    }
 }
