@@ -496,3 +496,62 @@ fn regress_scores_test14_frequencies_at_half_a_percent() {
     assert!(out.contains("Test14  fail ") && out.contains("(mode 5 "), "{out}");
     assert_eq!(code, Some(1), "{out}");
 }
+
+// ---------------------------------------------------------------- curvefast campbell
+
+fn campbell(dir: &Path, rpm: &str, json: bool) -> std::process::Output {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_curvefast"));
+    c.arg("campbell").arg(dir.join("Test14.fst")).args(["--rpm", rpm]).env("RUST_LOG", "error");
+    if json {
+        c.arg("--json");
+    }
+    c.output().unwrap()
+}
+
+#[test]
+fn campbell_of_test14_tracks_tower_and_stiffening_collective_flap() {
+    let d = scratch();
+    let o = campbell(d.path(), "0:10:20", true);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rpm: Vec<f64> = j["rpm"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(rpm, vec![0.0, 10.0, 20.0]);
+    let modes = j["modes"].as_array().unwrap();
+    let track = |name: &str| -> Vec<f64> {
+        let m = modes.iter().find(|m| m["name"] == name).unwrap_or_else(|| panic!("no mode {name}: {modes:?}"));
+        assert_eq!(m["damping_ratio"].as_array().unwrap().len(), 3);
+        m["frequency_hz"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap_or_else(|| panic!("{name} lost: {m}"))).collect()
+    };
+    // At 0 rpm, the CertTest frequencies.
+    let fa = track("1st tower fore-aft");
+    let ss = track("1st tower side-to-side");
+    for f in fa.iter().chain(&ss) {
+        assert!((f / 0.4094 - 1.0).abs() < 0.03, "1st tower mode moved: {fa:?} {ss:?}");
+    }
+    let flap = track("rotor collective 1st flapwise");
+    assert!((flap[0] - 1.2582).abs() < 0.005 * 1.2582, "{flap:?}");
+    assert!(flap[1] > flap[0] * 1.005 && flap[2] > flap[1] * 1.01, "no centrifugal stiffening: {flap:?}");
+    assert!(flap[2] < 1.6, "{flap:?}");
+    // The CSV and the SVG beside the deck; the SVG with the per-rev lines.
+    let csv = std::fs::read_to_string(d.path().join("Test14.campbell.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 4);
+    let head: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(head[0], "rpm");
+    assert_eq!(head.len(), 1 + 2 * modes.len());
+    assert!(head.contains(&"rotor collective 1st flapwise (Hz)") && head.contains(&"rotor collective 1st flapwise damping ratio (-)"));
+    assert!(lines[1..].iter().all(|l| l.split(',').count() == head.len()));
+    let svg = std::fs::read_to_string(d.path().join("Test14.campbell.svg")).unwrap();
+    assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"));
+    assert!(svg.contains("1P") && svg.contains("3P") && svg.contains("6P"));
+    // Deterministic: the same again, byte for byte.
+    let again = campbell(d.path(), "0:10:20", true);
+    assert_eq!(again.stdout, o.stdout);
+    // Bad --rpm input.
+    for (bad, why) in [("0:5", "2 field(s)"), ("0:0:10", "STEP must be positive"), ("20:5:10", "TO must be at least FROM"), ("x:1:2", "is not a number")] {
+        let o = campbell(d.path(), bad, false);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(e.contains("--rpm") && e.contains(why) && e.contains("FROM:STEP:TO"), "{bad}: {e}");
+    }
+}

@@ -132,6 +132,10 @@ pub struct Mode {
     pub name: String,
     /// Its share of the mode's displacement magnitudes (0..1).
     pub participation: f64,
+    /// The magnitudes of the mode's displacement part, per MBC coordinate (the `coordinates`
+    /// of its [`Eigen`]), for tracking modes across operating points (MAC).
+    #[serde(skip)]
+    pub shape: Vec<f64>,
 }
 
 /// The eigenanalysis of a periodic linearized model.
@@ -251,6 +255,7 @@ pub fn eigen_of(avg: &DMatrix<f64>, m: &LinModel) -> Eigen {
             damping_ratio: if mag > 0.0 { -l.re / mag } else { 0.0 },
             name: names.get(best).cloned().unwrap_or_default(),
             participation: if total > 0.0 { pmax / total } else { 0.0 },
+            shape: part,
         });
     }
     modes.sort_by(|a, b| a.natural_hz.total_cmp(&b.natural_hz));

@@ -16,6 +16,7 @@
 #![allow(non_snake_case)]
 
 pub mod eom;
+pub mod campbell;
 pub mod linearize;
 pub mod mbc;
 pub mod read;
@@ -193,20 +194,9 @@ pub fn adjust_deck(deck: &mut Deck) -> crate::Result<LinearFile> {
 /// (CalcSteady or the initial conditions), linearizes about it, writes `ROOT.lin` beside the
 /// deck (or in `out_dir`) and, for a 3-bladed rotor, the eigenanalysis summary `ROOT.eig.txt`.
 pub fn linearize_deck(deck_path: &Path, out_dir: Option<&Path>) -> crate::Result<LinOutcome> {
-    let mut deck = Deck::load(deck_path)?;
+    let deck = Deck::load(deck_path)?;
     deck.write_echo()?;
-    let lin = adjust_deck(&mut deck)?;
-    check_supported(&deck, &lin)?;
-    let run = crate::sim::prepare::prepare_deck(deck, &Default::default(), None)?;
-    let mut eom = eom::Eom::new(run)?;
-    if eom.dofs().DOF_Flag.iter().all(|f| !f) {
-        return Err(crate::Error::Unsupported(format!(
-            "{}: FAST can't linearize a model with no DOFs; enable at least one DOF",
-            deck_path.display()
-        )));
-    }
-    let op = if lin.CalcStdy { steady::calc_steady(&mut eom, &lin)? } else { steady::initial_conditions(&eom, lin.NAzimStep) };
-    let model = linearize::linearize(&mut eom, &lin, &op)?;
+    let (model, eom) = linearize_loaded(deck, deck_path)?;
 
     let stem = deck_path.file_stem().map(|s| s.to_os_string()).unwrap_or_else(|| "fast".into());
     let dir = out_dir.map(Path::to_path_buf).unwrap_or_else(|| deck_path.parent().map(Path::to_path_buf).unwrap_or_default());
@@ -225,6 +215,24 @@ pub fn linearize_deck(deck_path: &Path, out_dir: Option<&Path>) -> crate::Result
         None
     };
     Ok(LinOutcome { lin_file, model, eig_file })
+}
+
+/// A loaded deck linearized in memory (Input()'s adjustments, the operating point, the
+/// matrices); `deck_path` names it in messages. Nothing is written.
+pub fn linearize_loaded(mut deck: Deck, deck_path: &Path) -> crate::Result<(LinModel, eom::Eom)> {
+    let lin = adjust_deck(&mut deck)?;
+    check_supported(&deck, &lin)?;
+    let run = crate::sim::prepare::prepare_deck(deck, &Default::default(), None)?;
+    let mut eom = eom::Eom::new(run)?;
+    if eom.dofs().DOF_Flag.iter().all(|f| !f) {
+        return Err(crate::Error::Unsupported(format!(
+            "{}: FAST can't linearize a model with no DOFs; enable at least one DOF",
+            deck_path.display()
+        )));
+    }
+    let op = if lin.CalcStdy { steady::calc_steady(&mut eom, &lin)? } else { steady::initial_conditions(&eom, lin.NAzimStep) };
+    let model = linearize::linearize(&mut eom, &lin, &op)?;
+    Ok((model, eom))
 }
 
 /// Parts of FAST's linearization this program does not do yet: said plainly before anything

@@ -10,6 +10,7 @@ mod out;
 
 mod aep;
 mod bench;
+mod campbell;
 mod check;
 mod compare;
 mod crunch;
@@ -62,11 +63,13 @@ enum Command {
     Turbsim(turbsim::Args),
     /// MBC3 eigenanalysis of a FAST `.lin` file: frequencies, damping, mode names.
     Eig(eig::Args),
+    /// Campbell diagram of a linearization deck over rotor speed: CSV, JSON, SVG.
+    Campbell(campbell::Args),
 }
 
 /// Subcommand names, so that `curvefast DECK.fst` can be told from `curvefast check ...`.
 const SUBCOMMANDS: &[&str] =
-    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "turbsim", "eig", "help"];
+    &["run", "check", "compare", "regress", "bench", "crunch", "aep", "study", "plot", "derive-scaled", "perf", "turbsim", "eig", "campbell", "help"];
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
@@ -94,6 +97,7 @@ fn main() -> ExitCode {
         Command::Perf(a) => design::perf(a),
         Command::Turbsim(a) => turbsim::main(a),
         Command::Eig(a) => eig::main(a),
+        Command::Campbell(a) => campbell::main(a),
     };
     match result {
         Ok(code) => code,
