@@ -57,7 +57,7 @@ fn turbulent_study_end_to_end_with_cached_fields() {
     // The cases run on them.
     for c in &plan.cases {
         let st = study::run_case(&s, &plan, c);
-        assert!(st.ok, "{:?}", st.reason);
+        assert!(st.ok && st.warning.is_none(), "{st:?}");
         let ad = std::fs::read_to_string(c.dir.join("Test13_AD.ipt")).unwrap();
         assert!(ad.contains(&format!("ws12_s{}/turbsim.bts", c.seed)), "{ad}");
     }

@@ -126,6 +126,9 @@ pub struct RunReport {
     pub rows: u64,
     /// Wall time per stage and the number of RtHS evaluations.
     pub stages: Counters,
+    /// Simulated time of the first step after which SmllRotTrans reported a violated
+    /// small-angle assumption (FAST's "large blade deflection" warning), if it did.
+    pub large_rotation_at: Option<f64>,
 }
 
 impl RunReport {
@@ -170,6 +173,7 @@ pub struct Simulation {
     /// Time of the last status message (TiLstPrn).
     last_status: f64,
     rows: u64,
+    large_rotation_at: Option<f64>,
 }
 
 impl Simulation {
@@ -194,6 +198,7 @@ impl Simulation {
             counters: Counters::default(),
             last_status: 0.0,
             rows: 0,
+            large_rotation_at: None,
         })
     }
 
@@ -222,6 +227,9 @@ impl Simulation {
         let r = self.check_bounds(time);
         self.counters.pause(Stage::Integrate);
         r?;
+        if self.large_rotation_at.is_none() && self.rths.warned_large_rotation {
+            self.large_rotation_at = Some(time);
+        }
 
         let write = time >= self.cfg.TStart && self.integ.Step % self.cfg.DecFact == 0;
         let every = forcing.measures_every_step();
@@ -345,7 +353,7 @@ impl Simulation {
     }
 
     fn report(&self, wall: Duration, simulated: f64) -> RunReport {
-        RunReport { simulated, wall, steps: self.integ.Step, rows: self.rows, stages: self.counters }
+        RunReport { simulated, wall, steps: self.integ.Step, rows: self.rows, stages: self.counters, large_rotation_at: self.large_rotation_at }
     }
 }
 

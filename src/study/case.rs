@@ -112,6 +112,10 @@ pub struct Status {
     /// The `.out` file, relative to the case folder.
     pub out_file: Option<String>,
     pub seconds: f64,
+    /// Why a finished run's loads are suspect (its structural model left its small-angle
+    /// range); the case still counts in the summary, which lists it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub warning: Option<String>,
 }
 
 pub const STATUS_FILE: &str = "case.json";
@@ -491,6 +495,13 @@ pub fn replace_mode_shapes(text: &str, p: &[[f64; 5]; 3]) -> std::result::Result
     Ok(out.join(end) + end)
 }
 
+/// The warning a case gets when its run violated the small-angle assumption at `time` s: in
+/// the WindPACT's turbulent 9 m/s case that is AeroDyn's dynamic inflow (DYNIN) running away,
+/// which FAST v7 does too (README, "It is what FAST v7 does").
+pub fn large_rotation_warning(time: f64) -> String {
+    format!("small-angle assumption violated at t = {time:.2} s (large deflection): loads suspect, e.g. AeroDyn DYNIN blow-up")
+}
+
 /// Writes the case's deck and runs it, recording the outcome in the case's status file. A
 /// panic inside the run is caught and recorded as a failure like an error.
 pub fn run_case(study: &Study, plan: &Plan, case: &Case) -> Status {
@@ -504,10 +515,10 @@ pub fn run_case_until(study: &Study, plan: &Plan, case: &Case, stop: Option<std:
     let t0 = std::time::Instant::now();
     let fp = fingerprint(study, plan, case);
     let _ = std::fs::remove_file(case.dir.join(STATUS_FILE));
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| -> Result<PathBuf> {
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| -> Result<(PathBuf, Option<f64>)> {
         let fst = write_case_deck(study, plan, case)?;
         let out = crate::sim::driver::run_deck(&fst, &crate::sim::driver::RunOptions { stop: stop.clone(), ..Default::default() })?;
-        Ok(out.out_file)
+        Ok((out.out_file, out.report.large_rotation_at))
     }));
     let result = match result {
         Ok(r) => r.map_err(|e| e.to_string()),
@@ -517,8 +528,15 @@ pub fn run_case_until(study: &Study, plan: &Plan, case: &Case, stop: Option<std:
         )),
     };
     let status = match result {
-        Ok(out) => Status { ok: true, reason: None, fingerprint: fp, out_file: Some(file_name(&out)), seconds: t0.elapsed().as_secs_f64() },
-        Err(reason) => Status { ok: false, reason: Some(reason), fingerprint: fp, out_file: None, seconds: t0.elapsed().as_secs_f64() },
+        Ok((out, large)) => Status {
+            ok: true,
+            reason: None,
+            fingerprint: fp,
+            out_file: Some(file_name(&out)),
+            seconds: t0.elapsed().as_secs_f64(),
+            warning: large.map(large_rotation_warning),
+        },
+        Err(reason) => Status { ok: false, reason: Some(reason), fingerprint: fp, out_file: None, seconds: t0.elapsed().as_secs_f64(), warning: None },
     };
     if std::fs::create_dir_all(&case.dir).is_ok() {
         let _ = std::fs::write(case.dir.join(STATUS_FILE), serde_json::to_string_pretty(&status).unwrap_or_default());

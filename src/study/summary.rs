@@ -59,6 +59,8 @@ pub struct Summary {
     pub wohler: Vec<f64>,
     pub rows: Vec<VariantRow>,
     pub failures: Vec<Failure>,
+    /// Finished cases whose run warned that its loads are suspect (counted in the rows).
+    pub suspects: Vec<Failure>,
     pub results: Vec<Option<CaseResult>>,
 }
 
@@ -91,6 +93,7 @@ pub fn case_result(study: &Study, case: &Case, out: &Path) -> std::result::Resul
 /// Collects every case's status and output into the summary.
 pub fn collect(study: &Study, plan: &Plan) -> Summary {
     let mut failures = Vec::new();
+    let mut suspects = Vec::new();
     let mut results: Vec<Option<CaseResult>> = Vec::with_capacity(plan.cases.len());
     for case in &plan.cases {
         let fail = |reason: String| Failure { index: case.index, dir: case.dir.clone(), reason };
@@ -108,6 +111,9 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
                 results.push(None);
             }
             Some(s) => {
+                if let Some(w) = &s.warning {
+                    suspects.push(fail(w.clone()));
+                }
                 let out = case.dir.join(s.out_file.unwrap_or_default());
                 match case_result(study, case, &out) {
                     Ok(r) => results.push(Some(r)),
@@ -192,7 +198,7 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
         let del_sd = (0..study.channels.len()).map(|k| scatter(vi, &|m: &(f64, Vec<f64>, f64)| m.1[k])).collect();
         rows.push(VariantRow { id: v.id.clone(), parameter, factor: v.factor, cases_ok, cases: cases.len(), aep, del, max_tip, aep_sd, del_sd });
     }
-    Summary { channels: study.channels.iter().map(|c| c.name.clone()).collect(), wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, results }
+    Summary { channels: study.channels.iter().map(|c| c.name.clone()).collect(), wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, suspects, results }
 }
 
 fn rel(v: Option<f64>, base: Option<f64>) -> Option<f64> {
@@ -257,7 +263,9 @@ impl Summary {
         s.push_str(",reason\n");
         for c in &plan.cases {
             let fail = self.failures.iter().find(|f| f.index == c.index);
-            let _ = write!(s, "{},{},{},{},{}", c.index, plan.variants[c.variant].id, c.speed, c.seed, if fail.is_some() { "failed" } else { "ok" });
+            let suspect = self.suspects.iter().find(|f| f.index == c.index);
+            let status = if fail.is_some() { "failed" } else if suspect.is_some() { "suspect" } else { "ok" };
+            let _ = write!(s, "{},{},{},{},{}", c.index, plan.variants[c.variant].id, c.speed, c.seed, status);
             match &self.results[c.index] {
                 Some(r) => {
                     let _ = write!(s, ",{},{}", cell(Some(r.mean_power)), cell(Some(r.max_tip)));
@@ -272,7 +280,7 @@ impl Summary {
                     }
                 }
             }
-            let reason = fail.map(|f| f.reason.replace(['\n', '\r'], " ").replace(',', ";")).unwrap_or_default();
+            let reason = fail.or(suspect).map(|f| f.reason.replace(['\n', '\r'], " ").replace(',', ";")).unwrap_or_default();
             let _ = writeln!(s, ",{reason}");
         }
         s
@@ -310,6 +318,9 @@ impl Summary {
             b.max_tip.map(|x| format!("{x:.3}")).unwrap_or_else(|| "-".into()),
             self.channels.iter().zip(&b.del).map(|(c, d)| format!(", DEL {c} {}", d.map(|x| format!("{x:.4e}")).unwrap_or_else(|| "-".into()))).collect::<String>()
         );
+        for f in &self.suspects {
+            let _ = writeln!(s, "suspect (counted above): case {} ({}): {}", f.index, f.dir.display(), f.reason);
+        }
         if self.has_scatter() {
             let _ = writeln!(s, "±: standard error of the change over the seed sets (seed k at every speed against the baseline's seed k), percentage points");
         }
