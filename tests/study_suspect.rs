@@ -38,7 +38,7 @@ fn dynin_blow_up_at_9_mps_is_marked_suspect_and_equil_is_not() {
     let st = study::run_case(&s, &plan, &plan.cases[0]);
     assert!(st.ok, "{:?}", st.reason);
     let w = st.warning.clone().expect("the DYNIN run leaves the small-angle range");
-    assert!(w.contains("small-angle") && w.contains("t = 26"), "{w}");
+    assert!(w.contains("small-angle") && w.contains("t = 265."), "{w}");
     let sum = study::collect(&s, &plan);
     assert!(sum.failures.is_empty(), "{:?}", sum.failures);
     assert_eq!(sum.suspects.len(), 1);

@@ -126,9 +126,9 @@ pub struct RunReport {
     pub rows: u64,
     /// Wall time per stage and the number of RtHS evaluations.
     pub stages: Counters,
-    /// Simulated time of the first step after which SmllRotTrans reported a violated
-    /// small-angle assumption (FAST's "large blade deflection" warning), if it did.
-    pub large_rotation_at: Option<f64>,
+    /// First and last step time at which SmllRotTrans found the small-angle assumption
+    /// violated (FAST warns only the first time) and the number of such steps, if any.
+    pub large_rotation: Option<(f64, f64, u64)>,
 }
 
 impl RunReport {
@@ -173,7 +173,7 @@ pub struct Simulation {
     /// Time of the last status message (TiLstPrn).
     last_status: f64,
     rows: u64,
-    large_rotation_at: Option<f64>,
+    large_rotation: Option<(f64, f64, u64)>,
 }
 
 impl Simulation {
@@ -198,7 +198,7 @@ impl Simulation {
             counters: Counters::default(),
             last_status: 0.0,
             rows: 0,
-            large_rotation_at: None,
+            large_rotation: None,
         })
     }
 
@@ -227,8 +227,11 @@ impl Simulation {
         let r = self.check_bounds(time);
         self.counters.pause(Stage::Integrate);
         r?;
-        if self.large_rotation_at.is_none() && self.rths.warned_large_rotation {
-            self.large_rotation_at = Some(time);
+        if self.rths.cs.large_rotation.is_some() {
+            self.large_rotation = Some(match self.large_rotation {
+                Some((first, _, n)) => (first, time, n + 1),
+                None => (time, time, 1),
+            });
         }
 
         let write = time >= self.cfg.TStart && self.integ.Step % self.cfg.DecFact == 0;
@@ -353,7 +356,7 @@ impl Simulation {
     }
 
     fn report(&self, wall: Duration, simulated: f64) -> RunReport {
-        RunReport { simulated, wall, steps: self.integ.Step, rows: self.rows, stages: self.counters, large_rotation_at: self.large_rotation_at }
+        RunReport { simulated, wall, steps: self.integ.Step, rows: self.rows, stages: self.counters, large_rotation: self.large_rotation }
     }
 }
 

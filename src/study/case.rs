@@ -495,11 +495,12 @@ pub fn replace_mode_shapes(text: &str, p: &[[f64; 5]; 3]) -> std::result::Result
     Ok(out.join(end) + end)
 }
 
-/// The warning a case gets when its run violated the small-angle assumption at `time` s: in
-/// the WindPACT's turbulent 9 m/s case that is AeroDyn's dynamic inflow (DYNIN) running away,
-/// which FAST v7 does too (README, "It is what FAST v7 does").
-pub fn large_rotation_warning(time: f64) -> String {
-    format!("small-angle assumption violated at t = {time:.2} s (large deflection): loads suspect, e.g. AeroDyn DYNIN blow-up")
+/// The warning a case gets when its run's small-angle violations (`steps` steps from `first`
+/// to `last` s) reach past the discarded start-up: in the WindPACT's turbulent 9 m/s case that is AeroDyn's dynamic inflow (DYNIN)
+/// running away, which FAST v7 does too (README, "It is what FAST v7 does"). Violations only
+/// inside the start-up (several WindPACT runs at about 5 s) do not mark a case.
+pub fn large_rotation_warning(first: f64, last: f64, steps: u64) -> String {
+    format!("small-angle assumption violated in {steps} steps at t = {first:.2}..{last:.2} s (large deflection): loads suspect; e.g. AeroDyn DYNIN blow-up")
 }
 
 /// Writes the case's deck and runs it, recording the outcome in the case's status file. A
@@ -515,10 +516,10 @@ pub fn run_case_until(study: &Study, plan: &Plan, case: &Case, stop: Option<std:
     let t0 = std::time::Instant::now();
     let fp = fingerprint(study, plan, case);
     let _ = std::fs::remove_file(case.dir.join(STATUS_FILE));
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| -> Result<(PathBuf, Option<f64>)> {
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| -> Result<(PathBuf, Option<(f64, f64, u64)>)> {
         let fst = write_case_deck(study, plan, case)?;
         let out = crate::sim::driver::run_deck(&fst, &crate::sim::driver::RunOptions { stop: stop.clone(), ..Default::default() })?;
-        Ok((out.out_file, out.report.large_rotation_at))
+        Ok((out.out_file, out.report.large_rotation))
     }));
     let result = match result {
         Ok(r) => r.map_err(|e| e.to_string()),
@@ -534,7 +535,7 @@ pub fn run_case_until(study: &Study, plan: &Plan, case: &Case, stop: Option<std:
             fingerprint: fp,
             out_file: Some(file_name(&out)),
             seconds: t0.elapsed().as_secs_f64(),
-            warning: large.map(large_rotation_warning),
+            warning: large.filter(|&(_, last, _)| last >= study.discard).map(|(first, last, n)| large_rotation_warning(first, last, n)),
         },
         Err(reason) => Status { ok: false, reason: Some(reason), fingerprint: fp, out_file: None, seconds: t0.elapsed().as_secs_f64(), warning: None },
     };
