@@ -126,6 +126,9 @@ pub struct RunReport {
     pub rows: u64,
     /// Wall time per stage and the number of RtHS evaluations.
     pub stages: Counters,
+    /// First and last step time at which SmllRotTrans found the small-angle assumption
+    /// violated (FAST warns only the first time) and the number of such steps, if any.
+    pub large_rotation: Option<(f64, f64, u64)>,
 }
 
 impl RunReport {
@@ -170,6 +173,7 @@ pub struct Simulation {
     /// Time of the last status message (TiLstPrn).
     last_status: f64,
     rows: u64,
+    large_rotation: Option<(f64, f64, u64)>,
 }
 
 impl Simulation {
@@ -194,6 +198,7 @@ impl Simulation {
             counters: Counters::default(),
             last_status: 0.0,
             rows: 0,
+            large_rotation: None,
         })
     }
 
@@ -222,6 +227,12 @@ impl Simulation {
         let r = self.check_bounds(time);
         self.counters.pause(Stage::Integrate);
         r?;
+        if self.rths.cs.large_rotation.is_some() {
+            self.large_rotation = Some(match self.large_rotation {
+                Some((first, _, n)) => (first, time, n + 1),
+                None => (time, time, 1),
+            });
+        }
 
         let write = time >= self.cfg.TStart && self.integ.Step % self.cfg.DecFact == 0;
         let every = forcing.measures_every_step();
@@ -345,7 +356,7 @@ impl Simulation {
     }
 
     fn report(&self, wall: Duration, simulated: f64) -> RunReport {
-        RunReport { simulated, wall, steps: self.integ.Step, rows: self.rows, stages: self.counters }
+        RunReport { simulated, wall, steps: self.integ.Step, rows: self.rows, stages: self.counters, large_rotation: self.large_rotation }
     }
 }
 
