@@ -81,20 +81,17 @@ fn tail_mean(o: &OutFile, ch: &str) -> f64 {
     xs.iter().sum::<f64>() / xs.len() as f64
 }
 
-/// DISCON.f90 of the deck folder compiled into `libdiscon_<tag>.so` (one file per test: the
-/// tests run in parallel).
+/// DISCON.f90 of the deck folder compiled by the library's `compile_discon` into its own
+/// folder per test (the tests run in parallel); skipped loudly without gfortran.
 fn discon_lib(deck_dir: &Path, tag: &str) -> Option<PathBuf> {
-    let src = deck_dir.join("DISCON.f90");
-    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("control_nrel5mw");
-    std::fs::create_dir_all(&out).unwrap();
-    let lib = out.join(format!("libdiscon_{tag}.so"));
-    match Command::new("gfortran").args(["-shared", "-fPIC", "-O2", "-ffree-line-length-none", "-o"]).arg(&lib).arg(&src).status() {
-        Ok(s) if s.success() => Some(lib),
-        Ok(s) => panic!("gfortran failed on {}: {s}", src.display()),
-        Err(e) => {
-            loud(&format!("gfortran NOT FOUND ({e}): the NREL 5 MW DISCON check is SKIPPED"));
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("control_nrel5mw").join(tag);
+    match curvefast::sim::nrel5mw::compile_discon(deck_dir, &out) {
+        Ok(lib) => Some(lib),
+        Err(why) if why.starts_with("gfortran not found") => {
+            loud(&format!("{why}: the NREL 5 MW DISCON check is SKIPPED"));
             None
         }
+        Err(why) => panic!("{why}"),
     }
 }
 
