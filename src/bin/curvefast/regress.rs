@@ -517,20 +517,7 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
         let mut s = TestScore::new(&name);
         let dir = scratch.join(&name);
         let run = nrel5mw::prepare(&deck, &refs.join("inputs"), case, &dir).and_then(|fst| run_deck(&fst, &RunOptions::default()));
-        match run.map_err(|e| e.to_string()).and_then(|o| {
-            s.wall_s = Some(o.report.wall.as_secs_f64());
-            // Not a CertTest number: every channel is held to 1% RMS / 5% max.
-            score(&refs.join(format!("{name}.out")), &o.out_file, 0, &Classification::default())
-        }) {
-            Ok(sc) => {
-                failed |= !s.take_score(sc);
-            }
-            Err(m) => {
-                failed = true;
-                s.status = "error".into();
-                s.message = Some(m);
-            }
-        }
+        failed |= score_5mw_row(&mut s, run, &refs.join(format!("{name}.out")), &CompareOptions::default());
         if !json {
             s.print(&format!("{name:<13}"));
         }
@@ -538,6 +525,22 @@ fn nrel5mw(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<TestScore>)
         scores.push(s);
     }
     failed
+}
+
+/// Scores one NREL 5 MW run against its FAST v7.02 reference into `s` (every channel held to
+/// 1% RMS / 5% max: these are not CertTest numbers). Returns whether the row failed.
+fn score_5mw_row(s: &mut TestScore, run: curvefast::Result<curvefast::sim::driver::RunOutcome>, reference: &Path, opts: &CompareOptions) -> bool {
+    match run.map_err(|e| e.to_string()).and_then(|o| {
+        s.wall_s = Some(o.report.wall.as_secs_f64());
+        score_with(reference, &o.out_file, 0, &Classification::default(), opts)
+    }) {
+        Ok(sc) => !s.take_score(sc),
+        Err(m) => {
+            s.status = "error".into();
+            s.message = Some(m);
+            true
+        }
+    }
 }
 
 /// The NREL 5 MW cases with the deck's own controller, its `DISCON.f90` compiled by gfortran
@@ -571,19 +574,7 @@ fn nrel5mw_discon(root: &Path, scratch: &Path, json: bool, scores: &mut Vec<Test
         let dir = scratch.join(&name);
         let run_opts = RunOptions { controller: Some(ControllerSpec::from_arg(&lib.to_string_lossy())), ..Default::default() };
         let run = nrel5mw::prepare_discon(&deck, &inputs, case, &dir).and_then(|fst| run_deck(&fst, &run_opts));
-        match run.map_err(|e| e.to_string()).and_then(|o| {
-            s.wall_s = Some(o.report.wall.as_secs_f64());
-            score_with(&refs.join(format!("{case}.out")), &o.out_file, 0, &Classification::default(), &opts)
-        }) {
-            Ok(sc) => {
-                failed |= !s.take_score(sc);
-            }
-            Err(m) => {
-                failed = true;
-                s.status = "error".into();
-                s.message = Some(m);
-            }
-        }
+        failed |= score_5mw_row(&mut s, run, &refs.join(format!("{case}.out")), &opts);
         if !json {
             s.print(&format!("{name:<20}"));
         }
