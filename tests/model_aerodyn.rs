@@ -28,7 +28,7 @@ fn turbine_holds_the_aerodyn_inputs() {
     let p = AeroParams::from_turbine(&t).unwrap();
     assert_eq!(p.elements, m.elements);
     assert_eq!(p.airfoils, m.airfoils);
-    assert_eq!(p.dynin_min_mean_wind, DYNIN_MIN_MEAN_WIND_FAST);
+    assert_eq!(p.dynin_min_mean_wind(), DYNIN_MIN_MEAN_WIND_FAST);
     p.validate().unwrap();
 
     // No aerodynamics: no AeroDyn parameters.
@@ -43,7 +43,7 @@ fn curvefast_deck_moves_the_dynin_threshold() {
     let deck = Deck::load(&root().join("examples/curve1500/Curve1500.fst")).unwrap();
     let t = Turbine::from_deck(&deck).unwrap();
     assert!(t.aerodyn.as_ref().unwrap().curvefast);
-    assert_eq!(AeroParams::from_turbine(&t).unwrap().dynin_min_mean_wind, DYNIN_MIN_MEAN_WIND_CURVEFAST);
+    assert_eq!(AeroParams::from_turbine(&t).unwrap().dynin_min_mean_wind(), DYNIN_MIN_MEAN_WIND_CURVEFAST);
 }
 
 #[test]

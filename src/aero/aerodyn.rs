@@ -261,10 +261,10 @@ impl AeroDyn {
             log::warn!("air density is zero; dynamic inflow turned off");
             dyn_infl = false;
         }
-        if dyn_infl && wind.dynin_check_mean() < params.dynin_min_mean_wind {
+        if dyn_infl && wind.dynin_check_mean() < params.dynin_min_mean_wind() {
             log::warn!(
                 "estimated average wind speed in the wind file is less than {} m/s; dynamic inflow turned off",
-                params.dynin_min_mean_wind
+                params.dynin_min_mean_wind()
             );
             dyn_infl = false;
         }
@@ -337,7 +337,7 @@ impl AeroDyn {
     /// AD_Init from the AeroDyn input file as the readers loaded it, the wind read from the file
     /// it names (see [`Wind::read`] with `input.Wind`) and the initial turbine configuration.
     pub fn init(input: &crate::input::aerodyn::AeroDynInput, wind: Wind, config: &AeroConfig) -> Result<AeroDyn> {
-        AeroDyn::new(AeroParams::from_model(&crate::model::aerodyn::AeroDynModel::from_input(input, None)?), wind, config)
+        AeroDyn::new(crate::model::aerodyn::AeroDynModel::from_input(input, None)?, wind, config)
     }
 
     /// [`AeroDyn::init`] reading the wind file the input names.

@@ -124,7 +124,7 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
         airfoils: vec![synthetic_airfoil()],
         elements: els.clone(),
         multi_tab: MultiTab::Single,
-        dynin_min_mean_wind: DYNIN_MIN_MEAN_WIND_FAST,
+        curvefast: false,
         source: Default::default(),
     };
     let mut wind = HubHeight::steady(11.0, 84.0, 70.0);

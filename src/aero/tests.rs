@@ -69,7 +69,7 @@ pub(crate) fn params(elements: Vec<ElementDef>, inflow: InflowModel, wake: WakeM
         airfoils: vec![plate(2.0 * PI)],
         elements,
         multi_tab: MultiTab::Single,
-        dynin_min_mean_wind: DYNIN_MIN_MEAN_WIND_FAST,
+        curvefast: false,
         source: Default::default(),
     }
 }
@@ -212,7 +212,7 @@ fn gdw_off_for_low_mean_wind() {
     let ad = AeroDyn::new(p.clone(), ff(8.1), &rr.config()).unwrap();
     assert!(ad.dynamic_inflow_active());
     let mut p9 = p;
-    p9.dynin_min_mean_wind = DYNIN_MIN_MEAN_WIND_CURVEFAST;
+    p9.curvefast = true;
     let ad = AeroDyn::new(p9, ff(8.1), &rr.config()).unwrap();
     assert!(!ad.dynamic_inflow_active());
 }

@@ -1,7 +1,7 @@
 //! The AeroDyn part of the validated turbine: what AD_GetInput (AeroDyn 12.x/13 AeroSubs.f90)
 //! and READFL read from the AeroDyn input, airfoil and tower-drag files, converted to SI units
 //! and radians and checked once, with errors naming the file, the line and the variable.
-//! [`crate::aero::AeroParams`] is built from this (see `AeroParams::from_turbine`).
+//! [`crate::aero::AeroParams`] is this model (`AeroParams::from_turbine` takes it from the turbine).
 
 use std::path::PathBuf;
 
