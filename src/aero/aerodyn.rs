@@ -6,7 +6,7 @@ use super::airfoil::{beddoes_ftables, clcd, mpi2pi, FTables};
 use super::bem::{reynolds, skew_correction, vind, GTechState, InductionInputs, InductionModels, VindMemory, VindOutcome};
 use super::beddoes::{self, BeddoesElement, BeddoesGlobal};
 use super::dynin::{DynInflow, ModeShape, RotorFlow};
-use super::params::{AeroParams, InflowModel, MultiTab, StallModel, WakeModel};
+use super::params::{AeroParams, IndModel, InfModel, MultiTab, StallMod};
 use super::sweep::{sweep_correction, MAX_SWEEP_DEG, VERIFIED_SWEEP_DEG};
 use super::tower::Tower;
 use super::types::{AeroConfig, AeroLoads, AeroMarkers, Load, Marker};
@@ -255,7 +255,7 @@ impl AeroDyn {
             h.ref_width = 2.0 * r;
         }
 
-        let mut dyn_infl = params.inflow == InflowModel::Dynin;
+        let mut dyn_infl = params.inflow == InfModel::Dynin;
         let dyn_init = dyn_infl;
         if dyn_infl && params.rho == 0.0 {
             log::warn!("air density is zero; dynamic inflow turned off");
@@ -269,7 +269,7 @@ impl AeroDyn {
             dyn_infl = false;
         }
 
-        let ftables = if params.stall == StallModel::Beddoes {
+        let ftables = if params.stall == StallMod::Beddoes {
             params.airfoils.iter().map(beddoes_ftables).collect()
         } else {
             vec![FTables::default(); params.airfoils.len()]
@@ -615,13 +615,13 @@ pub fn calculate_loads<'y>(
         }
     }
 
-    if p.stall == StallModel::Beddoes {
+    if p.stall == StallMod::Beddoes {
         for b in st.beddoes.iter_mut() {
             b.update();
         }
     }
 
-    let wake = p.wake != WakeModel::None;
+    let wake = p.wake != IndModel::None;
     if wake && st.dyn_infl {
         let flow = RotorFlow { r: d.r, revs: rs.revs, rho: p.rho, dt: st.dt, vrotor: rs.vrotor };
         if st.dyn_init && time > 0.0 {
@@ -687,7 +687,7 @@ pub fn calculate_loads<'y>(
             };
             let (dfn, dft, pma) = c.element_forces(ib, j, psi, rlocal, pitnow, vnrotor2, vt, vnw, vnb, cd_factor, shape.as_ref(), reynolds_on)?;
             if let Some(shape) = &shape {
-                c.x.dynin.get_rm(ib, j, d.r, dfn, dft, p.wake == WakeModel::Swirl, shape);
+                c.x.dynin.get_rm(ib, j, d.r, dfn, dft, p.wake == IndModel::Swirl, shape);
             }
             let dr = p.elements[j].dr;
             let l = &mut c.y.loads.blade[ib][j];
@@ -759,8 +759,8 @@ impl LoadsCall<'_> {
         let st = &mut *self.x;
         let time = st.time;
         let initial = st.no_loads_calculated;
-        let wake = self.p.wake != WakeModel::None;
-        let swirl = self.p.wake == WakeModel::Swirl;
+        let wake = self.p.wake != IndModel::None;
+        let swirl = self.p.wake == IndModel::Swirl;
         let what = || self.p.source.element_name(ib, j);
         if rlocal < 0.01 {
             st.a[idx] = 0.0;
@@ -776,10 +776,7 @@ impl LoadsCall<'_> {
                 st.a[idx] = a;
                 vt = vt_new;
             } else {
-                let (drag_axial, drag_tangential) = match self.p.inflow {
-                    InflowModel::Equil { drag_axial, drag_tangential } => (drag_axial, drag_tangential),
-                    InflowModel::Dynin => (false, false),
-                };
+                let (drag_axial, drag_tangential) = (self.p.inflow.EquilDA(), self.p.inflow.EquilDT());
                 let inp = InductionInputs {
                     vnw,
                     vnb,
@@ -855,7 +852,7 @@ impl LoadsCall<'_> {
         let table_err = |o: super::airfoil::OutsideTable| {
             sim_err(time, what(), outside_table(&o, foil))
         };
-        let (cla, cda_table, mut cma) = if self.p.stall == StallModel::Beddoes {
+        let (cla, cda_table, mut cma) = if self.p.stall == StallMod::Beddoes {
             if initial {
                 beddoes::init(&mut st.beddoes[idx], foil, &self.d.ftables[e.foil], alpha, &mut st.multab_loc);
                 clcd(foil, e.foil, alpha, &mut st.multab_loc).map_err(table_err)?

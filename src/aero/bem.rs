@@ -3,7 +3,7 @@
 //! correction VNMOD and GetReynolds.
 
 use super::airfoil::{clcd, mpi2pi, OutsideTable};
-use super::params::{AirfoilSet, TipLossModel, VIND_MAX_ITERATIONS};
+use super::params::{AirfoilSet, TipLoss, VIND_MAX_ITERATIONS};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// GetPrandtlLoss: F = (2/pi) acos(exp(-|c / sin phi|)), 1 when |sin phi| < 1e-4 or the
@@ -45,7 +45,7 @@ impl Default for GTechState {
 
 /// GetTipLoss for element `j` (0-based) of `nelm`.
 pub fn tip_loss(
-    model: TipLossModel,
+    model: TipLoss,
     j: usize,
     nelm: usize,
     tlcnst: f64,
@@ -55,7 +55,7 @@ pub fn tip_loss(
     g: &mut GTechState,
 ) -> f64 {
     let mut tl = prandtl_loss(tlcnst, sphi);
-    if model != TipLossModel::GTech {
+    if model != TipLoss::GTech {
         return tl;
     }
     let pr = rlocal / r;
@@ -105,7 +105,7 @@ pub struct InductionInputs {
 /// The model switches AXIND uses.
 #[derive(Debug, Clone, Copy)]
 pub struct InductionModels {
-    pub tip: TipLossModel,
+    pub tip: TipLoss,
     pub hub: bool,
     pub swirl: bool,
     /// EquilDT (PROP-PC tangential induction with drag).
@@ -141,7 +141,7 @@ pub fn axind(
     let sphi = vna / w2.sqrt();
     let cphi = phi.cos();
     let mut ch = w2 * solfact * (cla * cphi + m.eq_aid_mult * cda * sphi);
-    let tiploss = if m.tip != TipLossModel::None {
+    let tiploss = if m.tip != TipLoss::None {
         tip_loss(m.tip, inp.j, inp.nelm, inp.tlcnst, sphi, inp.rlocal, inp.r, gtech)
     } else {
         1.0
@@ -297,7 +297,7 @@ mod tests {
         let mut first = vec![];
         for (j, &r) in rs.iter().enumerate() {
             let c = 0.5 * 3.0 * (r_tip - r) / r;
-            first.push(tip_loss(TipLossModel::GTech, j, rs.len(), c, sphi, r, r_tip, &mut g));
+            first.push(tip_loss(TipLoss::GTech, j, rs.len(), c, sphi, r, r_tip, &mut g));
         }
         // Before the last element the plain Prandtl factor is returned.
         let c0 = 0.5 * 3.0 * 30.0 / 10.0;
@@ -305,9 +305,9 @@ mod tests {
         // Element 3 (r/R = 0.7) is the reference; inboard elements now scale linearly.
         let c2 = 0.5 * 3.0 * 12.0 / 28.0;
         let tl7 = prandtl_loss(c2, sphi);
-        let inb = tip_loss(TipLossModel::GTech, 0, 4, c0, sphi, 10.0, r_tip, &mut g);
+        let inb = tip_loss(TipLoss::GTech, 0, 4, c0, sphi, 10.0, r_tip, &mut g);
         assert!((inb - (1.0 - 0.25 * (1.0 - tl7) / 0.7)).abs() < 1e-14);
-        let out = tip_loss(TipLossModel::GTech, 3, 4, 0.5 * 3.0 * 4.0 / 36.0, sphi, 36.0, r_tip, &mut g);
+        let out = tip_loss(TipLoss::GTech, 3, 4, 0.5 * 3.0 * 4.0 / 36.0, sphi, 36.0, r_tip, &mut g);
         let p = prandtl_loss(0.5 * 3.0 * 4.0 / 36.0, sphi);
         assert!((out - (p.powf(0.85) + 0.5) / 2.0).abs() < 1e-14);
     }

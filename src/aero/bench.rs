@@ -102,18 +102,18 @@ pub fn bench_aero_step(case: BenchCase, elements: usize, steps: usize) -> crate:
         })
         .collect();
     let (inflow, stall) = match case {
-        BenchCase::Equil | BenchCase::EquilSwept => (InflowModel::Equil { drag_axial: false, drag_tangential: false }, StallModel::Steady),
-        BenchCase::DyninBeddoes => (InflowModel::Dynin, StallModel::Beddoes),
+        BenchCase::Equil | BenchCase::EquilSwept => (InfModel::Equil, StallMod::Steady),
+        BenchCase::DyninBeddoes => (InfModel::Dynin, StallMod::Beddoes),
     };
     let params = AeroParams {
         title: "benchmark rotor".into(),
         stall,
         use_cm: true,
         inflow,
-        wake: WakeModel::Swirl,
+        wake: IndModel::Swirl,
         atoler: 0.005,
-        tip_loss: TipLossModel::Prandtl,
-        hub_loss: HubLossModel::Prandtl,
+        tip_loss: TipLoss::Prandtl,
+        hub_loss: HubLoss::Prandtl,
         wind_file: "synthetic".into(),
         ref_ht: 84.0,
         tower: TowerModel::Shadow { twr_shad: 0.0, shad_hwid: 1.0, t_shad_refpt: 1.0 },

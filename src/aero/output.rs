@@ -3,7 +3,7 @@
 //! the line ending (FAST's references use CRLF; pass `"\r\n"` to match them byte for byte).
 
 use super::aerodyn::AeroDyn;
-use super::params::{InflowModel, MultiTab, StallModel, TipLossModel, HubLossModel, TowerModel, WakeModel};
+use super::params::{HubLoss, IndModel, InfModel, MultiTab, StallMod, TipLoss, TowerModel};
 use std::io::{self, Write};
 
 /// AeroDyn's name and version as its `.opt` banner reports it.
@@ -97,8 +97,8 @@ impl AeroDyn {
         line(&format!("SI\t{}", msg("Units for input and output")))?;
         let m = msg("Dynamic stall model");
         line(&match p.stall {
-            StallModel::Beddoes => format!("BEDDOES\t{m} [Beddoes]"),
-            StallModel::Steady => format!("STEADY\t{m} [NO Dynamic stall]"),
+            StallMod::Beddoes => format!("BEDDOES\t{m} [Beddoes]"),
+            StallMod::Steady => format!("STEADY\t{m} [NO Dynamic stall]"),
         })?;
         let m = msg("Aerodynamic pitching moment model");
         line(&if p.use_cm {
@@ -108,43 +108,43 @@ impl AeroDyn {
         })?;
         let m = msg("Inflow model");
         line(&match p.inflow {
-            InflowModel::Dynin => format!("DYNIN\t{m} [Dynamic Inflow]"),
-            InflowModel::Equil { drag_axial: true, drag_tangential: true } => {
+            InfModel::Dynin => format!("DYNIN\t{m} [Dynamic Inflow]"),
+            InfModel::EquilDB => {
                 format!("EQUILDB\t{m} [Equilibrium w/ axial and tangential drag]")
             }
-            InflowModel::Equil { drag_axial: true, drag_tangential: false } => {
+            InfModel::EquilDA => {
                 format!("EQUILDA\t{m} [Equilibrium w/ axial drag]")
             }
             // AeroDyn labels EQUILDT "EQUILDA" in the summary.
-            InflowModel::Equil { drag_axial: false, drag_tangential: true } => {
+            InfModel::EquilDT => {
                 format!("EQUILDA\t{m} [Equilibrium w/ tangential drag]")
             }
-            InflowModel::Equil { .. } => format!("EQUIL\t{m} [Equilibrium]"),
+            InfModel::Equil => format!("EQUIL\t{m} [Equilibrium]"),
         })?;
         let m = msg("Induction factor model");
         match p.wake {
-            WakeModel::Swirl | WakeModel::Wake => {
-                line(&if p.wake == WakeModel::Swirl {
+            IndModel::Swirl | IndModel::Wake => {
+                line(&if p.wake == IndModel::Swirl {
                     format!("SWIRL\t{m} [Normal and Radial flow induction factors calculated]")
                 } else {
                     format!("WAKE\t{m} [Normal flow induction factors calculated]")
                 })?;
                 line(&format!("{}\tConvergence tolerance for induction factor", flt2lstr(p.atoler)))?;
             }
-            WakeModel::None => {
+            IndModel::None => {
                 line(&format!("NONE\t{m} [NO induction factors calculated]"))?;
                 line("[Not Used]\tConvergence tolerance for induction factor")?;
             }
         }
-        let dynin = p.inflow == InflowModel::Dynin;
+        let dynin = p.inflow == InfModel::Dynin;
         let m = msg("Tip-loss model");
         line(&if dynin {
             format!("[Not Used]\t{m}")
         } else {
             match p.tip_loss {
-                TipLossModel::GTech => format!("GTECH\t{m} [Georgia Tech correction to Prandtl model]"),
-                TipLossModel::Prandtl => format!("PRAND\t{m} [Prandtl model]"),
-                TipLossModel::None => format!("NONE\t{m} [NO tip-loss calculated]"),
+                TipLoss::GTech => format!("GTECH\t{m} [Georgia Tech correction to Prandtl model]"),
+                TipLoss::Prandtl => format!("PRAND\t{m} [Prandtl model]"),
+                TipLoss::None => format!("NONE\t{m} [NO tip-loss calculated]"),
             }
         })?;
         let m = msg("Hub-loss model");
@@ -152,8 +152,8 @@ impl AeroDyn {
             format!("[Not Used]\t{m}")
         } else {
             match p.hub_loss {
-                HubLossModel::Prandtl => format!("PRAND\t{m} [Prandtl model]"),
-                HubLossModel::None => format!("NONE\t{m} [NO hub-loss calculated]"),
+                HubLoss::Prandtl => format!("PRAND\t{m} [Prandtl model]"),
+                HubLoss::None => format!("NONE\t{m} [NO hub-loss calculated]"),
             }
         })?;
         line(&format!("\"{}\"\t  Wind file name", p.wind_file.trim()))?;
@@ -209,7 +209,7 @@ impl AeroDyn {
         line(&format!(" Rotor radius     = {} m", fmt_f(self.rotor_radius(), 7, 3)))?;
         line(&format!(" Hub radius       = {} m", fmt_f(self.hub_radius_projected(), 7, 3)))?;
         line(&format!(" Number of blades = {:>3}", self.num_blades()))?;
-        if p.stall == StallModel::Beddoes {
+        if p.stall == StallMod::Beddoes {
             let nt = p.airfoils[0].num_tables();
             for k in 0..nt {
                 line("")?;

@@ -22,8 +22,8 @@ pub const SPEED_OF_SOUND: f64 = 335.0;
 
 // The validated AeroDyn inputs' types live with the turbine model; AeroDyn's code names them here.
 pub use crate::model::aerodyn::{
-    AeroSource, AirfoilSet, ElementDef, HubLossModel, InflowModel, MultiTab, StallModel, TipLossModel, TowerDragTable,
-    TowerModel, WakeModel,
+    AeroSource, AirfoilSet, ElementDef, HubLoss, IndModel, InfModel, MultiTab, StallMod, TipLoss, TowerDragTable,
+    TowerModel,
 };
 
 /// Everything AeroDyn reads, validated: the turbine's AeroDyn model itself (one derivation,
@@ -40,16 +40,16 @@ impl AeroParams {
     }
 
     /// True when the tip-loss model is active (AeroDyn ignores TLModel under DYNIN).
-    pub fn tip_loss_active(&self) -> TipLossModel {
+    pub fn tip_loss_active(&self) -> TipLoss {
         match self.inflow {
-            InflowModel::Dynin => TipLossModel::None,
+            InfModel::Dynin => TipLoss::None,
             _ => self.tip_loss,
         }
     }
 
     /// True when the hub-loss model is active (ignored under DYNIN).
     pub fn hub_loss_active(&self) -> bool {
-        matches!(self.inflow, InflowModel::Equil { .. }) && self.hub_loss == HubLossModel::Prandtl
+        self.inflow != InfModel::Dynin && self.hub_loss == HubLoss::Prandtl
     }
 }
 

@@ -49,7 +49,7 @@ pub(crate) fn elements(n: usize, hub: f64, tip: f64, chord: (f64, f64), twist_de
         .collect()
 }
 
-pub(crate) fn params(elements: Vec<ElementDef>, inflow: InflowModel, wake: WakeModel, stall: StallModel) -> AeroParams {
+pub(crate) fn params(elements: Vec<ElementDef>, inflow: InfModel, wake: IndModel, stall: StallMod) -> AeroParams {
     AeroParams {
         title: "test rotor".into(),
         stall,
@@ -57,8 +57,8 @@ pub(crate) fn params(elements: Vec<ElementDef>, inflow: InflowModel, wake: WakeM
         inflow,
         wake,
         atoler: 0.005,
-        tip_loss: TipLossModel::Prandtl,
-        hub_loss: HubLossModel::Prandtl,
+        tip_loss: TipLoss::Prandtl,
+        hub_loss: HubLoss::Prandtl,
         wind_file: "steady.wnd".into(),
         ref_ht: 30.0,
         tower: TowerModel::Shadow { twr_shad: 0.0, shad_hwid: 1.0, t_shad_refpt: 1.0 },
@@ -86,14 +86,14 @@ pub(crate) fn rotor(nb: usize, hub: f64, tip: f64, rpm: f64, pitch_deg: f64) -> 
     }
 }
 
-fn equil() -> InflowModel {
-    InflowModel::Equil { drag_axial: false, drag_tangential: false }
+fn equil() -> InfModel {
+    InfModel::Equil
 }
 
 #[test]
 fn induction_off_gives_table_lift_and_drag() {
     let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
-    let p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    let p = params(els.clone(), equil(), IndModel::None, StallMod::Steady);
     let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
     let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
     let mut m = rr.new_markers(1);
@@ -126,7 +126,7 @@ fn induction_off_gives_table_lift_and_drag() {
 #[test]
 fn loads_held_between_aero_steps() {
     let els = elements(4, 1.0, 11.0, (1.0, 0.5), (10.0, 0.0));
-    let p = params(els.clone(), equil(), WakeModel::Swirl, StallModel::Steady);
+    let p = params(els.clone(), equil(), IndModel::Swirl, StallMod::Steady);
     let rr = rotor(3, 1.0, 11.0, 60.0, 2.0);
     let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
     let mut m = rr.new_markers(4);
@@ -149,11 +149,11 @@ fn loads_held_between_aero_steps() {
 }
 
 /// Runs a rotor in steady wind and returns (thrust, torque, mean axial induction).
-fn run_steady(inflow: InflowModel, tip: TipLossModel, secs: f64) -> (f64, f64, f64) {
+fn run_steady(inflow: InfModel, tip: TipLoss, secs: f64) -> (f64, f64, f64) {
     let els = elements(10, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
-    let mut p = params(els.clone(), inflow, WakeModel::Wake, StallModel::Steady);
+    let mut p = params(els.clone(), inflow, IndModel::Wake, StallMod::Steady);
     p.tip_loss = tip;
-    p.hub_loss = HubLossModel::None;
+    p.hub_loss = HubLoss::None;
     p.dt_aero = 0.01;
     let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
     let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(10.0, 30.0, 40.0)), &rr.config()).unwrap();
@@ -175,8 +175,8 @@ fn run_steady(inflow: InflowModel, tip: TipLossModel, secs: f64) -> (f64, f64, f
 
 #[test]
 fn gdw_steady_state_approaches_equil() {
-    let (t_eq, q_eq, a_eq) = run_steady(InflowModel::Equil { drag_axial: false, drag_tangential: false }, TipLossModel::Prandtl, 0.5);
-    let (t_dy, q_dy, a_dy) = run_steady(InflowModel::Dynin, TipLossModel::None, 8.0);
+    let (t_eq, q_eq, a_eq) = run_steady(InfModel::Equil, TipLoss::Prandtl, 0.5);
+    let (t_dy, q_dy, a_dy) = run_steady(InfModel::Dynin, TipLoss::None, 8.0);
     assert!(a_eq > 0.05 && a_eq < 0.5, "EQUIL induction {a_eq}");
     assert!((a_dy - a_eq).abs() < 0.2 * a_eq, "mean induction GDW {a_dy} vs EQUIL {a_eq}");
     assert!((t_dy - t_eq).abs() < 0.1 * t_eq, "thrust GDW {t_dy} vs EQUIL {t_eq}");
@@ -186,7 +186,7 @@ fn gdw_steady_state_approaches_equil() {
 #[test]
 fn gdw_off_for_low_mean_wind() {
     let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
-    let p = params(els, InflowModel::Dynin, WakeModel::Wake, StallModel::Steady);
+    let p = params(els, InfModel::Dynin, IndModel::Wake, StallMod::Steady);
     let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
     let ff = |mean: f64| {
         Wind::FullField(FullField {
@@ -220,7 +220,7 @@ fn gdw_off_for_low_mean_wind() {
 #[test]
 fn beddoes_quasi_steady_returns_static_table() {
     let els = elements(1, 2.0, 12.0, (1.0, 1.0), (0.0, 0.0));
-    let mut p = params(els.clone(), equil(), WakeModel::None, StallModel::Beddoes);
+    let mut p = params(els.clone(), equil(), IndModel::None, StallMod::Beddoes);
     p.dt_aero = 0.01;
     let mut rr = rotor(1, 2.0, 12.0, 30.0, 0.0);
     let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(6.0, 30.0, 24.0)), &rr.config()).unwrap();
@@ -249,7 +249,7 @@ fn beddoes_quasi_steady_returns_static_table() {
 #[test]
 fn element_outside_wind_grid_is_an_error() {
     let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
-    let p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let p = params(els.clone(), equil(), IndModel::Wake, StallMod::Steady);
     let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
     let wind = Wind::FullField(FullField {
         ny: 2,
@@ -280,15 +280,15 @@ fn bad_input_is_reported() {
     let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
     let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
     let w = || Wind::HubHeight(HubHeight::steady(8.0, 30.0, 40.0));
-    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let mut p = params(els.clone(), equil(), IndModel::Wake, StallMod::Steady);
     p.elements[2].chord = -0.1;
     let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
     assert!(e.contains("element 3") && e.contains("chord"), "{e}");
-    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let mut p = params(els.clone(), equil(), IndModel::Wake, StallMod::Steady);
     p.elements[1].foil = 3;
     let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
     assert!(e.contains("between 1 and 1") && e.contains("found 4"), "{e}");
-    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let mut p = params(els.clone(), equil(), IndModel::Wake, StallMod::Steady);
     let f = &mut p.airfoils[0];
     f.alpha.truncate(300);
     f.cl[0].truncate(300);
@@ -296,7 +296,7 @@ fn bad_input_is_reported() {
     f.cm[0].truncate(300);
     let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
     assert!(e.contains("-180 to 180"), "{e}");
-    let mut p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let mut p = params(els.clone(), equil(), IndModel::Wake, StallMod::Steady);
     p.elements[0].dr *= 1.5;
     let e = AeroDyn::new(p, w(), &rr.config()).unwrap_err().to_string();
     assert!(e.contains("DR"), "{e}");
@@ -305,7 +305,7 @@ fn bad_input_is_reported() {
 #[test]
 fn tip_loss_constants_match_aerodyn() {
     let els = elements(4, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
-    let p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let p = params(els.clone(), equil(), IndModel::Wake, StallMod::Steady);
     let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
     let ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 40.0)), &rr.config()).unwrap();
     for (j, e) in els.iter().enumerate() {
@@ -320,7 +320,7 @@ fn wind_element_file_layout() {
     let mut els = elements(3, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
     els[1].print_wind = true;
     els[1].print = false;
-    let p = params(els.clone(), equil(), WakeModel::Wake, StallModel::Steady);
+    let p = params(els.clone(), equil(), IndModel::Wake, StallMod::Steady);
     let rr = rotor(2, 1.0, 11.0, 60.0, 0.0);
     let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();
     assert!(ad.writes_elm() && ad.writes_elm_wind());
@@ -364,7 +364,7 @@ fn newtower_potential_flow_upwind_deficit() {
 #[test]
 fn renum_interpolates_tables_by_element_reynolds_number() {
     let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
-    let mut p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    let mut p = params(els.clone(), equil(), IndModel::None, StallMod::Steady);
     p.multi_tab = MultiTab::ReNum;
     let f = &mut p.airfoils[0];
     f.table_id = vec![0.1, 10.0];
@@ -387,9 +387,9 @@ fn renum_interpolates_tables_by_element_reynolds_number() {
 
 #[test]
 fn gtech_and_drag_variants_change_the_solution() {
-    let run = |inflow: InflowModel, tip: TipLossModel| {
+    let run = |inflow: InfModel, tip: TipLoss| {
         let els = elements(8, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
-        let mut p = params(els.clone(), inflow, WakeModel::Swirl, StallModel::Steady);
+        let mut p = params(els.clone(), inflow, IndModel::Swirl, StallMod::Steady);
         p.tip_loss = tip;
         let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
         let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(10.0, 30.0, 40.0)), &rr.config()).unwrap();
@@ -403,10 +403,10 @@ fn gtech_and_drag_variants_change_the_solution() {
         }
         out
     };
-    let base = run(equil(), TipLossModel::Prandtl);
-    let gtech = run(equil(), TipLossModel::GTech);
-    let db = run(InflowModel::Equil { drag_axial: true, drag_tangential: true }, TipLossModel::Prandtl);
-    let none = run(equil(), TipLossModel::None);
+    let base = run(equil(), TipLoss::Prandtl);
+    let gtech = run(equil(), TipLoss::GTech);
+    let db = run(InfModel::EquilDB, TipLoss::Prandtl);
+    let none = run(equil(), TipLoss::None);
     assert!(base.0 > 0.0 && base.1 > 0.0);
     // Tip loss raises the induction near the tip and lowers the thrust.
     assert!(none.1 > base.1, "no tip loss {} vs Prandtl {}", none.1, base.1);
@@ -419,7 +419,7 @@ fn gtech_and_drag_variants_change_the_solution() {
 /// row 1); returns (lift, drag) per unit length, the element's alpha, W2 and Λ, and the printed CD.
 fn swept_element_loads(sweep: f64, flags: Vec<bool>) -> (f64, f64, f64, f64, f64, f64) {
     let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
-    let p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    let p = params(els.clone(), equil(), IndModel::None, StallMod::Steady);
     let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
     let mut cfg = rr.config();
     cfg.sweep_aero = flags;
@@ -483,7 +483,7 @@ fn sweep_correction_with_induction_and_three_blades() {
     // drag grows, the unflagged blades match a plain AeroDyn run exactly.
     let els = elements(6, 1.5, 20.0, (1.6, 0.6), (14.0, 0.0));
     let run = |flags: Vec<bool>| {
-        let p = params(els.clone(), InflowModel::Equil { drag_axial: true, drag_tangential: true }, WakeModel::Swirl, StallModel::Steady);
+        let p = params(els.clone(), InfModel::EquilDB, IndModel::Swirl, StallMod::Steady);
         let rr = rotor(3, 1.5, 20.0, 40.0, 0.0);
         let mut cfg = rr.config();
         cfg.sweep_aero = flags;
@@ -521,7 +521,7 @@ fn sweep_correction_with_induction_and_three_blades() {
 #[test]
 fn sweep_correction_refuses_flags_for_missing_blades() {
     let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
-    let p = params(els, equil(), WakeModel::None, StallModel::Steady);
+    let p = params(els, equil(), IndModel::None, StallMod::Steady);
     let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
     let mut cfg = rr.config();
     cfg.sweep_aero = vec![true, true];
@@ -532,7 +532,7 @@ fn sweep_correction_refuses_flags_for_missing_blades() {
 #[test]
 fn sweep_past_sixty_degrees_stops_the_run() {
     let els = elements(1, 1.0, 11.0, (1.0, 1.0), (0.0, 0.0));
-    let p = params(els.clone(), equil(), WakeModel::None, StallModel::Steady);
+    let p = params(els.clone(), equil(), IndModel::None, StallMod::Steady);
     let rr = rotor(1, 1.0, 11.0, 60.0, 0.0);
     let mut cfg = rr.config();
     cfg.sweep_aero = vec![true];
@@ -558,7 +558,7 @@ fn sweep_past_sixty_degrees_stops_the_run() {
 fn beddoes_zero_lift_slope_keeps_the_previous_elements_cm() {
     let mut els = elements(2, 2.0, 12.0, (1.0, 1.0), (0.0, 0.0));
     els[0].foil = 1;
-    let mut p = params(els.clone(), equil(), WakeModel::None, StallModel::Beddoes);
+    let mut p = params(els.clone(), equil(), IndModel::None, StallMod::Beddoes);
     p.airfoils.push(plate(0.0));
     p.foil_names.push("cylinder.dat".into());
     p.dt_aero = 0.01;
@@ -592,7 +592,7 @@ fn beddoes_zero_lift_slope_keeps_the_previous_elements_cm() {
 fn calculate_loads_is_a_function_of_its_arguments() {
     use super::aerodyn::{calculate_loads, AeroInputs, AeroWorkspace};
     let els = elements(4, 1.0, 11.0, (1.0, 0.5), (10.0, 0.0));
-    let mut p = params(els.clone(), equil(), WakeModel::Swirl, StallModel::Beddoes);
+    let mut p = params(els.clone(), equil(), IndModel::Swirl, StallMod::Beddoes);
     p.dt_aero = 0.01;
     let rr = rotor(3, 1.0, 11.0, 60.0, 2.0);
     let mut ad = AeroDyn::new(p, Wind::HubHeight(HubHeight::steady(8.0, 30.0, 22.0)), &rr.config()).unwrap();

@@ -7,54 +7,8 @@ use std::path::PathBuf;
 
 use crate::input::aerodyn::AeroDynInput;
 
-/// StallMod.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StallModel {
-    Steady,
-    Beddoes,
-}
-
-/// InfModel: EQUIL (with the DA/DB/DT drag variants AeroDyn accepts) or DYNIN.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum InflowModel {
-    /// `drag_axial`: EquilDA (drag term in the axial induction, EqAIDmult = 1);
-    /// `drag_tangential`: EquilDT (PROP-PC tangential induction with drag).
-    Equil { drag_axial: bool, drag_tangential: bool },
-    Dynin,
-}
-
-/// IndModel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WakeModel {
-    None,
-    Wake,
-    Swirl,
-}
-
-/// TLModel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TipLossModel {
-    None,
-    Prandtl,
-    GTech,
-}
-
-/// HLModel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum HubLossModel {
-    None,
-    Prandtl,
-}
-
-/// MultiTab option (the optional line after the element table).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum MultiTab {
-    Single,
-    /// Interpolate between tables by the user-set MulTabLoc.
-    User,
-    /// Interpolate between tables by the element Reynolds number (millions).
-    ReNum,
-}
+// AeroDyn's option switches are the reader's enums (one set; FAST's variable names).
+pub use crate::input::aerodyn::{HubLoss, IndModel, InfModel, MultiTab, StallMod, TipLoss};
 
 /// The tower drag file of AeroDyn's "NEWTOWER" influence model (READTwr).
 #[derive(Debug, Clone, PartialEq)]
@@ -168,16 +122,16 @@ impl AeroSource {
 pub struct AeroDynModel {
     /// First line of the AeroDyn input file.
     pub title: String,
-    pub stall: StallModel,
+    pub stall: StallMod,
     /// USE_CM (true) / NO_CM.
     pub use_cm: bool,
-    pub inflow: InflowModel,
-    pub wake: WakeModel,
+    pub inflow: InfModel,
+    pub wake: IndModel,
     /// AToler.
     pub atoler: f64,
     /// The tip- and hub-loss models as read (AeroDyn ignores them under DYNIN).
-    pub tip_loss: TipLossModel,
-    pub hub_loss: HubLossModel,
+    pub tip_loss: TipLoss,
+    pub hub_loss: HubLoss,
     /// WindFile as written in the input (for the `.opt` echo).
     pub wind_file: String,
     /// HH: wind reference height (m).
@@ -212,7 +166,7 @@ pub struct TableFault {
 
 /// What AD_GetInput and READFL check of the element table, the airfoil tables and DTAero, with
 /// messages naming the allowed values.
-pub fn check_tables(stall: StallModel, airfoils: &[AirfoilSet], elements: &[ElementDef], dt_aero: f64) -> Result<(), TableFault> {
+pub fn check_tables(stall: StallMod, airfoils: &[AirfoilSet], elements: &[ElementDef], dt_aero: f64) -> Result<(), TableFault> {
     let bad = |element: Option<usize>, variable: &'static str, message: String| Err(TableFault { element, variable, message });
     if airfoils.is_empty() {
         return bad(None, "NumFoil", "AeroDyn: NumFoil must be a positive integer".into());
@@ -263,7 +217,7 @@ pub fn check_tables(stall: StallModel, airfoils: &[AirfoilSet], elements: &[Elem
         if nt > 1 && f.table_id.windows(2).any(|w| !(w[1] > w[0])) {
             return foil("table IDs (MulTabMet) must increase".into());
         }
-        if stall == StallModel::Beddoes {
+        if stall == StallMod::Beddoes {
             for v in [&f.aol, &f.cna, &f.cns, &f.cnsl, &f.aod, &f.cdo] {
                 if v.len() != nt {
                     return foil("BEDDOES needs AOL, CNA, CNS, CNSL, AOD and CDO for every table".into());
@@ -283,29 +237,6 @@ impl AeroDynModel {
     /// when given, is cited for HubRad and TipRad in AD_Init's element checks.
     pub fn from_input(input: &AeroDynInput, primary: Option<&crate::input::fst::PrimaryFile>) -> crate::Result<AeroDynModel> {
         use crate::input::aerodyn as ad;
-        let stall = match input.StallMod {
-            ad::StallMod::Beddoes => StallModel::Beddoes,
-            ad::StallMod::Steady => StallModel::Steady,
-        };
-        let inflow = if input.InfModel.DynInfl() {
-            InflowModel::Dynin
-        } else {
-            InflowModel::Equil { drag_axial: input.InfModel.EquilDA(), drag_tangential: input.InfModel.EquilDT() }
-        };
-        let wake = match input.IndModel {
-            ad::IndModel::None => WakeModel::None,
-            ad::IndModel::Wake => WakeModel::Wake,
-            ad::IndModel::Swirl => WakeModel::Swirl,
-        };
-        let tip_loss = match input.TLModel {
-            ad::TipLoss::None => TipLossModel::None,
-            ad::TipLoss::Prandtl => TipLossModel::Prandtl,
-            ad::TipLoss::GTech => TipLossModel::GTech,
-        };
-        let hub_loss = match input.HLModel {
-            ad::HubLoss::None => HubLossModel::None,
-            ad::HubLoss::Prandtl => HubLossModel::Prandtl,
-        };
         let tower = match &input.Tower {
             ad::TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt } => {
                 TowerModel::Shadow { twr_shad: *TwrShad, shad_hwid: *ShadHWid, t_shad_refpt: *T_Shad_Refpt }
@@ -347,11 +278,7 @@ impl AeroDynModel {
                 }
             })
             .collect();
-        let multi_tab = match input.MultiTab {
-            ad::MultiTab::Single => MultiTab::Single,
-            ad::MultiTab::User => MultiTab::User,
-            ad::MultiTab::ReNum => MultiTab::ReNum,
-        };
+        let multi_tab = input.MultiTab;
         if multi_tab == MultiTab::User {
             for (k, f) in airfoils.iter().enumerate() {
                 let nt = f.num_tables();
@@ -393,19 +320,19 @@ impl AeroDynModel {
         };
         let element_lines: Vec<Option<usize>> =
             (0..input.elements.len()).map(|i| input.line_of(&format!("RNodes({})", i + 1))).collect();
-        check_tables(stall, &airfoils, &elements, input.DTAero).map_err(|f| {
+        check_tables(input.StallMod, &airfoils, &elements, input.DTAero).map_err(|f| {
             let line = f.element.and_then(|i| element_lines.get(i).copied().flatten());
             crate::Error::Input(crate::InputError::invalid(&input.path, line, f.variable, f.message))
         })?;
         Ok(AeroDynModel {
             title: input.Title.clone(),
-            stall,
+            stall: input.StallMod,
             use_cm: input.UseCm,
-            inflow,
-            wake,
+            inflow: input.InfModel,
+            wake: input.IndModel,
             atoler: input.AToler,
-            tip_loss,
-            hub_loss,
+            tip_loss: input.TLModel,
+            hub_loss: input.HLModel,
             wind_file: input.WindFile.clone(),
             ref_ht: input.HH,
             tower,

@@ -271,7 +271,7 @@ pub fn run_deck(deck_path: &Path, opts: &RunOptions) -> crate::Result<RunOutcome
         }
         None => Ok(()),
     };
-    let induction = forcing.aero.as_ref().is_some_and(|a| a.params.wake != crate::aero::params::WakeModel::None);
+    let induction = forcing.aero.as_ref().is_some_and(|a| a.params.wake != crate::aero::params::IndModel::None);
     drop(forcing);
     let committed: crate::Result<Vec<PathBuf>> = staged.into_iter().map(Staged::commit).collect();
     let out_file = if fst.OutFileFmt.text() { out_file } else { root.with_extension("outb") };
