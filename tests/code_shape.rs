@@ -10,15 +10,7 @@ const MAX_FN_LINES: usize = 200;
 
 /// Functions over the limit, known and to be split next; each entry is `path::function`.
 /// A new offender fails the test; an entry no longer over the limit is reported (remove it).
-/// src/structure and src/sim (branch `struct`, #14) have none today.
-const ALLOWED_LONG_FNS: &[&str] = &[
-    // Readers still to be cut into their files' sections, as input::fst was (#14, tidy):
-    "src/input/aerodyn.rs::parse",
-    // SetParameters' per-file steps, still one function (#14, tidy):
-    "src/model/from_deck.rs::from_files_with",
-    // TurbSim's parameter checks (branch turbstudy works in src/turbsim):
-    "src/turbsim/params.rs::from_input",
-];
+const ALLOWED_LONG_FNS: &[&str] = &[];
 
 /// Files over the limit, known and to be split next (same rule as above).
 const ALLOWED_LONG_FILES: &[&str] = &[];

@@ -270,38 +270,118 @@ impl AeroDynInput {
     }
 
     /// Parses an AeroDyn file already in memory; named files are resolved relative to `src.path`.
+    /// AD_GetInput's order, one function per group of lines (the errors name file, line and
+    /// variable as each line is read).
     pub fn parse(src: &SourceFile) -> Result<AeroDynInput, InputError> {
         let path = src.path.as_path();
         if src.lines.is_empty() {
             return Err(InputError::invalid(path, None, "Title", "expected, found an empty file"));
         }
-        let mut c = src.cursor();
-        let mut lines = LineMap::default();
-        let mut at = |name: &str, c: &Cursor| lines.insert(name, c.last_line_no());
-
-        let Title = c.line("Title")?.1.trim_end().to_string();
-        at("Title", &c);
-
-        // SysUnits: AeroDyn compares only the first two characters with "SI".
-        let (ln, tok, _) = c.token("SysUnits")?;
-        at("SysUnits", &c);
-        if !tok.to_ascii_uppercase().starts_with("SI") {
-            return Err(InputError::expected(path, Some(ln), "SysUnits", "one of SI; English units are not allowed", &tok));
+        let mut r = Sections { c: src.cursor(), lines: LineMap::default(), path };
+        let Title = r.title_and_units()?;
+        let m = r.models()?;
+        let (TLModel, HLModel) = r.loss_models(m.InfModel)?;
+        let WindFile = r.c.string("WindFile")?.trim_end().to_string();
+        r.at("WindFile");
+        let wind_line = r.c.last_line_no();
+        let HH = real(&mut r.c, "HH")?;
+        r.at("HH");
+        if !(HH > 0.0) {
+            return Err(r.c.error("HH", format!("must be positive, found {HH}")));
         }
+        let Tower = r.tower()?;
+        let mut InfModel = m.InfModel;
+        let (AirDens, KinVisc, DTAero) = r.air_and_step(&mut InfModel)?;
+        let (FoilNm, foil_lines) = r.foil_names()?;
+        let NumFoil = FoilNm.len();
+        let elements = r.element_table(NumFoil)?;
+        let BldNodes = elements.len();
+        let multitab_word = r.multitab_word()?;
+        let opts = AirfoilOptions { use_cm: m.UseCm, dstall: m.StallMod == StallMod::Beddoes };
+        let airfoils = read_airfoils(path, &FoilNm, &foil_lines, opts)?;
+        let MultiTab = multi_tab(path, multitab_word, &airfoils)?;
+        let Wind = wind_kind_named(path, wind_line, "WindFile", &WindFile)?;
 
-        let StallMod = match c.keyword("StallMod", &["BEDDOES", "STEADY"])?.as_str() {
+        Ok(AeroDynInput {
+            path: path.to_path_buf(),
+            Title,
+            SysUnits: "SI".to_string(),
+            StallMod: m.StallMod,
+            UseCm: m.UseCm,
+            InfModel,
+            IndModel: m.IndModel,
+            AToler: m.AToler,
+            TLModel,
+            HLModel,
+            WindFile,
+            Wind,
+            HH,
+            Tower,
+            AirDens,
+            KinVisc,
+            DTAero,
+            NumFoil,
+            FoilNm,
+            airfoils,
+            BldNodes,
+            elements,
+            MultiTab,
+            lines: r.lines,
+        })
+    }
+}
+
+/// The model lines AD_GetInput reads after SysUnits (StallMod .. AToler).
+struct Models {
+    StallMod: StallMod,
+    UseCm: bool,
+    InfModel: InfModel,
+    IndModel: IndModel,
+    AToler: f64,
+}
+
+/// The AeroDyn file being read: its cursor and the line of each variable read so far.
+struct Sections<'a> {
+    c: Cursor<'a>,
+    lines: LineMap,
+    path: &'a Path,
+}
+
+impl<'a> Sections<'a> {
+    /// Records that `name` was read from the line just consumed.
+    fn at(&mut self, name: &str) {
+        self.lines.insert(name, self.c.last_line_no());
+    }
+
+    /// AD_GetInput: the title line and SysUnits.
+    fn title_and_units(&mut self) -> Result<String, InputError> {
+        let Title = self.c.line("Title")?.1.trim_end().to_string();
+        self.at("Title");
+        // SysUnits: AeroDyn compares only the first two characters with "SI".
+        let (ln, tok, _) = self.c.token("SysUnits")?;
+        self.at("SysUnits");
+        if !tok.to_ascii_uppercase().starts_with("SI") {
+            return Err(InputError::expected(self.path, Some(ln), "SysUnits", "one of SI; English units are not allowed", &tok));
+        }
+        Ok(Title)
+    }
+
+    /// AD_GetInput: StallMod, UseCm, InfModel, IndModel and AToler.
+    fn models(&mut self) -> Result<Models, InputError> {
+        let path = self.path;
+        let StallMod = match self.c.keyword("StallMod", &["BEDDOES", "STEADY"])?.as_str() {
             "BEDDOES" => StallMod::Beddoes,
             _ => StallMod::Steady,
         };
-        at("StallMod", &c);
-        let UseCm = c.keyword("UseCm", &["USE_CM", "NO_CM"])? == "USE_CM";
-        at("UseCm", &c);
+        self.at("StallMod");
+        let UseCm = self.c.keyword("UseCm", &["USE_CM", "NO_CM"])? == "USE_CM";
+        self.at("UseCm");
 
         // InfModel: the first five characters choose, characters 6-7 qualify EQUIL.
-        let (ln, tok, _) = c.token("InfModel")?;
-        at("InfModel", &c);
+        let (ln, tok, _) = self.c.token("InfModel")?;
+        self.at("InfModel");
         let up = tok.to_ascii_uppercase();
-        let mut InfModel = if up.starts_with("DYNIN") {
+        let InfModel = if up.starts_with("DYNIN") {
             InfModel::Dynin
         } else if let Some(rest) = up.strip_prefix("EQUIL") {
             match rest.get(..2.min(rest.len())).unwrap_or("") {
@@ -320,28 +400,32 @@ impl AeroDynInput {
             ));
         };
 
-        let IndModel = match c.keyword("IndModel", &["NONE", "WAKE", "SWIRL"])?.as_str() {
+        let IndModel = match self.c.keyword("IndModel", &["NONE", "WAKE", "SWIRL"])?.as_str() {
             "NONE" => IndModel::None,
             "WAKE" => IndModel::Wake,
             _ => IndModel::Swirl,
         };
-        at("IndModel", &c);
+        self.at("IndModel");
         if IndModel == IndModel::None {
-            log::warn!("{}:{}: IndModel NONE turns off all wake calculations", path.display(), c.last_line_no());
+            log::warn!("{}:{}: IndModel NONE turns off all wake calculations", path.display(), self.c.last_line_no());
         }
 
-        let AToler = real(&mut c, "AToler")?;
-        at("AToler", &c);
+        let AToler = real(&mut self.c, "AToler")?;
+        self.at("AToler");
         if !(AToler > 0.0) {
-            return Err(c.error("AToler", format!("must be positive, found {AToler}")));
+            return Err(self.c.error("AToler", format!("must be positive, found {AToler}")));
         }
+        Ok(Models { StallMod, UseCm, InfModel, IndModel, AToler })
+    }
 
-        // Tip- and hub-loss lines: decoded only for EQUIL, as AeroDyn does.
-        let (ln, tok, _) = c.token("TLModel")?;
-        at("TLModel", &c);
+    /// AD_GetInput: the tip- and hub-loss lines, decoded only for EQUIL, as AeroDyn does.
+    fn loss_models(&mut self, inf: InfModel) -> Result<(TipLoss, HubLoss), InputError> {
+        let path = self.path;
+        let (ln, tok, _) = self.c.token("TLModel")?;
+        self.at("TLModel");
         let up = tok.to_ascii_uppercase();
         let mut TLModel = TipLoss::None;
-        if !InfModel.DynInfl() {
+        if !inf.DynInfl() {
             TLModel = if up == "NONE" {
                 TipLoss::None
             } else if up.starts_with("PRAND") {
@@ -352,11 +436,11 @@ impl AeroDynInput {
                 return Err(InputError::expected(path, Some(ln), "TLModel", "one of PRANDtl, GTECH, NONE", &tok));
             };
         }
-        let (ln, tok, _) = c.token("HLModel")?;
-        at("HLModel", &c);
+        let (ln, tok, _) = self.c.token("HLModel")?;
+        self.at("HLModel");
         let up = tok.to_ascii_uppercase();
         let mut HLModel = HubLoss::None;
-        if !InfModel.DynInfl() {
+        if !inf.DynInfl() {
             HLModel = if up == "NONE" {
                 HubLoss::None
             } else if up.starts_with("PRAND") {
@@ -365,28 +449,23 @@ impl AeroDynInput {
                 return Err(InputError::expected(path, Some(ln), "HLModel", "one of PRANDtl, NONE", &tok));
             };
         }
+        Ok((TLModel, HLModel))
+    }
 
-        let WindFile = c.string("WindFile")?.trim_end().to_string();
-        at("WindFile", &c);
-        let wind_line = c.last_line_no();
-
-        let HH = real(&mut c, "HH")?;
-        at("HH", &c);
-        if !(HH > 0.0) {
-            return Err(c.error("HH", format!("must be positive, found {HH}")));
-        }
-
-        // Tower: the whole line is searched for NEWTOWER, otherwise it holds TwrShad.
-        let (ln, tline) = c.line("TwrShad")?;
-        let Tower = if tline.to_ascii_uppercase().contains("NEWTOWER") {
-            at("NEWTOWER", &c);
-            let TwrPotent = c.logical("TwrPotent")?;
-            at("TwrPotent", &c);
-            let TwrShadow = c.logical("TwrShadow")?;
-            at("TwrShadow", &c);
-            let TwrFile = c.string("TwrFile")?.trim_end().to_string();
-            at("TwrFile", &c);
-            let tln = c.last_line_no();
+    /// AD_GetInput: the tower lines. The whole line is searched for NEWTOWER (AeroDyn 13's
+    /// tower file, READTwr); otherwise it holds TwrShad, then ShadHWid and T_Shad_Refpt.
+    fn tower(&mut self) -> Result<TowerInfluence, InputError> {
+        let path = self.path;
+        let (ln, tline) = self.c.line("TwrShad")?;
+        if tline.to_ascii_uppercase().contains("NEWTOWER") {
+            self.at("NEWTOWER");
+            let TwrPotent = self.c.logical("TwrPotent")?;
+            self.at("TwrPotent");
+            let TwrShadow = self.c.logical("TwrShadow")?;
+            self.at("TwrShadow");
+            let TwrFile = self.c.string("TwrFile")?.trim_end().to_string();
+            self.at("TwrFile");
+            let tln = self.c.last_line_no();
             // Read after the airfoils in AeroDyn; the order does not matter for the result.
             let tower = if TwrPotent || TwrShadow {
                 let p = paths::resolve(path, tln, "TwrFile", &TwrFile)?;
@@ -394,80 +473,84 @@ impl AeroDynInput {
             } else {
                 None
             };
-            TowerInfluence::NewTower { TwrPotent, TwrShadow, TwrFile, tower }
-        } else {
-            at("TwrShad", &c);
-            let first = items(tline).into_iter().next();
-            let text = first.as_ref().map(|i| i.text).unwrap_or("");
-            if text.starts_with(['F', 'T', 'f', 't']) {
-                return Err(InputError::expected(path, Some(ln), "TwrShad", "real", text));
-            }
-            let mut TwrShad = match first {
-                Some(ref it) if !it.quoted => parse_real(it.text),
-                _ => None,
-            }
-            .ok_or_else(|| InputError::expected(path, Some(ln), "TwrShad", "real", text))?;
-            if TwrShad >= 1.0 {
-                log::warn!(
-                    "{}:{ln}: TwrShad {TwrShad} >= 1 is not allowed; using 0.3 as AeroDyn does",
-                    path.display()
-                );
-                TwrShad = 0.3;
-            }
-            let mut ShadHWid = real(&mut c, "ShadHWid")?;
-            at("ShadHWid", &c);
-            if ShadHWid <= 0.0 {
-                log::warn!(
-                    "{}:{}: ShadHWid {ShadHWid} <= 0 is not allowed; using 1.0 as AeroDyn does",
-                    path.display(),
-                    c.last_line_no()
-                );
-                ShadHWid = 1.0;
-            }
-            let T_Shad_Refpt = real(&mut c, "T_Shad_Refpt")?;
-            at("T_Shad_Refpt", &c);
-            // TShadC2 = TwrShad sqrt(|T_Shad_Refpt|) vanishes with T_Shad_Refpt, and AeroDyn then
-            // skips the shadow altogether (TShadC1 becomes infinite but is never used).
-            if T_Shad_Refpt == 0.0 && TwrShad > 0.0 {
-                log::warn!(
-                    "{}:{}: T_Shad_Refpt = 0 turns the tower shadow off (AeroDyn's wake strength is TwrShad*sqrt(|T_Shad_Refpt|))",
-                    path.display(),
-                    c.last_line_no()
-                );
-            }
-            TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt }
-        };
-
-        let AirDens = real(&mut c, "AirDens")?;
-        at("AirDens", &c);
-        if AirDens < 0.0 {
-            return Err(c.error("AirDens", format!("must not be negative, found {AirDens}")));
+            return Ok(TowerInfluence::NewTower { TwrPotent, TwrShadow, TwrFile, tower });
         }
-        if AirDens == 0.0 && InfModel.DynInfl() {
+        self.at("TwrShad");
+        let first = items(tline).into_iter().next();
+        let text = first.as_ref().map(|i| i.text).unwrap_or("");
+        if text.starts_with(['F', 'T', 'f', 't']) {
+            return Err(InputError::expected(path, Some(ln), "TwrShad", "real", text));
+        }
+        let mut TwrShad = match first {
+            Some(ref it) if !it.quoted => parse_real(it.text),
+            _ => None,
+        }
+        .ok_or_else(|| InputError::expected(path, Some(ln), "TwrShad", "real", text))?;
+        if TwrShad >= 1.0 {
+            log::warn!("{}:{ln}: TwrShad {TwrShad} >= 1 is not allowed; using 0.3 as AeroDyn does", path.display());
+            TwrShad = 0.3;
+        }
+        let mut ShadHWid = real(&mut self.c, "ShadHWid")?;
+        self.at("ShadHWid");
+        if ShadHWid <= 0.0 {
+            log::warn!(
+                "{}:{}: ShadHWid {ShadHWid} <= 0 is not allowed; using 1.0 as AeroDyn does",
+                path.display(),
+                self.c.last_line_no()
+            );
+            ShadHWid = 1.0;
+        }
+        let T_Shad_Refpt = real(&mut self.c, "T_Shad_Refpt")?;
+        self.at("T_Shad_Refpt");
+        // TShadC2 = TwrShad sqrt(|T_Shad_Refpt|) vanishes with T_Shad_Refpt, and AeroDyn then
+        // skips the shadow altogether (TShadC1 becomes infinite but is never used).
+        if T_Shad_Refpt == 0.0 && TwrShad > 0.0 {
+            log::warn!(
+                "{}:{}: T_Shad_Refpt = 0 turns the tower shadow off (AeroDyn's wake strength is TwrShad*sqrt(|T_Shad_Refpt|))",
+                path.display(),
+                self.c.last_line_no()
+            );
+        }
+        Ok(TowerInfluence::Shadow { TwrShad, ShadHWid, T_Shad_Refpt })
+    }
+
+    /// AD_GetInput: AirDens (zero turns DYNIN into EQUIL, as AeroDyn does), KinVisc, DTAero.
+    fn air_and_step(&mut self, inf: &mut InfModel) -> Result<(f64, f64, f64), InputError> {
+        let AirDens = real(&mut self.c, "AirDens")?;
+        self.at("AirDens");
+        if AirDens < 0.0 {
+            return Err(self.c.error("AirDens", format!("must not be negative, found {AirDens}")));
+        }
+        if AirDens == 0.0 && inf.DynInfl() {
             log::warn!(
                 "{}:{}: AirDens is zero; dynamic inflow turned off as AeroDyn does",
-                path.display(),
-                c.last_line_no()
+                self.path.display(),
+                self.c.last_line_no()
             );
-            InfModel = InfModel::Equil;
+            *inf = InfModel::Equil;
         }
-        let KinVisc = real(&mut c, "KinVisc")?;
-        at("KinVisc", &c);
+        let KinVisc = real(&mut self.c, "KinVisc")?;
+        self.at("KinVisc");
         if !(KinVisc > 0.0) {
-            return Err(c.error("KinVisc", format!("must be positive, found {KinVisc}")));
+            return Err(self.c.error("KinVisc", format!("must be positive, found {KinVisc}")));
         }
-        let DTAero = real(&mut c, "DTAero")?;
-        at("DTAero", &c);
+        let DTAero = real(&mut self.c, "DTAero")?;
+        self.at("DTAero");
         if !(DTAero > 0.0) {
-            return Err(c.error("DTAero", format!("must be positive, found {DTAero}")));
+            return Err(self.c.error("DTAero", format!("must be positive, found {DTAero}")));
         }
-        let nf = c.int("NumFoil")?;
-        at("NumFoil", &c);
+        Ok((AirDens, KinVisc, DTAero))
+    }
+
+    /// AD_GetInput: NumFoil and the airfoil file names, with the line of each name.
+    fn foil_names(&mut self) -> Result<(Vec<String>, Vec<usize>), InputError> {
+        let nf = self.c.int("NumFoil")?;
+        self.at("NumFoil");
         if nf < 1 {
-            return Err(c.error("NumFoil", format!("must be a positive integer, found {nf}")));
+            return Err(self.c.error("NumFoil", format!("must be a positive integer, found {nf}")));
         }
         if nf > 10_000 {
-            return Err(c.error("NumFoil", format!("{nf} airfoil files is not plausible")));
+            return Err(self.c.error("NumFoil", format!("{nf} airfoil files is not plausible")));
         }
         let NumFoil = nf as usize;
         let mut FoilNm = Vec::with_capacity(NumFoil);
@@ -475,127 +558,114 @@ impl AeroDynInput {
         for i in 0..NumFoil {
             let var = format!("FoilNm({})", i + 1);
             // Fortran character variables cannot keep trailing blanks.
-            FoilNm.push(c.string(&var)?.trim_end().to_string());
-            foil_lines.push(c.last_line_no());
-            at(&var, &c);
+            FoilNm.push(self.c.string(&var)?.trim_end().to_string());
+            foil_lines.push(self.c.last_line_no());
+            self.at(&var);
         }
+        Ok((FoilNm, foil_lines))
+    }
 
-        let ne = c.int("BldNodes")?;
-        at("BldNodes", &c);
+    /// AD_GetInput: BldNodes, the table header and the element rows.
+    fn element_table(&mut self, num_foil: usize) -> Result<Vec<BladeElement>, InputError> {
+        let path = self.path;
+        let ne = self.c.int("BldNodes")?;
+        self.at("BldNodes");
         if ne < 1 {
-            return Err(c.error("BldNodes", format!("must be at least 1, found {ne}")));
+            return Err(self.c.error("BldNodes", format!("must be at least 1, found {ne}")));
         }
         if ne > 100_000 {
-            return Err(c.error("BldNodes", format!("{ne} blade elements is not plausible")));
+            return Err(self.c.error("BldNodes", format!("{ne} blade elements is not plausible")));
         }
         let BldNodes = ne as usize;
-        c.comment("element table header")?;
+        self.c.comment("element table header")?;
 
         let mut elements = Vec::with_capacity(BldNodes);
         for i in 0..BldNodes {
             let var = format!("RNodes({})", i + 1);
-            let (ln, row) = c.line(&var).map_err(|_| {
-                InputError::invalid(
-                    path,
-                    Some(c.line_no()),
-                    "RNodes, AeroTwst, DRNodes, Chord, NFoil",
-                    format!("row {} of {BldNodes} (BldNodes) expected, found end of file", i + 1),
-                )
-            })?;
-            at(&var, &c);
-            elements.push(parse_element(path, ln, row, NumFoil)?);
+            let (ln, row) = match self.c.line(&var) {
+                Ok(l) => l,
+                Err(_) => {
+                    return Err(InputError::invalid(
+                        path,
+                        Some(self.c.line_no()),
+                        "RNodes, AeroTwst, DRNodes, Chord, NFoil",
+                        format!("row {} of {BldNodes} (BldNodes) expected, found end of file", i + 1),
+                    ))
+                }
+            };
+            self.at(&var);
+            elements.push(parse_element(path, ln, row, num_foil)?);
         }
+        Ok(elements)
+    }
 
-        // The optional MultiTab word: the first word of the next non-blank line.
-        let mut multitab_word: Option<(usize, String)> = None;
-        while let Some(l) = c.peek_line() {
-            let n = c.line_no();
-            c.line("MultiTab")?;
+    /// The optional MultiTab word: the first word of the next non-blank line, with its line.
+    fn multitab_word(&mut self) -> Result<Option<(usize, String)>, InputError> {
+        while let Some(l) = self.c.peek_line() {
+            let n = self.c.line_no();
+            self.c.line("MultiTab")?;
             if let Some(it) = items(l).into_iter().next() {
-                multitab_word = Some((n, it.text.to_string()));
-                break;
+                return Ok(Some((n, it.text.to_string())));
             }
         }
+        Ok(None)
+    }
+}
 
-        // Airfoils (READFL), relative to the AeroDyn file.
-        let opts = AirfoilOptions { use_cm: UseCm, dstall: StallMod == StallMod::Beddoes };
-        let mut airfoils = Vec::with_capacity(NumFoil);
-        for (i, (name, &ln)) in FoilNm.iter().zip(&foil_lines).enumerate() {
-            let var = format!("FoilNm({})", i + 1);
-            let p = paths::resolve(path, ln, &var, name)?;
-            airfoils.push(AirfoilFile::read_with(&p, opts).map_err(|e| named_at(e, path, ln, &var))?);
+/// READFL for every airfoil file, resolved relative to the AeroDyn file.
+fn read_airfoils(path: &Path, names: &[String], lines: &[usize], opts: AirfoilOptions) -> Result<Vec<AirfoilFile>, InputError> {
+    let mut airfoils = Vec::with_capacity(names.len());
+    for (i, (name, &ln)) in names.iter().zip(lines).enumerate() {
+        let var = format!("FoilNm({})", i + 1);
+        let p = paths::resolve(path, ln, &var, name)?;
+        airfoils.push(AirfoilFile::read_with(&p, opts).map_err(|e| named_at(e, path, ln, &var))?);
+    }
+    Ok(airfoils)
+}
+
+/// The multiple-table option AeroDyn applies: `Single` unless some airfoil file has several
+/// tables; then the word after the element table (a missing word is `Single`, with a warning).
+fn multi_tab(path: &Path, word: Option<(usize, String)>, airfoils: &[AirfoilFile]) -> Result<MultiTab, InputError> {
+    let multi = airfoils.iter().any(|a| a.NTables > 1);
+    Ok(match (&word, multi) {
+        (_, false) => MultiTab::Single,
+        (None, true) => {
+            log::warn!(
+                "{}: no multiple-table option after the element table; only the first table of each airfoil file is used",
+                path.display()
+            );
+            MultiTab::Single
         }
-
-        let multi = airfoils.iter().any(|a| a.NTables > 1);
-        let MultiTab = match (&multitab_word, multi) {
-            (_, false) => MultiTab::Single,
-            (None, true) => {
-                log::warn!(
-                    "{}: no multiple-table option after the element table; only the first table of each airfoil file is used",
-                    path.display()
-                );
-                MultiTab::Single
-            }
-            (Some((ln, w)), true) => match w.to_ascii_uppercase().as_str() {
-                "USER" => {
-                    // AeroDyn starts the user metric at 0: it must lie within every file's IDs.
-                    for (k, a) in airfoils.iter().enumerate() {
-                        if a.NTables > 1 {
-                            let lo = a.tables[0].MulTabMet;
-                            let hi = a.tables[a.NTables - 1].MulTabMet;
-                            if !(lo <= 0.0 && 0.0 <= hi) {
-                                return Err(InputError::invalid(
-                                    path,
-                                    Some(*ln),
-                                    "MultiTab",
-                                    format!(
-                                        "USER interpolation starts at 0, outside the table IDs {lo} to {hi} of airfoil file {} ({})",
-                                        k + 1,
-                                        a.path.display()
-                                    ),
-                                ));
-                            }
+        (Some((ln, w)), true) => match w.to_ascii_uppercase().as_str() {
+            "USER" => {
+                // AeroDyn starts the user metric at 0: it must lie within every file's IDs.
+                for (k, a) in airfoils.iter().enumerate() {
+                    if a.NTables > 1 {
+                        let lo = a.tables[0].MulTabMet;
+                        let hi = a.tables[a.NTables - 1].MulTabMet;
+                        if !(lo <= 0.0 && 0.0 <= hi) {
+                            return Err(InputError::invalid(
+                                path,
+                                Some(*ln),
+                                "MultiTab",
+                                format!(
+                                    "USER interpolation starts at 0, outside the table IDs {lo} to {hi} of airfoil file {} ({})",
+                                    k + 1,
+                                    a.path.display()
+                                ),
+                            ));
                         }
                     }
-                    MultiTab::User
                 }
-                "RENUM" => MultiTab::ReNum,
-                "SINGLE" => MultiTab::Single,
-                _ => {
-                    return Err(InputError::expected(path, Some(*ln), "MultiTab", "one of SINGLE, USER, RENUM", w));
-                }
-            },
-        };
-
-        let Wind = wind_kind_named(path, wind_line, "WindFile", &WindFile)?;
-
-        Ok(AeroDynInput {
-            path: path.to_path_buf(),
-            Title,
-            SysUnits: "SI".to_string(),
-            StallMod,
-            UseCm,
-            InfModel,
-            IndModel,
-            AToler,
-            TLModel,
-            HLModel,
-            WindFile,
-            Wind,
-            HH,
-            Tower,
-            AirDens,
-            KinVisc,
-            DTAero,
-            NumFoil,
-            FoilNm,
-            airfoils,
-            BldNodes,
-            elements,
-            MultiTab,
-            lines,
-        })
-    }
+                MultiTab::User
+            }
+            "RENUM" => MultiTab::ReNum,
+            "SINGLE" => MultiTab::Single,
+            _ => {
+                return Err(InputError::expected(path, Some(*ln), "MultiTab", "one of SINGLE, USER, RENUM", w));
+            }
+        },
+    })
 }
 
 /// A real that must be finite (an overflowing literal such as `1e400` reads as infinity).

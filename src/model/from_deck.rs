@@ -140,282 +140,22 @@ impl Turbine {
         }
         let nb = p.NumBl;
         let mut t = Turbine::blank(nb);
-
-        let g = &mut t.general;
-        g.ADAMSPrep = p.ADAMSPrep;
-        g.AnalMode = p.AnalMode;
-        g.PtfmModel = p.PtfmModel;
-        g.Furling = p.Furling;
-        g.SumPrint = p.SumPrint;
-        g.FTitle = p.FTitle.clone();
-
-        t.sim.TMax = p.TMax;
-        t.sim.DT = p.DT;
-
-        let c = &mut t.cont;
-        c.YCMode = p.YCMode;
-        c.TYCOn = p.TYCOn;
-        c.PCMode = p.PCMode;
-        c.TPCOn = p.TPCOn;
-        c.VSContrl = p.VSContrl;
-        c.VS_RtGnSp = p.VS_RtGnSp;
-        c.VS_RtTq = p.VS_RtTq;
-        c.VS_Rgn2K = p.VS_Rgn2K;
-        c.VS_SlPc = p.VS_SlPc;
-        c.GenModel = p.GenModel;
-        c.GenTiStr = p.GenTiStr;
-        c.GenTiStp = p.GenTiStp;
-        c.SpdGenOn = p.SpdGenOn;
-        c.TimGenOn = p.TimGenOn;
-        c.TimGenOf = p.TimGenOf;
-        c.HSSBrMode = p.HSSBrMode;
-        c.THSSBrDp = p.THSSBrDp;
-        c.TiDynBrk = p.TiDynBrk.unwrap_or(0.0);
-        c.TTpBrDp = p.TTpBrDp.clone();
-        c.TBDepISp = p.TBDepISp.clone();
-        c.TYawManS = p.TYawManS;
-        c.TYawManE = p.TYawManE;
-        c.NacYawF = p.NacYawF;
-        c.TPitManS = p.TPitManS.clone();
-        c.TPitManE = p.TPitManE.clone();
-        c.BlPitch = p.BlPitch.clone();
-        c.BlPitchF = p.BlPitchF.clone();
-
-        t.env.Gravity = p.Gravity;
-
-        let f = &mut t.features;
-        f.FlapDOF1 = p.FlapDOF1;
-        f.FlapDOF2 = p.FlapDOF2;
-        f.EdgeDOF = p.EdgeDOF;
-        f.TorsDOF = p.TorsDOF;
-        f.TeetDOF = p.TeetDOF;
-        f.DrTrDOF = p.DrTrDOF;
-        f.GenDOF = p.GenDOF;
-        f.YawDOF = p.YawDOF;
-        f.TwFADOF1 = p.TwFADOF1;
-        f.TwFADOF2 = p.TwFADOF2;
-        f.TwSSDOF1 = p.TwSSDOF1;
-        f.TwSSDOF2 = p.TwSSDOF2;
-        f.CompAero = p.CompAero;
-        f.CompNoise = p.CompNoise;
-
-        let i = &mut t.init;
-        i.OoPDefl = p.OoPDefl;
-        i.IPDefl = p.IPDefl;
-        i.TeetDefl = p.TeetDefl;
-        i.Azimuth = p.Azimuth;
-        i.RotSpeed = p.RotSpeed;
-        i.NacYaw = p.NacYaw;
-        i.TTDspFA = p.TTDspFA;
-        i.TTDspSS = p.TTDspSS;
-
-        let k = &mut t.conf;
-        k.TipRad = p.TipRad;
-        k.HubRad = p.HubRad;
-        k.PSpnElN = 0;
-        k.UndSling = p.UndSling;
-        k.HubCM = p.HubCM;
-        k.OverHang = p.OverHang;
-        k.NacCMxn = p.NacCMxn;
-        k.NacCMyn = p.NacCMyn;
-        k.NacCMzn = p.NacCMzn;
-        k.TowerHt = p.TowerHt;
-        k.Twr2Shft = p.Twr2Shft;
-        k.TwrRBHt = p.TwrRBHt;
-        k.ShftTilt = p.ShftTilt;
-        k.Delta3 = p.Delta3;
-        k.PreCone = p.PreCone.clone();
-        k.AzimB1Up = p.AzimB1Up;
-
-        let m = &mut t.mass;
-        m.YawBrMass = p.YawBrMass;
-        m.NacMass = p.NacMass;
-        m.HubMass = p.HubMass;
-        m.TipMass = p.TipMass.clone();
-        m.NacYIner = p.NacYIner;
-        m.GenIner = p.GenIner;
-        m.HubIner = p.HubIner;
-
-        let d = &mut t.drivetrain;
-        d.GBoxEff = p.GBoxEff;
-        d.GenEff = p.GenEff;
-        d.GBRatio = p.GBRatio;
-        d.GBRevers = p.GBRevers;
-        d.HSSBrTqF = p.HSSBrTqF;
-        d.HSSBrDT = p.HSSBrDT;
-        d.DTTorSpr = p.DTTorSpr;
-        d.DTTorDmp = p.DTTorDmp;
-        d.SIG_SlPc = p.SIG_SlPc;
-        d.SIG_SySp = p.SIG_SySp;
-        d.SIG_RtTq = p.SIG_RtTq;
-        d.SIG_PORt = p.SIG_PORt;
-        d.TEC_Freq = p.TEC_Freq;
-        d.TEC_NPol = p.TEC_NPol;
-        d.TEC_SRes = p.TEC_SRes;
-        d.TEC_RRes = p.TEC_RRes;
-        d.TEC_VLL = p.TEC_VLL;
-        d.TEC_SLR = p.TEC_SLR;
-        d.TEC_RLR = p.TEC_RLR;
-        d.TEC_MR = p.TEC_MR;
-
-        t.tower.TwrNodes = p.TwrNodes;
-        t.yaw.YawSpr = p.YawSpr;
-        t.yaw.YawDamp = p.YawDamp;
-        t.yaw.YawNeut = p.YawNeut;
-
-        let te = &mut t.teeter;
-        te.TeetMod = p.TeetMod;
-        te.TeetDmpP = p.TeetDmpP;
-        te.TeetDmp = p.TeetDmp;
-        te.TeetCDmp = p.TeetCDmp;
-        te.TeetSStP = p.TeetSStP;
-        te.TeetHStP = p.TeetHStP;
-        te.TeetSSSp = p.TeetSSSp;
-        te.TeetHSSp = p.TeetHSSp;
-
-        t.tipbrakes.TBDrConN = p.TBDrConN;
-        t.tipbrakes.TBDrConD = p.TBDrConD;
-        t.tipbrakes.TpBrDT = p.TpBrDT;
-
-        let o = &mut t.output;
-        o.TabDelim = p.TabDelim;
-        o.OutFmt = p.OutFmt.clone();
-        o.TStart = p.TStart;
-        o.DecFact = p.DecFact;
-        o.SttsTime = p.SttsTime;
-        o.NcIMUxn = p.NcIMUxn;
-        o.NcIMUyn = p.NcIMUyn;
-        o.NcIMUzn = p.NcIMUzn;
-        o.ShftGagL = p.ShftGagL;
-        o.NTwGages = p.NTwGages;
-        o.NBlGages = p.NBlGages;
-        o.OutList = p.OutList.iter().map(|c| c.name.clone()).collect();
-        o.TwrGagNd = gauges(p, "TwrGagNd", &p.TwrGagNd, p.TwrNodes)?;
-        o.BldGagNd = gauges(p, "BldGagNd", &p.BldGagNd, aero.RElm.len())?;
-
-        if p.PtfmModel == 1 {
-            let pf = platform.ok_or_else(|| {
-                Error::Unsupported(format!("{}: PtfmModel = 1 needs the platform file", p.path.display()))
-            })?;
-            if pf.PtfmLdMod != 0 && pf.PtfmLdMod != 1 {
-                return Err(Error::Unsupported(format!(
-                    "{}: PtfmLdMod = {} (platform hydrodynamics) is not supported",
-                    pf.path.display(),
-                    pf.PtfmLdMod
-                )));
-            }
-            let f = &mut t.features;
-            f.PtfmSgDOF = pf.PtfmSgDOF;
-            f.PtfmSwDOF = pf.PtfmSwDOF;
-            f.PtfmHvDOF = pf.PtfmHvDOF;
-            f.PtfmRDOF = pf.PtfmRDOF;
-            f.PtfmPDOF = pf.PtfmPDOF;
-            f.PtfmYDOF = pf.PtfmYDOF;
-            f.CompHydro = pf.CompHydro;
-            let i = &mut t.init;
-            i.PtfmSurge = pf.PtfmSurge;
-            i.PtfmSway = pf.PtfmSway;
-            i.PtfmHeave = pf.PtfmHeave;
-            i.PtfmRoll = pf.PtfmRoll;
-            i.PtfmPitch = pf.PtfmPitch;
-            i.PtfmYaw = pf.PtfmYaw;
-            t.conf.TwrDraft = pf.TwrDraft;
-            t.conf.PtfmCM = pf.PtfmCM;
-            t.conf.PtfmRef = pf.PtfmRef;
-            let m = &mut t.mass;
-            m.PtfmMass = pf.PtfmMass;
-            m.PtfmRIner = pf.PtfmRIner;
-            m.PtfmPIner = pf.PtfmPIner;
-            m.PtfmYIner = pf.PtfmYIner;
-            t.platform.PtfmLdMod = pf.PtfmLdMod;
-        }
-
-        if p.Furling {
-            let ff = furl.ok_or_else(|| {
-                Error::Unsupported(format!("{}: Furling = True needs the furling file", p.path.display()))
-            })?;
-            t.features.RFrlDOF = ff.RFrlDOF;
-            t.features.TFrlDOF = ff.TFrlDOF;
-            t.init.RotFurl = ff.RotFurl;
-            t.init.TailFurl = ff.TailFurl;
-            let k = &mut t.conf;
-            k.Yaw2Shft = ff.Yaw2Shft;
-            k.ShftSkew = ff.ShftSkew;
-            (k.RFrlCMxn, k.RFrlCMyn, k.RFrlCMzn) = (ff.RFrlCMxn, ff.RFrlCMyn, ff.RFrlCMzn);
-            (k.BoomCMxn, k.BoomCMyn, k.BoomCMzn) = (ff.BoomCMxn, ff.BoomCMyn, ff.BoomCMzn);
-            (k.TFinCMxn, k.TFinCMyn, k.TFinCMzn) = (ff.TFinCMxn, ff.TFinCMyn, ff.TFinCMzn);
-            (k.TFinCPxn, k.TFinCPyn, k.TFinCPzn) = (ff.TFinCPxn, ff.TFinCPyn, ff.TFinCPzn);
-            (k.TFinSkew, k.TFinTilt, k.TFinBank) = (ff.TFinSkew, ff.TFinTilt, ff.TFinBank);
-            (k.RFrlPntxn, k.RFrlPntyn, k.RFrlPntzn) = (ff.RFrlPntxn, ff.RFrlPntyn, ff.RFrlPntzn);
-            (k.RFrlSkew, k.RFrlTilt) = (ff.RFrlSkew, ff.RFrlTilt);
-            (k.TFrlPntxn, k.TFrlPntyn, k.TFrlPntzn) = (ff.TFrlPntxn, ff.TFrlPntyn, ff.TFrlPntzn);
-            (k.TFrlSkew, k.TFrlTilt) = (ff.TFrlSkew, ff.TFrlTilt);
-            let m = &mut t.mass;
-            (m.RFrlMass, m.BoomMass, m.TFinMass) = (ff.RFrlMass, ff.BoomMass, ff.TFinMass);
-            (m.RFrlIner, m.TFrlIner) = (ff.RFrlIner, ff.TFrlIner);
-            let r = &mut t.rfurl;
-            (r.RFrlMod, r.RFrlSpr, r.RFrlDmp, r.RFrlCDmp) = (ff.RFrlMod, ff.RFrlSpr, ff.RFrlDmp, ff.RFrlCDmp);
-            (r.RFrlUSSP, r.RFrlDSSP, r.RFrlUSSpr, r.RFrlDSSpr) = (ff.RFrlUSSP, ff.RFrlDSSP, ff.RFrlUSSpr, ff.RFrlDSSpr);
-            (r.RFrlUSDP, r.RFrlDSDP, r.RFrlUSDmp, r.RFrlDSDmp) = (ff.RFrlUSDP, ff.RFrlDSDP, ff.RFrlUSDmp, ff.RFrlDSDmp);
-            let tf = &mut t.tfurl;
-            (tf.TFrlMod, tf.TFrlSpr, tf.TFrlDmp, tf.TFrlCDmp) = (ff.TFrlMod, ff.TFrlSpr, ff.TFrlDmp, ff.TFrlCDmp);
-            (tf.TFrlUSSP, tf.TFrlDSSP, tf.TFrlUSSpr, tf.TFrlDSSpr) = (ff.TFrlUSSP, ff.TFrlDSSP, ff.TFrlUSSpr, ff.TFrlDSSpr);
-            (tf.TFrlUSDP, tf.TFrlDSDP, tf.TFrlUSDmp, tf.TFrlDSDmp) = (ff.TFrlUSDP, ff.TFrlDSDP, ff.TFrlUSDmp, ff.TFrlDSDmp);
-            let ta = &mut t.tailaero;
-            ta.TFinMod = ff.TFinMod;
-            ta.TFinNFoil = ff.TFinNFoil.max(0) as usize;
-            ta.TFinArea = ff.TFinArea;
-            ta.SubAxInd = ff.SubAxInd;
-        }
-
-        // tower file
-        let tw = &mut t.tower;
-        tw.TwrFADmp = tower.TwrFADmp;
-        tw.TwrSSDmp = tower.TwrSSDmp;
-        tw.FAStTunr = tower.FAStTunr;
-        tw.SSStTunr = tower.SSStTunr;
-        t.modes.TwFAM1Sh = tower.TwFAM1Sh;
-        t.modes.TwFAM2Sh = tower.TwFAM2Sh;
-        t.modes.TwSSM1Sh = tower.TwSSM1Sh;
-        t.modes.TwSSM2Sh = tower.TwSSM2Sh;
-        t.modes.CalcTMode = tower.CalcTMode.unwrap_or(false);
-
-        // blade files
-        if blades.len() != nb {
-            return Err(Error::Unsupported(format!("{} blade files for NumBl = {nb}", blades.len())));
-        }
-        let b = &mut t.blades;
-        b.BldFDamp = blades.iter().map(|f| f.BldFlDmp).collect();
-        b.BldEDamp = blades.iter().map(|f| f.BldEdDmp).collect();
-        b.FStTunr = blades.iter().map(|f| f.FlStTunr).collect();
-        t.modes.BldFl1Sh = blades.iter().map(|f| f.BldFl1Sh).collect();
-        t.modes.BldFl2Sh = blades.iter().map(|f| f.BldFl2Sh).collect();
-        t.modes.BldEdgSh = blades.iter().map(|f| f.BldEdgSh).collect();
-        t.modes.CalcBModes = blades.iter().map(|f| f.CalcBMode.unwrap_or(false)).collect();
-
-        // CurveFAST blade-file extensions, checked against AeroDyn's nodes (table 2.1)
-        t.blades.CurveExt = super::curve::read_extensions(blades, &aero.RElm, p.TipRad)?;
-        if p.TorsDOF {
-            if let Some(k) = (0..nb).find(|&k| t.blades.CurveExt.get(k).is_none_or(|e| e.is_none())) {
-                return Err(Error::Input(crate::error::InputError {
-                    file: p.path.clone(),
-                    line: p.lines.get("TorsDOF"),
-                    variable: "TorsDOF".into(),
-                    message: format!(
-                        "= True needs the torsion mode of a CurveFAST blade file (section BLADE TORSION \
-                         AND FINITE-ELEMENT MODE SHAPES, written by curvefem), but blade {}'s file {} has none",
-                        k + 1,
-                        blades[k].path.display()
-                    ),
-                }));
-            }
-        }
-
+        simulation_and_turbine_control(&mut t, p);
+        features_and_initial_conditions(&mut t, p);
+        configuration_and_mass(&mut t, p);
+        drivetrain_to_teeter(&mut t, p);
+        output_section(&mut t, p, aero)?;
+        platform_file(&mut t, p, platform)?;
+        furling_file(&mut t, p, furl)?;
+        tower_file(&mut t, tower);
+        blade_files(&mut t, p, blades)?;
+        curve_extensions(&mut t, p, blades, aero)?;
         let tables: Vec<BladeStations> = blades.iter().map(|f| blade_stations(f)).collect();
         t.complete(&tables, &tower_stations(tower), aero)?;
         t.build_curve(blades)?;
         Ok(t)
     }
+
 
     /// FAST's Input() and Coeff on a whole deck: the turbine the simulation runs.
     pub fn from_deck(deck: &Deck) -> crate::Result<Turbine> {
@@ -443,4 +183,313 @@ impl Turbine {
         }
         Ok(t)
     }
+}
+
+/// FAST Input(), GetPrimary's "Simulation Control" and "Turbine Control" sections into the model.
+fn simulation_and_turbine_control(t: &mut Turbine, p: &PrimaryFile) {
+    let g = &mut t.general;
+    g.ADAMSPrep = p.ADAMSPrep;
+    g.AnalMode = p.AnalMode;
+    g.PtfmModel = p.PtfmModel;
+    g.Furling = p.Furling;
+    g.SumPrint = p.SumPrint;
+    g.FTitle = p.FTitle.clone();
+
+    t.sim.TMax = p.TMax;
+    t.sim.DT = p.DT;
+
+    let c = &mut t.cont;
+    c.YCMode = p.YCMode;
+    c.TYCOn = p.TYCOn;
+    c.PCMode = p.PCMode;
+    c.TPCOn = p.TPCOn;
+    c.VSContrl = p.VSContrl;
+    c.VS_RtGnSp = p.VS_RtGnSp;
+    c.VS_RtTq = p.VS_RtTq;
+    c.VS_Rgn2K = p.VS_Rgn2K;
+    c.VS_SlPc = p.VS_SlPc;
+    c.GenModel = p.GenModel;
+    c.GenTiStr = p.GenTiStr;
+    c.GenTiStp = p.GenTiStp;
+    c.SpdGenOn = p.SpdGenOn;
+    c.TimGenOn = p.TimGenOn;
+    c.TimGenOf = p.TimGenOf;
+    c.HSSBrMode = p.HSSBrMode;
+    c.THSSBrDp = p.THSSBrDp;
+    c.TiDynBrk = p.TiDynBrk.unwrap_or(0.0);
+    c.TTpBrDp = p.TTpBrDp.clone();
+    c.TBDepISp = p.TBDepISp.clone();
+    c.TYawManS = p.TYawManS;
+    c.TYawManE = p.TYawManE;
+    c.NacYawF = p.NacYawF;
+    c.TPitManS = p.TPitManS.clone();
+    c.TPitManE = p.TPitManE.clone();
+    c.BlPitch = p.BlPitch.clone();
+    c.BlPitchF = p.BlPitchF.clone();
+}
+
+/// GetPrimary's "Environmental Conditions", "Feature Flags" and "Initial Conditions".
+fn features_and_initial_conditions(t: &mut Turbine, p: &PrimaryFile) {
+    t.env.Gravity = p.Gravity;
+
+    let f = &mut t.features;
+    f.FlapDOF1 = p.FlapDOF1;
+    f.FlapDOF2 = p.FlapDOF2;
+    f.EdgeDOF = p.EdgeDOF;
+    f.TorsDOF = p.TorsDOF;
+    f.TeetDOF = p.TeetDOF;
+    f.DrTrDOF = p.DrTrDOF;
+    f.GenDOF = p.GenDOF;
+    f.YawDOF = p.YawDOF;
+    f.TwFADOF1 = p.TwFADOF1;
+    f.TwFADOF2 = p.TwFADOF2;
+    f.TwSSDOF1 = p.TwSSDOF1;
+    f.TwSSDOF2 = p.TwSSDOF2;
+    f.CompAero = p.CompAero;
+    f.CompNoise = p.CompNoise;
+
+    let i = &mut t.init;
+    i.OoPDefl = p.OoPDefl;
+    i.IPDefl = p.IPDefl;
+    i.TeetDefl = p.TeetDefl;
+    i.Azimuth = p.Azimuth;
+    i.RotSpeed = p.RotSpeed;
+    i.NacYaw = p.NacYaw;
+    i.TTDspFA = p.TTDspFA;
+    i.TTDspSS = p.TTDspSS;
+}
+
+/// GetPrimary's "Turbine Configuration" and "Mass and Inertia".
+fn configuration_and_mass(t: &mut Turbine, p: &PrimaryFile) {
+    let k = &mut t.conf;
+    k.TipRad = p.TipRad;
+    k.HubRad = p.HubRad;
+    k.PSpnElN = 0;
+    k.UndSling = p.UndSling;
+    k.HubCM = p.HubCM;
+    k.OverHang = p.OverHang;
+    k.NacCMxn = p.NacCMxn;
+    k.NacCMyn = p.NacCMyn;
+    k.NacCMzn = p.NacCMzn;
+    k.TowerHt = p.TowerHt;
+    k.Twr2Shft = p.Twr2Shft;
+    k.TwrRBHt = p.TwrRBHt;
+    k.ShftTilt = p.ShftTilt;
+    k.Delta3 = p.Delta3;
+    k.PreCone = p.PreCone.clone();
+    k.AzimB1Up = p.AzimB1Up;
+
+    let m = &mut t.mass;
+    m.YawBrMass = p.YawBrMass;
+    m.NacMass = p.NacMass;
+    m.HubMass = p.HubMass;
+    m.TipMass = p.TipMass.clone();
+    m.NacYIner = p.NacYIner;
+    m.GenIner = p.GenIner;
+    m.HubIner = p.HubIner;
+}
+
+/// GetPrimary's "Drivetrain", "Induction Generator", "Thevenin-Equivalent Induction
+/// Generator", "Tower", "Nacelle Yaw", "Teeter" and "Tip-Brake" sections.
+fn drivetrain_to_teeter(t: &mut Turbine, p: &PrimaryFile) {
+    let d = &mut t.drivetrain;
+    d.GBoxEff = p.GBoxEff;
+    d.GenEff = p.GenEff;
+    d.GBRatio = p.GBRatio;
+    d.GBRevers = p.GBRevers;
+    d.HSSBrTqF = p.HSSBrTqF;
+    d.HSSBrDT = p.HSSBrDT;
+    d.DTTorSpr = p.DTTorSpr;
+    d.DTTorDmp = p.DTTorDmp;
+    d.SIG_SlPc = p.SIG_SlPc;
+    d.SIG_SySp = p.SIG_SySp;
+    d.SIG_RtTq = p.SIG_RtTq;
+    d.SIG_PORt = p.SIG_PORt;
+    d.TEC_Freq = p.TEC_Freq;
+    d.TEC_NPol = p.TEC_NPol;
+    d.TEC_SRes = p.TEC_SRes;
+    d.TEC_RRes = p.TEC_RRes;
+    d.TEC_VLL = p.TEC_VLL;
+    d.TEC_SLR = p.TEC_SLR;
+    d.TEC_RLR = p.TEC_RLR;
+    d.TEC_MR = p.TEC_MR;
+
+    t.tower.TwrNodes = p.TwrNodes;
+    t.yaw.YawSpr = p.YawSpr;
+    t.yaw.YawDamp = p.YawDamp;
+    t.yaw.YawNeut = p.YawNeut;
+
+    let te = &mut t.teeter;
+    te.TeetMod = p.TeetMod;
+    te.TeetDmpP = p.TeetDmpP;
+    te.TeetDmp = p.TeetDmp;
+    te.TeetCDmp = p.TeetCDmp;
+    te.TeetSStP = p.TeetSStP;
+    te.TeetHStP = p.TeetHStP;
+    te.TeetSSSp = p.TeetSSSp;
+    te.TeetHSSp = p.TeetHSSp;
+
+    t.tipbrakes.TBDrConN = p.TBDrConN;
+    t.tipbrakes.TBDrConD = p.TBDrConD;
+    t.tipbrakes.TpBrDT = p.TpBrDT;
+}
+
+/// GetPrimary's "Output" section; the gage nodes checked against the tower and AeroDyn nodes.
+fn output_section(t: &mut Turbine, p: &PrimaryFile, aero: &AeroNodes) -> crate::Result<()> {
+    let o = &mut t.output;
+    o.TabDelim = p.TabDelim;
+    o.OutFmt = p.OutFmt.clone();
+    o.TStart = p.TStart;
+    o.DecFact = p.DecFact;
+    o.SttsTime = p.SttsTime;
+    o.NcIMUxn = p.NcIMUxn;
+    o.NcIMUyn = p.NcIMUyn;
+    o.NcIMUzn = p.NcIMUzn;
+    o.ShftGagL = p.ShftGagL;
+    o.NTwGages = p.NTwGages;
+    o.NBlGages = p.NBlGages;
+    o.OutList = p.OutList.iter().map(|c| c.name.clone()).collect();
+    o.TwrGagNd = gauges(p, "TwrGagNd", &p.TwrGagNd, p.TwrNodes)?;
+    o.BldGagNd = gauges(p, "BldGagNd", &p.BldGagNd, aero.RElm.len())?;
+    Ok(())
+}
+
+/// GetPtfm: the platform file, needed when `PtfmModel = 1`.
+fn platform_file(t: &mut Turbine, p: &PrimaryFile, platform: Option<&PlatformFile>) -> crate::Result<()> {
+    if p.PtfmModel == 1 {
+        let pf = platform.ok_or_else(|| {
+            Error::Unsupported(format!("{}: PtfmModel = 1 needs the platform file", p.path.display()))
+        })?;
+        if pf.PtfmLdMod != 0 && pf.PtfmLdMod != 1 {
+            return Err(Error::Unsupported(format!(
+                "{}: PtfmLdMod = {} (platform hydrodynamics) is not supported",
+                pf.path.display(),
+                pf.PtfmLdMod
+            )));
+        }
+        let f = &mut t.features;
+        f.PtfmSgDOF = pf.PtfmSgDOF;
+        f.PtfmSwDOF = pf.PtfmSwDOF;
+        f.PtfmHvDOF = pf.PtfmHvDOF;
+        f.PtfmRDOF = pf.PtfmRDOF;
+        f.PtfmPDOF = pf.PtfmPDOF;
+        f.PtfmYDOF = pf.PtfmYDOF;
+        f.CompHydro = pf.CompHydro;
+        let i = &mut t.init;
+        i.PtfmSurge = pf.PtfmSurge;
+        i.PtfmSway = pf.PtfmSway;
+        i.PtfmHeave = pf.PtfmHeave;
+        i.PtfmRoll = pf.PtfmRoll;
+        i.PtfmPitch = pf.PtfmPitch;
+        i.PtfmYaw = pf.PtfmYaw;
+        t.conf.TwrDraft = pf.TwrDraft;
+        t.conf.PtfmCM = pf.PtfmCM;
+        t.conf.PtfmRef = pf.PtfmRef;
+        let m = &mut t.mass;
+        m.PtfmMass = pf.PtfmMass;
+        m.PtfmRIner = pf.PtfmRIner;
+        m.PtfmPIner = pf.PtfmPIner;
+        m.PtfmYIner = pf.PtfmYIner;
+        t.platform.PtfmLdMod = pf.PtfmLdMod;
+    }
+    Ok(())
+}
+
+/// GetFurl: the furling file, needed when `Furling`.
+fn furling_file(t: &mut Turbine, p: &PrimaryFile, furl: Option<&FurlFile>) -> crate::Result<()> {
+    if p.Furling {
+        let ff = furl.ok_or_else(|| {
+            Error::Unsupported(format!("{}: Furling = True needs the furling file", p.path.display()))
+        })?;
+        t.features.RFrlDOF = ff.RFrlDOF;
+        t.features.TFrlDOF = ff.TFrlDOF;
+        t.init.RotFurl = ff.RotFurl;
+        t.init.TailFurl = ff.TailFurl;
+        let k = &mut t.conf;
+        k.Yaw2Shft = ff.Yaw2Shft;
+        k.ShftSkew = ff.ShftSkew;
+        (k.RFrlCMxn, k.RFrlCMyn, k.RFrlCMzn) = (ff.RFrlCMxn, ff.RFrlCMyn, ff.RFrlCMzn);
+        (k.BoomCMxn, k.BoomCMyn, k.BoomCMzn) = (ff.BoomCMxn, ff.BoomCMyn, ff.BoomCMzn);
+        (k.TFinCMxn, k.TFinCMyn, k.TFinCMzn) = (ff.TFinCMxn, ff.TFinCMyn, ff.TFinCMzn);
+        (k.TFinCPxn, k.TFinCPyn, k.TFinCPzn) = (ff.TFinCPxn, ff.TFinCPyn, ff.TFinCPzn);
+        (k.TFinSkew, k.TFinTilt, k.TFinBank) = (ff.TFinSkew, ff.TFinTilt, ff.TFinBank);
+        (k.RFrlPntxn, k.RFrlPntyn, k.RFrlPntzn) = (ff.RFrlPntxn, ff.RFrlPntyn, ff.RFrlPntzn);
+        (k.RFrlSkew, k.RFrlTilt) = (ff.RFrlSkew, ff.RFrlTilt);
+        (k.TFrlPntxn, k.TFrlPntyn, k.TFrlPntzn) = (ff.TFrlPntxn, ff.TFrlPntyn, ff.TFrlPntzn);
+        (k.TFrlSkew, k.TFrlTilt) = (ff.TFrlSkew, ff.TFrlTilt);
+        let m = &mut t.mass;
+        (m.RFrlMass, m.BoomMass, m.TFinMass) = (ff.RFrlMass, ff.BoomMass, ff.TFinMass);
+        (m.RFrlIner, m.TFrlIner) = (ff.RFrlIner, ff.TFrlIner);
+        let r = &mut t.rfurl;
+        (r.RFrlMod, r.RFrlSpr, r.RFrlDmp, r.RFrlCDmp) = (ff.RFrlMod, ff.RFrlSpr, ff.RFrlDmp, ff.RFrlCDmp);
+        (r.RFrlUSSP, r.RFrlDSSP, r.RFrlUSSpr, r.RFrlDSSpr) = (ff.RFrlUSSP, ff.RFrlDSSP, ff.RFrlUSSpr, ff.RFrlDSSpr);
+        (r.RFrlUSDP, r.RFrlDSDP, r.RFrlUSDmp, r.RFrlDSDmp) = (ff.RFrlUSDP, ff.RFrlDSDP, ff.RFrlUSDmp, ff.RFrlDSDmp);
+        let tf = &mut t.tfurl;
+        (tf.TFrlMod, tf.TFrlSpr, tf.TFrlDmp, tf.TFrlCDmp) = (ff.TFrlMod, ff.TFrlSpr, ff.TFrlDmp, ff.TFrlCDmp);
+        (tf.TFrlUSSP, tf.TFrlDSSP, tf.TFrlUSSpr, tf.TFrlDSSpr) = (ff.TFrlUSSP, ff.TFrlDSSP, ff.TFrlUSSpr, ff.TFrlDSSpr);
+        (tf.TFrlUSDP, tf.TFrlDSDP, tf.TFrlUSDmp, tf.TFrlDSDmp) = (ff.TFrlUSDP, ff.TFrlDSDP, ff.TFrlUSDmp, ff.TFrlDSDmp);
+        let ta = &mut t.tailaero;
+        ta.TFinMod = ff.TFinMod;
+        ta.TFinNFoil = ff.TFinNFoil.max(0) as usize;
+        ta.TFinArea = ff.TFinArea;
+        ta.SubAxInd = ff.SubAxInd;
+    }
+    Ok(())
+}
+
+/// GetTower: the tower file's damping, tuners and mode shapes.
+fn tower_file(t: &mut Turbine, tower: &TowerFile) {
+    // tower file
+    let tw = &mut t.tower;
+    tw.TwrFADmp = tower.TwrFADmp;
+    tw.TwrSSDmp = tower.TwrSSDmp;
+    tw.FAStTunr = tower.FAStTunr;
+    tw.SSStTunr = tower.SSStTunr;
+    t.modes.TwFAM1Sh = tower.TwFAM1Sh;
+    t.modes.TwFAM2Sh = tower.TwFAM2Sh;
+    t.modes.TwSSM1Sh = tower.TwSSM1Sh;
+    t.modes.TwSSM2Sh = tower.TwSSM2Sh;
+    t.modes.CalcTMode = tower.CalcTMode.unwrap_or(false);
+}
+
+/// GetBladeStrucProp: the blade files' damping, tuner and mode shapes (one file per blade).
+fn blade_files(t: &mut Turbine, p: &PrimaryFile, blades: &[&BladeFile]) -> crate::Result<()> {
+    let nb = p.NumBl;
+    // blade files
+    if blades.len() != nb {
+        return Err(Error::Unsupported(format!("{} blade files for NumBl = {nb}", blades.len())));
+    }
+    let b = &mut t.blades;
+    b.BldFDamp = blades.iter().map(|f| f.BldFlDmp).collect();
+    b.BldEDamp = blades.iter().map(|f| f.BldEdDmp).collect();
+    b.FStTunr = blades.iter().map(|f| f.FlStTunr).collect();
+    t.modes.BldFl1Sh = blades.iter().map(|f| f.BldFl1Sh).collect();
+    t.modes.BldFl2Sh = blades.iter().map(|f| f.BldFl2Sh).collect();
+    t.modes.BldEdgSh = blades.iter().map(|f| f.BldEdgSh).collect();
+    t.modes.CalcBModes = blades.iter().map(|f| f.CalcBMode.unwrap_or(false)).collect();
+    Ok(())
+}
+
+/// CurveFAST's blade-file extensions, checked against AeroDyn's nodes (Larwood 2009, table
+/// 2.1); TorsDOF needs them on every blade.
+fn curve_extensions(t: &mut Turbine, p: &PrimaryFile, blades: &[&BladeFile], aero: &AeroNodes) -> crate::Result<()> {
+    let nb = p.NumBl;
+    // CurveFAST blade-file extensions, checked against AeroDyn's nodes (table 2.1)
+    t.blades.CurveExt = super::curve::read_extensions(blades, &aero.RElm, p.TipRad)?;
+    if p.TorsDOF {
+        if let Some(k) = (0..nb).find(|&k| t.blades.CurveExt.get(k).is_none_or(|e| e.is_none())) {
+            return Err(Error::Input(crate::error::InputError {
+                file: p.path.clone(),
+                line: p.lines.get("TorsDOF"),
+                variable: "TorsDOF".into(),
+                message: format!(
+                    "= True needs the torsion mode of a CurveFAST blade file (section BLADE TORSION \
+                     AND FINITE-ELEMENT MODE SHAPES, written by curvefem), but blade {}'s file {} has none",
+                    k + 1,
+                    blades[k].path.display()
+                ),
+            }));
+        }
+    }
+    Ok(())
 }

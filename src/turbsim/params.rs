@@ -161,219 +161,23 @@ impl Params {
     /// Validates the input as TurbSim's `ReadInputFile`/`TS_ValidateInput` do and derives the
     /// run parameters. Features not ported are refused naming their line.
     pub fn from_input(inp: &TurbSimInput) -> Result<Params, InputError> {
-        let e = |v: &str, m: &str| inp.error(v, m.to_string());
-        let (mut model, model_name) = match inp.TurbModel.as_str() {
-            "IECKAI" => (SpecModel::IecKai, "IEC Kaimal"),
-            "IECVKM" => (SpecModel::IecVkm, "IEC von Karman"),
-            "NONE" => (SpecModel::None, "Steady wind components"),
-            "SMOOTH" | "WF_UPW" | "WF_07D" | "WF_14D" | "NWTCUP" | "GP_LLJ" | "TIDAL" | "RIVER" | "API" | "MODVKM"
-            | "USRVKM" | "USRINP" | "TIMESR" => {
-                return Err(unsupported(inp, "TurbModel", &format!("spectral model \"{}\"", inp.TurbModel)))
-            }
-            other => return Err(inp.error("TurbModel", format!("unknown turbulence model \"{other}\" (TurbSim's are IECKAI, IECVKM, GP_LLJ, NWTCUP, SMOOTH, WF_UPW, WF_07D, WF_14D, TIDAL, RIVER, API, USRINP, TIMESR, NONE)"))),
-        };
+        let (mut model, model_name) = spectral_model(inp)?;
         let is_iec = model != SpecModel::None;
-        for (v, on, what) in [
-            ("WrACT", inp.WrACT, "coherent turbulence (.cts) output"),
-            ("WrADTWR", inp.WrADTWR, "tower (.twr) output"),
-            ("WrBHHTP", inp.WrBHHTP, "binary hub-height turbulence parameters (.bin)"),
-            ("WrFHHTP", inp.WrFHHTP, "formatted hub-height turbulence parameters (.dat)"),
-        ] {
-            if on {
-                return Err(inp.error(v, format!("{what} is not supported by this generator; set {v} to False")));
-            }
-        }
-        if !(0..=2).contains(&inp.ScaleIEC) {
-            return Err(e("ScaleIEC", "must be 0, 1, or 2"));
-        }
-        if inp.NumGrid_Z < 2 {
-            return Err(e("NumGrid_Z", "the matrix must be >= 2x2"));
-        }
-        if inp.NumGrid_Y < 2 {
-            return Err(e("NumGrid_Y", "the matrix must be >= 2x2"));
-        }
-        if inp.NumGrid_Z * inp.NumGrid_Y > 250_000 {
-            return Err(e("NumGrid_Y", "more than 250000 grid points"));
-        }
-        if !(inp.TimeStep > 0.0) {
-            return Err(e("TimeStep", "the time step must be greater than zero"));
-        }
-        if !(inp.AnalysisTime > 0.0) {
-            return Err(e("AnalysisTime", "the analysis time must be greater than zero"));
-        }
-        if inp.AnalysisTime / inp.TimeStep > 5.0e7 {
-            return Err(e("AnalysisTime", "more than 5e7 time steps"));
-        }
-        if let Some(u) = inp.UsableTime {
-            if !(u > 0.0) {
-                return Err(e("UsableTime", "the usable output time must be a number greater than zero or the string \"ALL\""));
-            }
-        }
-        if !(inp.HubHt > 0.0) {
-            return Err(e("HubHt", "the hub height must be greater than zero"));
-        }
-        if 0.5 * inp.GridHeight > inp.HubHt {
-            return Err(e("GridHeight", "the hub must be higher than half of the grid height"));
-        }
-        if !(inp.GridWidth > 0.0) {
-            return Err(e("GridWidth", "the grid width must be greater than zero"));
-        }
-        if !(inp.GridHeight > 0.0) {
-            return Err(e("GridHeight", "the grid height must be greater than zero"));
-        }
-        if inp.VFlowAng.abs() > 45.0 {
-            return Err(e("VFlowAng", "the vertical flow angle must not exceed +/- 45 degrees"));
-        }
+        check_outputs_and_grid(inp)?;
         let rotor_diameter = inp.GridWidth.min(inp.GridHeight);
-
-        // IECstandard (ProcessLine_IECstandard)
-        let (iec_standard, iec_edition, iec_edition_str) = if is_iec {
-            let s = inp.IECstandard.as_str();
-            let msg = "must be \"1\", \"2\", or \"3\" with an optional IEC 61400-1 edition number (\"1-ED2\"); the edition must be 2 or 3";
-            let (std_s, ed) = match s.find("-ED") {
-                Some(k) => {
-                    let ed: i64 = s[k + 3..].trim().parse().map_err(|_| e("IECstandard", msg))?;
-                    if !(1..=3).contains(&ed) {
-                        return Err(e("IECstandard", msg));
-                    }
-                    (&s[..k], Some(ed))
-                }
-                None => (s, None),
-            };
-            let std: i64 = std_s.trim().parse().map_err(|_| e("IECstandard", msg))?;
-            match (std, ed) {
-                (1, None) => (1, if model == SpecModel::IecVkm { 2 } else { 3 }, ""),
-                (1, Some(ed)) if ed >= 2 => (1, ed, ""),
-                (2, None) => (2, 2, "IEC 61400-2 Ed. 2: 2005"),
-                (3, None) if model == SpecModel::IecKai => (3, 3, "IEC 61400-3 Ed. 1: 2006"),
-                (3, None) => return Err(e("IECstandard", "the Kaimal model (IECKAI) is the only turbulence model valid for the 61400-3 standard")),
-                _ => return Err(e("IECstandard", msg)),
-            }
-        } else {
-            (0, 0, "")
-        };
-        let iec_edition_str = if iec_standard == 1 {
-            ["IEC 61400-1 Ed. 1: 1993", "IEC 61400-1 Ed. 2: 1999", "IEC 61400-1 Ed. 3: 2005"][iec_edition as usize - 1]
-        } else {
-            iec_edition_str
-        };
-
-        // IECturbc (ProcessLine_IECturbc)
-        let (turbc, per_turb_int) = if is_iec {
-            let t = inp.IECturbc.trim();
-            if let Some(v) = crate::input::grammar::parse_real(t) {
-                (None, v)
-            } else {
-                let c = match t {
-                    "A" => 'A',
-                    "B" | "C" if iec_standard == 2 => {
-                        return Err(e("IECturbc", "the IEC 61400-2 turbulence characteristic must be either \"A\" or a real number"))
-                    }
-                    "B" => 'B',
-                    "C" if iec_edition < 3 => {
-                        return Err(inp.error("IECturbc", format!("the turbulence characteristic for {iec_edition_str} must be either \"A\", \"B\", or a real number")))
-                    }
-                    "C" => 'C',
-                    _ => return Err(e("IECturbc", "the IEC turbulence characteristic must be either \"A\", \"B\", \"C\", or a real number")),
-                };
-                (Some(c), 0.0)
-            }
-        } else {
-            (None, 0.0)
-        };
+        let (iec_standard, iec_edition, iec_edition_str) = iec_standard(inp, model, is_iec)?;
+        let (turbc, per_turb_int) = iec_turbc(inp, is_iec, iec_standard, iec_edition, iec_edition_str)?;
         if turbc.is_none() && is_iec && per_turb_int == 0.0 {
             model = SpecModel::None;
         }
-
-        // IEC_WindType (ProcessLine_IEC_WindType)
-        let (wind_type, vref) = if is_iec {
-            let mut w = inp.IEC_WindType.trim();
-            let vref = match w.chars().next() {
-                Some('1') => Some(50.0),
-                Some('2') => Some(42.5),
-                Some('3') => Some(37.5),
-                _ => None,
-            };
-            if vref.is_some() {
-                w = &w[1..];
-            }
-            let wt = match w {
-                "NTM" => WindType::Ntm,
-                "ETM" => WindType::Etm,
-                "EWM1" => WindType::Ewm1,
-                "EWM50" => WindType::Ewm50,
-                _ => return Err(e("IEC_WindType", "valid entries are \"NTM\", \"xETM\", \"xEWM1\", or \"xEWM50\", where x is the wind turbine class (1, 2, or 3)")),
-            };
-            if wt != WindType::Ntm {
-                if iec_edition != 3 || iec_standard == 2 {
-                    return Err(e("IEC_WindType", "the extreme turbulence and extreme wind speed models are available with the IEC 61400-1 Ed. 3 or 61400-3 scaling only"));
-                }
-                if vref.is_none() {
-                    return Err(e("IEC_WindType", "a wind turbine class (1, 2, or 3) must be specified with the extreme turbulence and extreme wind types (i.e. \"1ETM\")"));
-                }
-                if turbc.is_none() {
-                    return Err(e("IEC_WindType", "when the turbulence intensity is entered as a percent, the IEC wind type must be \"NTM\""));
-                }
-            }
-            (wt, if wt == WindType::Ntm { None } else { vref })
-        } else {
-            (WindType::Ntm, None)
-        };
+        let (wind_type, vref) = iec_wind_type(inp, is_iec, iec_standard, iec_edition, turbc)?;
         let etmc = inp.ETMc.unwrap_or(2.0);
         if wind_type == WindType::Etm && etmc <= 0.0 {
-            return Err(e("ETMc", "the ETM \"c\" parameter must be a positive number"));
+            return Err(inp.error("ETMc", "the ETM \"c\" parameter must be a positive number".to_string()));
         }
         let ewm = matches!(wind_type, WindType::Ewm1 | WindType::Ewm50);
-
-        let profile = match inp.WindProfileType.as_deref() {
-            None => {
-                if is_iec || model == SpecModel::None {
-                    Profile::Iec
-                } else {
-                    Profile::PowerLaw
-                }
-            }
-            Some("IEC") => Profile::Iec,
-            Some("PL") => Profile::PowerLaw,
-            Some("LOG") => {
-                if wind_type != WindType::Ntm {
-                    return Err(e("WindProfileType", "the IEC turbulence type must be NTM for the logarithmic wind profile"));
-                }
-                Profile::Log
-            }
-            Some(p @ ("JET" | "H2L" | "USR" | "TS" | "API")) => {
-                return Err(unsupported(inp, "WindProfileType", &format!("wind profile \"{p}\"")))
-            }
-            Some(p) => return Err(inp.error("WindProfileType", format!("the wind profile type must be \"JET\", \"LOG\", \"PL\", \"IEC\", \"USR\", \"H2L\", \"TS\", \"API\" or default, found \"{p}\""))),
-        };
-        let (ref_ht, uref) = if ewm {
-            (inp.HubHt, vref.unwrap_or(0.0))
-        } else {
-            let u = inp.URef.ok_or_else(|| e("URef", "URef can be \"default\" for only the \"JET\" WindProfileType"))?;
-            (inp.RefHt, u)
-        };
-        if !(ref_ht > 0.0) {
-            return Err(e("RefHt", "the reference height must be greater than zero"));
-        }
-        if !(uref > 0.0) {
-            return Err(e("URef", "the reference wind speed must be greater than zero"));
-        }
-        let pl_exp = match inp.PLExp {
-            Some(p) if matches!(profile, Profile::PowerLaw | Profile::Iec) && !ewm => p,
-            _ => {
-                if ewm {
-                    0.11
-                } else if iec_standard == 3 {
-                    0.14
-                } else {
-                    0.2
-                }
-            }
-        };
-        let z0 = inp.Z0.unwrap_or(0.03);
-        if !(z0 > 0.0) {
-            return Err(e("Z0", "the surface roughness length must be a positive number or \"default\""));
-        }
+        let profile = wind_profile(inp, is_iec, model, wind_type)?;
+        let (ref_ht, uref, pl_exp, z0) = reference_wind(inp, profile, ewm, vref, iec_standard)?;
 
         let mut p = Params {
             model,
@@ -444,6 +248,15 @@ impl Params {
         if is_iec {
             p.iec_scaling(inp)?;
         }
+        p.coherence(inp)?;
+        p.grid = Grid::new(inp, p.uhub, rotor_diameter)?;
+        Ok(p)
+    }
+
+    /// TurbSim's ReadInputFile: the coherence models (SCMod) and decrements (InCDec) of the
+    /// file, over the defaults (IEC for u, none for v and w).
+    fn coherence(&mut self, inp: &TurbSimInput) -> Result<(), InputError> {
+        let p = self;
         // Spatial coherence: IEC for u, none for v and w unless the file says otherwise.
         p.scmod = if p.model == SpecModel::None { [CohMod::None; 3] } else { [CohMod::Iec, CohMod::None, CohMod::None] };
         for k in 0..3 {
@@ -464,8 +277,7 @@ impl Params {
                 p.incohb[k] = b;
             }
         }
-        p.grid = Grid::new(inp, p.uhub, rotor_diameter)?;
-        Ok(p)
+        Ok(())
     }
 
     /// `CalcIECScalingParams`.
@@ -568,6 +380,260 @@ impl Params {
     pub fn mean_profile(&self) -> Vec<f64> {
         self.grid.z.iter().map(|&z| self.velocity(z, self.uhub, self.hub_ht)).collect()
     }
+}
+
+/// TurbSim's ReadInputFile: TurbModel (the spectral models ported, others refused by name).
+fn spectral_model(inp: &TurbSimInput) -> Result<(SpecModel, &'static str), InputError> {
+    Ok(match inp.TurbModel.as_str() {
+        "IECKAI" => (SpecModel::IecKai, "IEC Kaimal"),
+        "IECVKM" => (SpecModel::IecVkm, "IEC von Karman"),
+        "NONE" => (SpecModel::None, "Steady wind components"),
+        "SMOOTH" | "WF_UPW" | "WF_07D" | "WF_14D" | "NWTCUP" | "GP_LLJ" | "TIDAL" | "RIVER" | "API" | "MODVKM"
+        | "USRVKM" | "USRINP" | "TIMESR" => {
+            return Err(unsupported(inp, "TurbModel", &format!("spectral model \"{}\"", inp.TurbModel)))
+        }
+        other => return Err(inp.error("TurbModel", format!("unknown turbulence model \"{other}\" (TurbSim's are IECKAI, IECVKM, GP_LLJ, NWTCUP, SMOOTH, WF_UPW, WF_07D, WF_14D, TIDAL, RIVER, API, USRINP, TIMESR, NONE)"))),
+    })
+}
+
+/// TS_ValidateInput: the output switches not ported, and the grid, time and flow-angle checks.
+fn check_outputs_and_grid(inp: &TurbSimInput) -> Result<(), InputError> {
+    let e = |v: &str, m: &str| inp.error(v, m.to_string());
+    for (v, on, what) in [
+        ("WrACT", inp.WrACT, "coherent turbulence (.cts) output"),
+        ("WrADTWR", inp.WrADTWR, "tower (.twr) output"),
+        ("WrBHHTP", inp.WrBHHTP, "binary hub-height turbulence parameters (.bin)"),
+        ("WrFHHTP", inp.WrFHHTP, "formatted hub-height turbulence parameters (.dat)"),
+    ] {
+        if on {
+            return Err(inp.error(v, format!("{what} is not supported by this generator; set {v} to False")));
+        }
+    }
+    if !(0..=2).contains(&inp.ScaleIEC) {
+        return Err(e("ScaleIEC", "must be 0, 1, or 2"));
+    }
+    if inp.NumGrid_Z < 2 {
+        return Err(e("NumGrid_Z", "the matrix must be >= 2x2"));
+    }
+    if inp.NumGrid_Y < 2 {
+        return Err(e("NumGrid_Y", "the matrix must be >= 2x2"));
+    }
+    if inp.NumGrid_Z * inp.NumGrid_Y > 250_000 {
+        return Err(e("NumGrid_Y", "more than 250000 grid points"));
+    }
+    if !(inp.TimeStep > 0.0) {
+        return Err(e("TimeStep", "the time step must be greater than zero"));
+    }
+    if !(inp.AnalysisTime > 0.0) {
+        return Err(e("AnalysisTime", "the analysis time must be greater than zero"));
+    }
+    if inp.AnalysisTime / inp.TimeStep > 5.0e7 {
+        return Err(e("AnalysisTime", "more than 5e7 time steps"));
+    }
+    if let Some(u) = inp.UsableTime {
+        if !(u > 0.0) {
+            return Err(e("UsableTime", "the usable output time must be a number greater than zero or the string \"ALL\""));
+        }
+    }
+    if !(inp.HubHt > 0.0) {
+        return Err(e("HubHt", "the hub height must be greater than zero"));
+    }
+    if 0.5 * inp.GridHeight > inp.HubHt {
+        return Err(e("GridHeight", "the hub must be higher than half of the grid height"));
+    }
+    if !(inp.GridWidth > 0.0) {
+        return Err(e("GridWidth", "the grid width must be greater than zero"));
+    }
+    if !(inp.GridHeight > 0.0) {
+        return Err(e("GridHeight", "the grid height must be greater than zero"));
+    }
+    if inp.VFlowAng.abs() > 45.0 {
+        return Err(e("VFlowAng", "the vertical flow angle must not exceed +/- 45 degrees"));
+    }
+    Ok(())
+}
+
+/// ProcessLine_IECstandard: the IEC standard, its edition and the edition's name.
+fn iec_standard(inp: &TurbSimInput, model: SpecModel, is_iec: bool) -> Result<(i64, i64, &'static str), InputError> {
+    let e = |v: &str, m: &str| inp.error(v, m.to_string());
+    let (iec_standard, iec_edition, iec_edition_str) = if is_iec {
+        let s = inp.IECstandard.as_str();
+        let msg = "must be \"1\", \"2\", or \"3\" with an optional IEC 61400-1 edition number (\"1-ED2\"); the edition must be 2 or 3";
+        let (std_s, ed) = match s.find("-ED") {
+            Some(k) => {
+                let ed: i64 = s[k + 3..].trim().parse().map_err(|_| e("IECstandard", msg))?;
+                if !(1..=3).contains(&ed) {
+                    return Err(e("IECstandard", msg));
+                }
+                (&s[..k], Some(ed))
+            }
+            None => (s, None),
+        };
+        let std: i64 = std_s.trim().parse().map_err(|_| e("IECstandard", msg))?;
+        match (std, ed) {
+            (1, None) => (1, if model == SpecModel::IecVkm { 2 } else { 3 }, ""),
+            (1, Some(ed)) if ed >= 2 => (1, ed, ""),
+            (2, None) => (2, 2, "IEC 61400-2 Ed. 2: 2005"),
+            (3, None) if model == SpecModel::IecKai => (3, 3, "IEC 61400-3 Ed. 1: 2006"),
+            (3, None) => return Err(e("IECstandard", "the Kaimal model (IECKAI) is the only turbulence model valid for the 61400-3 standard")),
+            _ => return Err(e("IECstandard", msg)),
+        }
+    } else {
+        (0, 0, "")
+    };
+    let iec_edition_str = if iec_standard == 1 {
+        ["IEC 61400-1 Ed. 1: 1993", "IEC 61400-1 Ed. 2: 1999", "IEC 61400-1 Ed. 3: 2005"][iec_edition as usize - 1]
+    } else {
+        iec_edition_str
+    };
+    Ok((iec_standard, iec_edition, iec_edition_str))
+}
+
+/// ProcessLine_IECturbc: the turbulence characteristic (A, B, C) or a percent intensity.
+fn iec_turbc(
+    inp: &TurbSimInput,
+    is_iec: bool,
+    iec_standard: i64,
+    iec_edition: i64,
+    iec_edition_str: &str,
+) -> Result<(Option<char>, f64), InputError> {
+    let e = |v: &str, m: &str| inp.error(v, m.to_string());
+    let v = if is_iec {
+        let t = inp.IECturbc.trim();
+        if let Some(v) = crate::input::grammar::parse_real(t) {
+            (None, v)
+        } else {
+            let c = match t {
+                "A" => 'A',
+                "B" | "C" if iec_standard == 2 => {
+                    return Err(e("IECturbc", "the IEC 61400-2 turbulence characteristic must be either \"A\" or a real number"))
+                }
+                "B" => 'B',
+                "C" if iec_edition < 3 => {
+                    return Err(inp.error("IECturbc", format!("the turbulence characteristic for {iec_edition_str} must be either \"A\", \"B\", or a real number")))
+                }
+                "C" => 'C',
+                _ => return Err(e("IECturbc", "the IEC turbulence characteristic must be either \"A\", \"B\", \"C\", or a real number")),
+            };
+            (Some(c), 0.0)
+        }
+    } else {
+        (None, 0.0)
+    };
+    Ok(v)
+}
+
+/// ProcessLine_IEC_WindType: NTM, ETM, EWM1, EWM50 with the turbine class's reference speed.
+fn iec_wind_type(
+    inp: &TurbSimInput,
+    is_iec: bool,
+    iec_standard: i64,
+    iec_edition: i64,
+    turbc: Option<char>,
+) -> Result<(WindType, Option<f64>), InputError> {
+    let e = |v: &str, m: &str| inp.error(v, m.to_string());
+    let v = if is_iec {
+        let mut w = inp.IEC_WindType.trim();
+        let vref = match w.chars().next() {
+            Some('1') => Some(50.0),
+            Some('2') => Some(42.5),
+            Some('3') => Some(37.5),
+            _ => None,
+        };
+        if vref.is_some() {
+            w = &w[1..];
+        }
+        let wt = match w {
+            "NTM" => WindType::Ntm,
+            "ETM" => WindType::Etm,
+            "EWM1" => WindType::Ewm1,
+            "EWM50" => WindType::Ewm50,
+            _ => return Err(e("IEC_WindType", "valid entries are \"NTM\", \"xETM\", \"xEWM1\", or \"xEWM50\", where x is the wind turbine class (1, 2, or 3)")),
+        };
+        if wt != WindType::Ntm {
+            if iec_edition != 3 || iec_standard == 2 {
+                return Err(e("IEC_WindType", "the extreme turbulence and extreme wind speed models are available with the IEC 61400-1 Ed. 3 or 61400-3 scaling only"));
+            }
+            if vref.is_none() {
+                return Err(e("IEC_WindType", "a wind turbine class (1, 2, or 3) must be specified with the extreme turbulence and extreme wind types (i.e. \"1ETM\")"));
+            }
+            if turbc.is_none() {
+                return Err(e("IEC_WindType", "when the turbulence intensity is entered as a percent, the IEC wind type must be \"NTM\""));
+            }
+        }
+        (wt, if wt == WindType::Ntm { None } else { vref })
+    } else {
+        (WindType::Ntm, None)
+    };
+    Ok(v)
+}
+
+/// TS_ValidateInput: WindProfileType (the default by model; LOG needs NTM).
+fn wind_profile(inp: &TurbSimInput, is_iec: bool, model: SpecModel, wind_type: WindType) -> Result<Profile, InputError> {
+    let e = |v: &str, m: &str| inp.error(v, m.to_string());
+    let v = match inp.WindProfileType.as_deref() {
+        None => {
+            if is_iec || model == SpecModel::None {
+                Profile::Iec
+            } else {
+                Profile::PowerLaw
+            }
+        }
+        Some("IEC") => Profile::Iec,
+        Some("PL") => Profile::PowerLaw,
+        Some("LOG") => {
+            if wind_type != WindType::Ntm {
+                return Err(e("WindProfileType", "the IEC turbulence type must be NTM for the logarithmic wind profile"));
+            }
+            Profile::Log
+        }
+        Some(p @ ("JET" | "H2L" | "USR" | "TS" | "API")) => {
+            return Err(unsupported(inp, "WindProfileType", &format!("wind profile \"{p}\"")))
+        }
+        Some(p) => return Err(inp.error("WindProfileType", format!("the wind profile type must be \"JET\", \"LOG\", \"PL\", \"IEC\", \"USR\", \"H2L\", \"TS\", \"API\" or default, found \"{p}\""))),
+    };
+    Ok(v)
+}
+
+/// TS_ValidateInput: the reference height and speed (the hub and Vref under EWM), the
+/// power-law exponent and the surface roughness, with their defaults.
+fn reference_wind(
+    inp: &TurbSimInput,
+    profile: Profile,
+    ewm: bool,
+    vref: Option<f64>,
+    iec_standard: i64,
+) -> Result<(f64, f64, f64, f64), InputError> {
+    let e = |v: &str, m: &str| inp.error(v, m.to_string());
+    let (ref_ht, uref) = if ewm {
+        (inp.HubHt, vref.unwrap_or(0.0))
+    } else {
+        let u = inp.URef.ok_or_else(|| e("URef", "URef can be \"default\" for only the \"JET\" WindProfileType"))?;
+        (inp.RefHt, u)
+    };
+    if !(ref_ht > 0.0) {
+        return Err(e("RefHt", "the reference height must be greater than zero"));
+    }
+    if !(uref > 0.0) {
+        return Err(e("URef", "the reference wind speed must be greater than zero"));
+    }
+    let pl_exp = match inp.PLExp {
+        Some(p) if matches!(profile, Profile::PowerLaw | Profile::Iec) && !ewm => p,
+        _ => {
+            if ewm {
+                0.11
+            } else if iec_standard == 3 {
+                0.14
+            } else {
+                0.2
+            }
+        }
+    };
+    let z0 = inp.Z0.unwrap_or(0.03);
+    if !(z0 > 0.0) {
+        return Err(e("Z0", "the surface roughness length must be a positive number or \"default\""));
+    }
+    Ok((ref_ht, uref, pl_exp, z0))
 }
 
 impl Grid {
