@@ -5,7 +5,6 @@
 //! computed by the constructors here, with the same formulas.
 #![allow(non_snake_case)]
 
-use std::f64::consts::PI;
 
 pub use crate::consts::{D2R, R2D, RPM2RPS, RPS2RPM};
 
@@ -145,7 +144,33 @@ pub struct TheveninGen {
 }
 
 impl TheveninGen {
-    /// From the deck values, as FAST_IO.f90.
+    /// The generator of the validated model, whose constants `model::build` derived once
+    /// ([`crate::model::params::DriveTrain::derive_thevenin`]).
+    pub fn from_drivetrain(d: &crate::model::params::DriveTrain) -> Self {
+        TheveninGen {
+            TEC_Freq: d.TEC_Freq,
+            TEC_NPol: d.TEC_NPol,
+            TEC_SRes: d.TEC_SRes,
+            TEC_RRes: d.TEC_RRes,
+            TEC_VLL: d.TEC_VLL,
+            TEC_SLR: d.TEC_SLR,
+            TEC_RLR: d.TEC_RLR,
+            TEC_MR: d.TEC_MR,
+            TEC_Re1: d.TEC_Re1,
+            TEC_Xe1: d.TEC_Xe1,
+            TEC_V1a: d.TEC_V1a,
+            TEC_SySp: d.TEC_SySp,
+            TEC_K1: d.TEC_K1,
+            TEC_K2: d.TEC_K2,
+            TEC_A0: d.TEC_A0,
+            TEC_C0: d.TEC_C0,
+            TEC_C1: d.TEC_C1,
+            TEC_C2: d.TEC_C2,
+        }
+    }
+
+    /// From the deck values (tests, drivers without a turbine): the model's derivation
+    /// (FAST_IO.f90 SetParameters) on a drivetrain holding them.
     #[allow(clippy::too_many_arguments)]
     pub fn from_deck(
         TEC_Freq: f64,
@@ -157,14 +182,7 @@ impl TheveninGen {
         TEC_RLR: f64,
         TEC_MR: f64,
     ) -> Self {
-        let com = TEC_SRes * TEC_SRes + (TEC_SLR + TEC_MR).powi(2);
-        let TEC_Re1 = TEC_SRes * TEC_MR * TEC_MR / com;
-        let TEC_Xe1 = TEC_MR * (TEC_SRes * TEC_SRes + TEC_SLR * (TEC_SLR + TEC_MR)) / com;
-        let TEC_V1a = TEC_MR * TEC_VLL / (3.0 * com).sqrt();
-        let TEC_SySp = 4.0 * PI * TEC_Freq / TEC_NPol as f64;
-        let TEC_K1 = (TEC_Xe1 + TEC_RLR).powi(2);
-        let TEC_K2 = TEC_MR * TEC_MR / com;
-        TheveninGen {
+        let mut d = crate::model::params::DriveTrain {
             TEC_Freq,
             TEC_NPol,
             TEC_SRes,
@@ -173,17 +191,10 @@ impl TheveninGen {
             TEC_SLR,
             TEC_RLR,
             TEC_MR,
-            TEC_Re1,
-            TEC_Xe1,
-            TEC_V1a,
-            TEC_SySp,
-            TEC_K1,
-            TEC_K2,
-            TEC_A0: TEC_RRes * TEC_K2 / TEC_SySp,
-            TEC_C0: TEC_RRes * TEC_RRes,
-            TEC_C1: -2.0 * TEC_Re1 * TEC_RRes,
-            TEC_C2: TEC_Re1 * TEC_Re1 + TEC_K1,
-        }
+            ..Default::default()
+        };
+        d.derive_thevenin();
+        TheveninGen::from_drivetrain(&d)
     }
 }
 
@@ -427,9 +438,7 @@ impl ServoParams {
             if t.drivetrain.TEC_Freq <= 0.0 || t.drivetrain.TEC_RRes <= 0.0 || t.drivetrain.TEC_MR <= 0.0 {
                 return bad("TEC_Freq", "TEC_Freq, TEC_RRes and TEC_MR must be greater than zero".into());
             }
-            Some(TheveninGen::from_deck(
-                t.drivetrain.TEC_Freq, t.drivetrain.TEC_NPol, t.drivetrain.TEC_SRes, t.drivetrain.TEC_RRes, t.drivetrain.TEC_VLL, t.drivetrain.TEC_SLR, t.drivetrain.TEC_RLR, t.drivetrain.TEC_MR,
-            ))
+            Some(TheveninGen::from_drivetrain(&t.drivetrain))
         } else {
             None
         };

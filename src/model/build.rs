@@ -309,18 +309,7 @@ impl Turbine {
             d.SIG_POTq = d.SIG_RtTq * d.SIG_PORt;
             d.SIG_Slop = d.SIG_RtTq / (d.SIG_RtSp - d.SIG_SySp);
         } else if tc.GenModel == 2 {
-            let d = &mut self.drivetrain;
-            let den = d.TEC_SRes.powi(2) + (d.TEC_SLR + d.TEC_MR).powi(2);
-            d.TEC_Re1 = d.TEC_SRes * d.TEC_MR.powi(2) / den;
-            d.TEC_Xe1 = d.TEC_MR * (d.TEC_SRes.powi(2) + d.TEC_SLR * (d.TEC_SLR + d.TEC_MR)) / den;
-            d.TEC_V1a = d.TEC_MR * d.TEC_VLL / (3.0 * den).sqrt();
-            d.TEC_SySp = 4.0 * PI * d.TEC_Freq / d.TEC_NPol as f64;
-            d.TEC_K1 = (d.TEC_Xe1 + d.TEC_RLR).powi(2);
-            d.TEC_K2 = d.TEC_MR.powi(2) / den;
-            d.TEC_A0 = d.TEC_RRes * d.TEC_K2 / d.TEC_SySp;
-            d.TEC_C0 = d.TEC_RRes.powi(2);
-            d.TEC_C1 = -2.0 * d.TEC_Re1 * d.TEC_RRes;
-            d.TEC_C2 = d.TEC_Re1.powi(2) + d.TEC_K1;
+            self.drivetrain.derive_thevenin();
         }
 
         if nb == 2 {
@@ -391,4 +380,25 @@ pub fn vs_constants(VS_RtGnSp: f64, VS_RtTq: f64, VS_Rgn2K: f64, VS_SlPc: f64) -
     let slope = VS_RtTq / (VS_RtGnSp - VS_SySp);
     let tr = if VS_Rgn2K.abs() < eps { VS_SySp } else { (slope - (slope * (slope - 4.0 * VS_Rgn2K * VS_SySp)).sqrt()) / (2.0 * VS_Rgn2K) };
     (VS_SySp, slope, tr)
+}
+
+impl super::params::DriveTrain {
+    /// FAST_IO.f90 SetParameters: the Thevenin-equivalent constants of the induction generator
+    /// (GenModel = 2) from the deck's TEC_* values. FAST writes `TEC_SRes*(TEC_MR**2)` for
+    /// TEC_Re1; here it is `(TEC_SRes*TEC_MR)*TEC_MR`, the order the runs held by the byte guard
+    /// were made with: the two roundings differ in the last bit of TEC_Re1 on Test06's values
+    /// (Test02's and Test05's agree).
+    pub fn derive_thevenin(&mut self) {
+        let com = self.TEC_SRes * self.TEC_SRes + (self.TEC_SLR + self.TEC_MR).powi(2);
+        self.TEC_Re1 = self.TEC_SRes * self.TEC_MR * self.TEC_MR / com;
+        self.TEC_Xe1 = self.TEC_MR * (self.TEC_SRes * self.TEC_SRes + self.TEC_SLR * (self.TEC_SLR + self.TEC_MR)) / com;
+        self.TEC_V1a = self.TEC_MR * self.TEC_VLL / (3.0 * com).sqrt();
+        self.TEC_SySp = 4.0 * PI * self.TEC_Freq / self.TEC_NPol as f64;
+        self.TEC_K1 = (self.TEC_Xe1 + self.TEC_RLR).powi(2);
+        self.TEC_K2 = self.TEC_MR * self.TEC_MR / com;
+        self.TEC_A0 = self.TEC_RRes * self.TEC_K2 / self.TEC_SySp;
+        self.TEC_C0 = self.TEC_RRes * self.TEC_RRes;
+        self.TEC_C1 = -2.0 * self.TEC_Re1 * self.TEC_RRes;
+        self.TEC_C2 = self.TEC_Re1 * self.TEC_Re1 + self.TEC_K1;
+    }
 }
