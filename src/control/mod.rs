@@ -371,6 +371,14 @@ impl ServoDyn {
     /// FAST's `Control`: yaw control and the override yaw maneuver, pitch control and the
     /// override pitch maneuvers.
     pub fn control(&mut self, u: &ControlInput<'_>) -> Result<ControlOutput> {
+        let (YawPosCom, YawRateCom, SetYawStates) = self.control_in_place(u)?;
+        Ok(ControlOutput { BlPitch: self.x.BlPitchCom.clone(), YawPosCom, YawRateCom, SetYawStates })
+    }
+
+    /// FAST's `Control` as [`ServoDyn::control`], without allocating (the time loop's call):
+    /// the commanded pitch is left in `self.x.BlPitchCom`; returns `(YawPosCom, YawRateCom,
+    /// SetYawStates)` of [`ControlOutput`].
+    pub fn control_in_place(&mut self, u: &ControlInput<'_>) -> Result<(f64, f64, bool)> {
         let ZTime = u.ZTime;
         let nb = self.p.NumBl;
         let ctx = UserCtx { ZTime, DT: self.p.DT, NumBl: nb, DirRoot: &self.DirRoot };
@@ -444,12 +452,7 @@ impl ServoDyn {
                 x.BlPitchCom[k] = x.BlPitchI[k] + x.BlPitchFrct[k] * (ZTime - pp.TPitManS[k]);
             }
         }
-        Ok(ControlOutput {
-            BlPitch: x.BlPitchCom.clone(),
-            YawPosCom: x.YawPosCom,
-            YawRateCom: x.YawRateCom,
-            SetYawStates: !u.YawDOF,
-        })
+        Ok((x.YawPosCom, x.YawRateCom, !u.YawDOF))
     }
 
     /// Yaw-bearing spring/damper moment of FAST's built-in yaw actuator (RtHS, yaw DOF row):

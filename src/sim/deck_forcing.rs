@@ -159,10 +159,10 @@ impl Forcing for DeckForcing {
             QDT_GeAz: QDT[DOF_GeAz],
             TwrAccel: other.TwrAccel,
         };
-        let o = self.servo.control(&u)?;
-        inputs.BlPitch[..nb].copy_from_slice(&o.BlPitch[..nb]);
-        if o.SetYawStates {
-            if (o.YawPosCom - QT[DOF_Yaw]).abs() > 1e-12 && !self.yaw_warned {
+        let (yaw_pos_com, _, set_yaw_states) = self.servo.control_in_place(&u)?;
+        inputs.BlPitch[..nb].copy_from_slice(&self.servo.x.BlPitchCom[..nb]);
+        if set_yaw_states {
+            if (yaw_pos_com - QT[DOF_Yaw]).abs() > 1e-12 && !self.yaw_warned {
                 self.yaw_warned = true;
                 log::warn!("t = {time:.3} s: commanded yaw motion with the yaw DOF disabled is not applied yet (yaw stays at {:.3} deg)", QT[DOF_Yaw].to_degrees());
             }
