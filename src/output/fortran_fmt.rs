@@ -228,6 +228,7 @@ impl FortranFormat {
                 place(body, self.w, out)
             }
             Edit::E | Edit::D => place(self.exp_form(value, self.k), self.w, out),
+            Edit::ES if self.w > 0 && self.d < 40 && self.e.is_none_or(|e| e < 10) => self.write_es(value, out),
             Edit::ES => place(self.exp_form_es(value), self.w, out),
             Edit::EN => place(self.exp_form_en(value), self.w, out),
             Edit::G => self.write_g(value, out),
@@ -325,6 +326,69 @@ impl FortranFormat {
         let exp = if value == 0.0 { 0 } else { x };
         let Some(exp) = self.exponent(exp) else { return Body::overflow() };
         Body::number(value.is_sign_negative(), digits[..1].to_string(), digits[1..].to_string(), exp, true)
+    }
+
+    /// `ESw.d[Ee]` of a finite value with `w > 0` (FAST's OutFmt, `ES10.3E2`), written as
+    /// [`Self::exp_form_es`] and [`place`] do but without allocating: the digits of the
+    /// correctly rounded `{:.*e}` form in a stack buffer, the field built in another.
+    fn write_es(&self, value: f64, out: &mut String) {
+        let n = self.d + 1;
+        let mut digits = StackText::default();
+        let exp = if value == 0.0 {
+            digits.fill(b'0', n);
+            0
+        } else {
+            let mut sci = StackText::default();
+            // `{:.*e}` of n significant digits: "d.ddde-x"; at most 3 + 40 + 5 bytes.
+            let _ = std::fmt::Write::write_fmt(&mut sci, format_args!("{:.*e}", n - 1, value.abs()));
+            let text = sci.as_bytes();
+            let e_at = text.iter().position(|&b| b == b'e').expect("exponent form");
+            for &b in text[..e_at].iter().filter(|b| b.is_ascii_digit()) {
+                digits.push(b);
+            }
+            std::str::from_utf8(&text[e_at + 1..]).ok().and_then(|t| t.parse::<i32>().ok()).expect("exponent")
+        };
+        let mut field = StackText::default();
+        let digits = digits.as_bytes();
+        if value.is_sign_negative() && digits.iter().any(|&b| b != b'0') {
+            field.push(b'-');
+        }
+        field.push(digits[0]);
+        field.push(b'.');
+        field.extend(&digits[1..]);
+        // The exponent field, as [`Self::exponent`] writes it.
+        let mag = exp.unsigned_abs();
+        let sign = if exp < 0 { b'-' } else { b'+' };
+        let mut mag_text = StackText::default();
+        let _ = std::fmt::Write::write_fmt(&mut mag_text, format_args!("{mag}"));
+        let mag_text = mag_text.as_bytes();
+        match self.e {
+            Some(e) if mag_text.len() <= e => {
+                field.push(b'E');
+                field.push(sign);
+                field.fill(b'0', e - mag_text.len());
+                field.extend(mag_text);
+            }
+            Some(_) => return stars(self.w, out),
+            None if mag <= 99 => {
+                field.push(b'E');
+                field.push(sign);
+                field.fill(b'0', 2 - mag_text.len());
+                field.extend(mag_text);
+            }
+            None if mag <= 999 => {
+                field.push(sign);
+                field.fill(b'0', 3 - mag_text.len());
+                field.extend(mag_text);
+            }
+            None => return stars(self.w, out),
+        }
+        let text = field.as_bytes();
+        if text.len() > self.w {
+            return stars(self.w, out);
+        }
+        out.extend(std::iter::repeat(' ').take(self.w - text.len()));
+        out.push_str(std::str::from_utf8(text).expect("ASCII"));
     }
 
     /// `ENw.d`: exponent a multiple of 3, 1 to 3 digits before the point.
@@ -442,6 +506,46 @@ fn fixed(value: f64, d: usize) -> Body {
     Body::number(value.is_sign_negative(), int_part, frac_part, String::new(), d > 0)
 }
 
+/// ASCII text of at most 64 bytes on the stack (a field being built without allocating).
+struct StackText {
+    buf: [u8; 64],
+    len: usize,
+}
+
+impl Default for StackText {
+    fn default() -> Self {
+        StackText { buf: [0; 64], len: 0 }
+    }
+}
+
+impl StackText {
+    fn push(&mut self, b: u8) {
+        self.buf[self.len] = b;
+        self.len += 1;
+    }
+    fn fill(&mut self, b: u8, n: usize) {
+        self.buf[self.len..self.len + n].fill(b);
+        self.len += n;
+    }
+    fn extend(&mut self, bytes: &[u8]) {
+        self.buf[self.len..self.len + bytes.len()].copy_from_slice(bytes);
+        self.len += bytes.len();
+    }
+    fn as_bytes(&self) -> &[u8] {
+        &self.buf[..self.len]
+    }
+}
+
+impl std::fmt::Write for StackText {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        if self.len + s.len() > self.buf.len() {
+            return Err(std::fmt::Error);
+        }
+        self.extend(s.as_bytes());
+        Ok(())
+    }
+}
+
 /// A field's text before justification.
 struct Body {
     text: String,
@@ -507,6 +611,29 @@ mod tests {
 
     fn f(desc: &str, v: f64) -> String {
         FortranFormat::parse(desc).unwrap().format(v)
+    }
+
+    /// The allocation-free `ES` path writes what the general one (exp_form_es + place) writes.
+    #[test]
+    fn es_fast_path_matches_general_path() {
+        let mut values = vec![0.0, -0.0, 1.0, -1.0, 9.9995, 9.99949999, 0.5, 1e-300, 5e-324, f64::MAX, -f64::MIN_POSITIVE, 1e99, 9.9996e99, 1e100, 1e-99, 1e-100, 123456.789, -0.00012345];
+        let mut x = 0.123_456_789_f64;
+        for i in 0..4000 {
+            // a deterministic spread over magnitudes and signs
+            x = (x * 7.1 + 0.37).fract();
+            let mag = 10f64.powi((i % 41) as i32 - 20) * if i % 3 == 0 { -1.0 } else { 1.0 };
+            values.push(x * mag);
+        }
+        for desc in ["ES10.3E2", "ES12.5", "ES10.3", "ES15.7E3", "ES8.1E1", "ES6.3E2", "ES11.0E2", "ES30.20E4"] {
+            let fmt = FortranFormat::parse(desc).unwrap();
+            for &v in &values {
+                let mut fast = String::new();
+                fmt.write_es(v, &mut fast);
+                let mut general = String::new();
+                place(fmt.exp_form_es(v), fmt.w, &mut general);
+                assert_eq!(fast, general, "{desc} of {v:e}");
+            }
+        }
     }
 
     #[test]

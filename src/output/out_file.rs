@@ -222,7 +222,7 @@ impl<W: RowSink> OutWriter<W> {
         let units = row(secs, &mut columns.iter().map(|c| c.units.as_str()), w.tab);
         w.put_line(&names)?;
         w.put_line(&units)?;
-        w.commit("the header")?;
+        w.commit(|| "the header".to_string())?;
         Ok(w)
     }
 
@@ -235,7 +235,8 @@ impl<W: RowSink> OutWriter<W> {
 
     /// Writes the pending bytes in one `write_all` and flushes; on failure cuts the sink back
     /// to the whole rows before and says what was lost.
-    fn commit(&mut self, what: &str) -> Result<(), Error> {
+    // `what` is built only on failure: a row's commit allocates nothing.
+    fn commit(&mut self, what: impl FnOnce() -> String) -> Result<(), Error> {
         let r = self.out.write_all(&self.bytes).and_then(|_| self.out.flush());
         let n = self.bytes.len() as u64;
         self.bytes.clear();
@@ -250,7 +251,7 @@ impl<W: RowSink> OutWriter<W> {
                     Ok(()) => format!("the {} rows before it are kept whole", self.rows),
                     Err(c) => format!("and the partial row could not be cut off ({c})"),
                 };
-                Err(Error::io(&self.path, std::io::Error::new(e.kind(), format!("writing {what} failed: {e}; {kept}"))))
+                Err(Error::io(&self.path, std::io::Error::new(e.kind(), format!("writing {} failed: {e}; {kept}", what()))))
             }
         }
     }
@@ -281,7 +282,7 @@ impl<W: RowSink> OutWriter<W> {
         }
         self.put_line(&line)?;
         self.line = line;
-        self.commit(&format!("the row at t = {time:.3} s"))?;
+        self.commit(|| format!("the row at t = {time:.3} s"))?;
         self.rows += 1;
         Ok(())
     }
