@@ -213,11 +213,10 @@ fn accelerations(p: &StructParams, r: &RtHS) -> Acc {
         }
         LinAccES[k] = r.blade[k]
             .iter()
-            .enumerate()
-            .map(|(j, n)| {
+            .map(|n| {
                 let mut a = n.LinAccESt;
                 for &i in pse {
-                    a += r.blade_node_partial(k, j, i) * QD2T[i];
+                    a += n.PLinVelES[i][0] * QD2T[i];
                 }
                 a
             })

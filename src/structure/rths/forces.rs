@@ -44,15 +44,15 @@ fn node_partial_loads<const N: usize>((lf, lm, ps, dof, em, r): (&mut PerDof, &m
 /// own F1, F2, E1, T1; 4 the hub's partial angular velocity, FAST's PAngVelEM), and PSE split
 /// into the blade's own modes and the hub DOFs (which move every node rigidly with point Q
 /// and the hub: their node sums follow from mass moments).
-pub(super) struct BladeLists {
+struct BladeLists {
     be_slot: [usize; 4],
     se_slot: [usize; MAXDOF],
     pse_m: DofList,
-    pub(super) pse_h: DofList,
+    pse_h: DofList,
 }
 
 impl BladeLists {
-    pub(super) fn new(di: &DofIndex, k: usize, pse: &[usize], psbe: &[usize]) -> Self {
+    fn new(di: &DofIndex, k: usize, pse: &[usize], psbe: &[usize]) -> Self {
         let slot = |i: usize| {
             if i == di.DOF_BF[k][0] {
                 0
@@ -88,19 +88,11 @@ impl BladeLists {
     /// (own modes, hub DOFs) of `pse`; all of `pse` node by node when fewer than three hub
     /// DOFs are live (the mass moments cost about two DOFs' worth of node work).
     fn split<'a>(&'a self, pse: &'a [usize]) -> (&'a [usize], &'a [usize]) {
-        if self.sums_hub_dofs() {
+        if self.pse_h.n >= 3 {
             (self.pse_m.as_slice(), self.pse_h.as_slice())
         } else {
             (pse, &self.pse_h.v[..0])
         }
-    }
-}
-
-impl BladeLists {
-    /// True when the node sums of the hub DOFs come from the mass moments (three or more hub
-    /// DOFs), so that the nodes' own partial velocities for them are not read here.
-    pub(super) fn sums_hub_dofs(&self) -> bool {
-        self.pse_h.n >= 3
     }
 }
 

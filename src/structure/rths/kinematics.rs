@@ -387,18 +387,6 @@ impl RtHS {
             let dof4 = [f1, f2, e1, di.DOF_BT[k]];
             let q4 = [qf1, qf2, qe1, QT[dof4[3]]];
             let v4 = [vf1, vf2, ve1, QDT[dof4[3]]];
-            // When blade_loads sums the hub DOFs from mass moments, the analysis nodes' partial
-            // velocities for them are read by nothing but CalcOuts, which forms them itself
-            // (RtHS::blade_node_partial): only the tip's are written.
-            let pse = self.sets.PSE[k].as_slice();
-            let lazy = super::forces::BladeLists::new(di, k, pse, self.sets.PSBE[k].as_slice()).sums_hub_dofs();
-            let lazy_flags = &mut self.hub_partials_lazy[k];
-            *lazy_flags = [false; MAXDOF];
-            if lazy {
-                for &i in PHl {
-                    lazy_flags[i] = true;
-                }
-            }
             for (j, n) in self.blade[k].iter_mut().enumerate() {
                 let r = if j == p.BldNodes { p.BldFlexL } else { p.RNodes[j] };
                 // position: eqs. 3.4-3.5 and 3.13 for CurveFAST (undeflected offsets h1, h2,
@@ -496,10 +484,8 @@ impl RtHS {
                 // The hub DOFs move the node rigidly with point Q and the hub: summed over
                 // them, their partials give v_Q + w_H x r_QS and a_Q + w_H x (w_H x r_QS +
                 // v_HS) + alpha_H x r_QS, so their own QD2T-independent terms are not needed.
-                if !lazy || j == p.BldNodes {
-                    for &i in PHl {
-                        ps[i][0] = pQ[i][0] + cross(&pH[i][0], &rQS);
-                    }
+                for &i in PHl {
+                    ps[i][0] = pQ[i][0] + cross(&pH[i][0], &rQS);
                 }
                 n.LinVelES = LinVelEQ + EwHXrQS + LinVelHS;
                 n.LinAccESt = LinAccEQt + cross(&AngVelEH, &(EwHXrQS + LinVelHS)) + cross(&AngAccEHt, &rQS) + acc;

@@ -489,10 +489,6 @@ pub struct RtHS {
     kin_key: Option<KinKey>,
     /// The platform and tower QT, QDT and liveness the tower nodes were last computed for.
     twr_key: Option<[u64; 3 * DOF_Yaw]>,
-    /// Per blade: the live hub DOFs (FAST's PH) whose partial velocities at the analysis
-    /// nodes (not the tip) the kinematics left unwritten, because the load sums take them from
-    /// the mass moments; [`RtHS::blade_node_partial`] forms them when asked.
-    hub_partials_lazy: [[bool; MAXDOF]; MAXBL],
     /// The compacted `[M | f]` of the enabled DOFs that Gauss solves (only the first
     /// `n x (n + 1)` entries are written and read).
     sys: [[f64; MAXDOF + 1]; MAXDOF],
@@ -696,7 +692,6 @@ impl RtHS {
             sets_flags: None,
             kin_key: None,
             twr_key: None,
-            hub_partials_lazy: [[false; MAXDOF]; MAXBL],
             sys: [[0.0; MAXDOF + 1]; MAXDOF],
             GBRatio: p.GBRatio,
         }
@@ -724,19 +719,6 @@ impl RtHS {
             }
         }
         self.kin_key = Some(key);
-    }
-
-    /// The partial velocity of blade node (k, j) for DOF `i` (FAST's PLinVelES(K, J, I, 0)):
-    /// as stored, or, for a hub DOF the kinematics left to the mass moments, formed as they
-    /// would have written it, v_Q + w_H x r_QS (bit for bit the same expression).
-    #[inline]
-    pub fn blade_node_partial(&self, k: usize, j: usize, i: usize) -> V3 {
-        let n = &self.blade[k][j];
-        if self.hub_partials_lazy[k][i] && j + 1 < self.blade[k].len() {
-            self.PLinVelEQ[i][0] + cross(&self.PAngVelEH[i][0], &n.rQS)
-        } else {
-            n.PLinVelES[i][0]
-        }
     }
 
     /// The partial angular velocity of blade element (k, j) for DOF `i` (FAST's PAngVelEM).
