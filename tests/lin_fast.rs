@@ -279,7 +279,11 @@ fn make_variant(dir: &Path, name: &str) -> PathBuf {
 /// Every entry of every matrix within 1% of that matrix's largest entry (FAST's reference
 /// written with 4 significant digits).
 fn assert_matrices_agree(ours: &GetMats, fast: &GetMats, what: &str) {
-    assert_eq!((ours.n_azim, ours.mdl_order, ours.n_dof, ours.n_inputs, ours.n_outs), (fast.n_azim, fast.mdl_order, fast.n_dof, fast.n_inputs, fast.n_outs), "{what}: sizes");
+    assert_eq!(
+        (ours.n_azim, ours.mdl_order, ours.n_dof, ours.n_inputs, ours.n_disturbs, ours.n_outs),
+        (fast.n_azim, fast.mdl_order, fast.n_dof, fast.n_inputs, fast.n_disturbs, fast.n_outs),
+        "{what}: sizes"
+    );
     assert_eq!(ours.desc_states, fast.desc_states, "{what}: state order");
     assert!((ours.rot_speed - fast.rot_speed).abs() <= 1e-5 * fast.rot_speed.abs().max(1.0), "{what}: RotSpeed");
     for (l, (a, b)) in ours.mats.iter().zip(&fast.mats).enumerate() {
@@ -400,6 +404,94 @@ fn calc_steady_that_does_not_converge_says_so() {
     assert!(!d.path().join("T14_static.lin").exists());
 }
 
+// ---------------------------------------------------------------- trims, torque input, wind disturbances
+
+/// A deck FAST v7.02 ran for the trim, torque-input and disturbance references, copied from
+/// `regression/fast-v7.02-lin/decks/` beside the CertTest files (README there).
+fn stored_deck(dir: &Path, name: &str) -> PathBuf {
+    let src = root().join("regression/fast-v7.02-lin/decks");
+    for f in [format!("T14_{name}.fst"), format!("Lin_{name}.dat"), "T14_steady_AD.ipt".to_string()] {
+        std::fs::copy(src.join(&f), dir.join(&f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+    }
+    dir.join(format!("T14_{name}.fst"))
+}
+
+/// The steady-state iterations and the control inputs' operating values ("Column ... op") of a `.lin` file.
+fn operating_point(bytes: &[u8]) -> (usize, Vec<f64>) {
+    let t = String::from_utf8_lossy(bytes);
+    let it = t.lines().find(|l| l.contains("Iterations needed")).and_then(|l| l.split_whitespace().last()?.parse().ok()).expect("iterations");
+    let ops = t
+        .lines()
+        .filter(|l| l.trim_start().starts_with("Column ") && l.trim_end().ends_with(" op") && !l.contains("See selected wind file"))
+        .map(|l| {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            w[w.len() - 2].parse().unwrap()
+        })
+        .collect();
+    (it, ops)
+}
+
+/// A stored deck linearized and compared with FAST v7.02's file: every matrix entry within 1%
+/// of its matrix's largest entry, the same steady-state iterations, the trimmed operating
+/// values of the control inputs within 0.1%, frequencies within 0.5% and damping ratios within
+/// 0.5 points. Returns the steady-state kind curvefast reports.
+fn check_stored(name: &str) -> curvefast::lin::SteadyKind {
+    let d = scratch();
+    let (o, ours) = linearize(&stored_deck(d.path(), name));
+    let file = format!("T14_{name}.lin");
+    let fast_bytes = std::fs::read(root().join("regression/fast-v7.02-lin").join(&file)).unwrap();
+    assert_matrices_agree(&ours, &getmats(&fast_bytes), name);
+    let (it, ops) = operating_point(&std::fs::read(&o.lin_file).unwrap());
+    let (fit, fops) = operating_point(&fast_bytes);
+    assert_eq!(it, fit, "{name}: steady-state iterations");
+    assert_eq!(ops.len(), fops.len(), "{name}: control inputs");
+    for (a, b) in ops.iter().zip(&fops) {
+        assert!((a - b).abs() <= 1e-3 * b.abs() + 1e-9, "{name}: operating value {a} vs FAST {b}");
+    }
+    let e = curvefast::lin::mbc::eigenanalysis(&o.model).unwrap();
+    let f = curvefast::lin::eigen_of_file(&root().join("regression/fast-v7.02-lin").join(&file)).unwrap();
+    assert_eq!(e.modes.len(), f.modes.len(), "{name}: modes");
+    for (a, b) in e.modes.iter().zip(&f.modes) {
+        // The generator's rigid-body rotation (GenDOF) is a mode at about 1 mHz in both: below
+        // 0.01 Hz only its smallness is compared.
+        if b.natural_hz < 0.01 {
+            assert!(a.natural_hz < 0.01, "{name}: {} Hz vs FAST {} Hz ({})", a.natural_hz, b.natural_hz, b.name);
+            continue;
+        }
+        assert!((a.natural_hz - b.natural_hz).abs() <= 0.005 * b.natural_hz, "{name}: {} vs {} Hz ({})", a.natural_hz, b.natural_hz, b.name);
+        assert!((a.damping_ratio - b.damping_ratio).abs() <= 0.005, "{name}: {} damping {} vs {}", b.name, a.damping_ratio, b.damping_ratio);
+    }
+    o.model.kind
+}
+
+#[test]
+fn trim_case_1_nacelle_yaw_with_yaw_inputs() {
+    // From 0 deg the yaw is trimmed to 25.03 deg in 113 iterations, as in FAST.
+    assert_eq!(check_stored("trim1"), curvefast::lin::SteadyKind::Trim(1));
+}
+
+#[test]
+fn trim_case_2_generator_torque_second_order_with_torque_input_and_disturbances() {
+    // The torque models give way to the trimmed torque (10.18 kN m at 20 rpm, 52 iterations);
+    // the torque input perturbs it (with collective pitch as the second input), F and Fd come
+    // from the mass matrix.
+    assert_eq!(check_stored("trim2"), curvefast::lin::SteadyKind::Trim(2));
+}
+
+#[test]
+fn trim_case_3_collective_pitch_36_azimuths_with_torque_and_pitch_inputs() {
+    // 2.6 deg trimmed to 8.27 deg in 38 iterations; the simple variable-speed torque (8.0 kN m)
+    // takes FAST's DelGenTrq.
+    assert_eq!(check_stored("trim3"), curvefast::lin::SteadyKind::Trim(3));
+}
+
+#[test]
+fn all_seven_wind_disturbances_about_initial_conditions() {
+    // With torque and collective pitch as inputs (the torque alone moves the outputs only at
+    // AeroDyn's induction noise, so its D column is compared beside the pitch column).
+    assert_eq!(check_stored("dist"), curvefast::lin::SteadyKind::InitialConditions);
+}
+
 // ---------------------------------------------------------------- bad inputs
 
 fn lin_error(edit_fst: &[(&str, &str)], edit_lin: &[(&str, &str)]) -> String {
@@ -428,9 +520,25 @@ fn bad_linearization_inputs_name_file_line_and_variable() {
     // A trim case needs the generator DOF, which a parked rotor cannot have.
     let e = lin_error(&[("GenDOF", "True")], &[("CalcStdy", "True"), ("TrimCase", "3"), ("DispTol", "1E-4"), ("VelTol", "1E-3")]);
     assert!(e.contains("Baseline_Linear.dat:6") && e.contains("TrimCase") && e.contains("generator DOF"), "{e}");
-    // Not done yet, said plainly.
-    let e = lin_error(&[("GenDOF", "True")], &[("NInputs", "1"), ("CntrlInpt", "3")]);
-    assert!(e.contains("Baseline_Linear.dat:14") && e.contains("CntrlInpt 3") && e.contains("not supported yet"), "{e}");
+    let e = lin_error(&[], &[("NInputs", "-1")]);
+    assert!(e.contains("Baseline_Linear.dat:13") && e.contains("NInputs") && e.contains("between 0 and 7"), "{e}");
+    // A 2-blader has no blade-3 pitch: NInputs at most 6, CntrlInpt at most 6 (FAST's GetLin).
+    let two = [("NumBl", "2")];
+    let e = lin_error(&two, &[("NInputs", "7")]);
+    assert!(e.contains("Baseline_Linear.dat:13") && e.contains("NInputs") && e.contains("between 0 and 6") && e.contains("2-blader"), "{e}");
+    let e = lin_error(&two, &[("NInputs", "1"), ("CntrlInpt", "7")]);
+    assert!(e.contains("Baseline_Linear.dat:14") && e.contains("CntrlInpt") && e.contains("between 1 and 6"), "{e}");
+    // Collective pitch as an input, or trimmed, needs equal initial pitch angles.
+    let e = lin_error(&[("BlPitch(2)", "3.0")], &[("NInputs", "1"), ("CntrlInpt", "4")]);
+    assert!(e.contains("Baseline_Linear.dat:14") && e.contains("CntrlInpt") && e.contains("identical"), "{e}");
+    let spinning = [("GenDOF", "True"), ("RotSpeed", "20.0"), ("BlPitch(3)", "3.0")];
+    let e = lin_error(&spinning, &[("CalcStdy", "True"), ("TrimCase", "3"), ("DispTol", "1E-4"), ("VelTol", "1E-3")]);
+    assert!(e.contains("Baseline_Linear.dat:6") && e.contains("TrimCase") && e.contains("identical"), "{e}");
+    let e = lin_error(&spinning[..2], &[("CalcStdy", "True"), ("TrimCase", "4"), ("DispTol", "1E-4"), ("VelTol", "1E-3")]);
+    assert!(e.contains("Baseline_Linear.dat:6") && e.contains("TrimCase") && e.contains("must be 1, 2, or 3"), "{e}");
+    // Wind disturbances need the aerodynamics.
+    let e = lin_error(&[], &[("NDisturbs", "1"), ("Disturbnc", "1")]);
+    assert!(e.contains("Baseline_Linear.dat:15") && e.contains("NDisturbs") && e.contains("CompAero"), "{e}");
 }
 
 #[test]

@@ -159,6 +159,43 @@ impl Eom {
         }
     }
 
+    /// The generator torque (N·m, HSS side) of the last DrvTrTrq call (FAST's `GenTrq`).
+    pub fn gen_torque(&self) -> f64 {
+        self.run.forcing.servo.x.GenTrq
+    }
+
+    /// FAST_Prog's `CALL DrvTrTrq ( RotSpeed, GBoxTrq )` before linearizing about the initial
+    /// conditions: the generator torque at the LSS speed `lss_spd` (rad/s) and `time`.
+    pub fn drvtr_trq(&mut self, time: f64, lss_spd: f64) -> crate::Result<f64> {
+        Ok(self.run.forcing.servo.drvtr_trq(time, lss_spd)?.GenTrq)
+    }
+
+    /// FAST's `DelGenTrq`: the generator-torque perturbation the torque models add (N·m, HSS side).
+    pub fn set_gen_torque_perturbation(&mut self, del: f64) {
+        self.run.forcing.servo.x.DelGenTrq = del;
+    }
+
+    /// The generator torque a TrimCase 2 analysis holds (FAST's `VSContrl = 9999` with its
+    /// `GenTrq`), or None for the deck's torque model.
+    pub fn trimmed_gen_torque(&self) -> Option<f64> {
+        self.run.forcing.servo.x.GenTrqTrim
+    }
+
+    /// Overrides the generator torque models by a fixed torque (TrimCase 2), or restores them.
+    pub fn set_trimmed_gen_torque(&mut self, torque: Option<f64>) {
+        self.run.forcing.servo.x.GenTrqTrim = torque;
+    }
+
+    /// WindInf_LinearizePerturbation: the hub-height wind's (V, Delta, VZ, HShr, VShr, VLinShr,
+    /// VGust) perturbed by `dels`; from the first call on, the first row of the wind file holds at
+    /// every time, as HHWind does. Needs AeroDyn and hub-height wind.
+    pub fn set_wind_perturbation(&mut self, dels: [f64; 7]) -> crate::Result<()> {
+        match self.run.forcing.aero.as_mut() {
+            Some(a) => a.wind_mut().set_linearize_perturbation(dels),
+            None => Err(crate::Error::Unsupported("wind disturbances need the aerodynamics (CompAero True)".into())),
+        }
+    }
+
     /// `AugMat(i, j)` of the last evaluation: the mass matrix entry of DOFs `i`, `j`.
     pub fn mass(&self, i: usize, j: usize) -> f64 {
         self.run.sim.rths.AugMat[i][j]

@@ -42,8 +42,28 @@ pub fn dof_perturbations(eom: &Eom) -> [f64; MAXDOF] {
 enum Input {
     YawPos,
     YawRate,
+    GenTrq,
     CollPitch,
     Pitch(usize),
+}
+
+/// FAST's wind-disturbance perturbations (DelV, DelDELTA, DelVZ, DelHSHR, DelVSHR, DelVLINSHR,
+/// DelVGUST) in the order of `LinPerturbations`, and the descriptions Linearize writes.
+const DISTURBANCES: [(f64, &str); 7] = [
+    (0.1, " = horizontal hub-height wind speed  (m/s) "),
+    (2.0 * D2R, " = horizontal wind direction         (rad) "),
+    (0.1, " = vertical wind speed               (m/s) "),
+    (0.01, " = horizontal shear parameter          (-) "),
+    (0.01, " = vertical power law shear exponent   (-) "),
+    (0.01, " = linear vertical shear parameter     (-) "),
+    (0.1, " = horizontal hub-height wind gust   (m/s) "),
+];
+
+/// Linearize's generator-torque perturbation DelGenTq (N·m, HSS side): 1/100 of the rule of
+/// thumb "rated rotor torque = 15 R^3" cast to the generator side. CalcSteady's TrimCase 2 gain
+/// KGenTrq is ten times this.
+pub fn gen_torque_perturbation(AvgNrmTpRd: f64, GBRatio: f64) -> f64 {
+    0.15 * AvgNrmTpRd.powi(3) / GBRatio
 }
 
 /// The azimuth channels whose MOD FAST skips while linearizing (IgnoreMOD): their central
@@ -67,6 +87,111 @@ fn diff_outputs(plus: &[f64], minus: &[f64], channels: &[OutParam], del: f64) ->
         .collect()
 }
 
+/// One operating point of one azimuth step, for the perturbations that are not of q, qd or the
+/// structural inputs.
+struct Point<'a> {
+    time: f64,
+    q: &'a [f64; MAXDOF],
+    qd: &'a [f64; MAXDOF],
+    u: &'a StructInputs,
+    ps: &'a [usize],
+    channels: &'a [OutParam],
+}
+
+impl Point<'_> {
+    /// `CALL RtHS` (twice) and CalcOuts at the operating point: the active DOFs' accelerations and the outputs.
+    fn eval(&self, eom: &mut Eom) -> crate::Result<(Vec<f64>, Vec<f64>)> {
+        let a = eom.accelerations(self.time, self.q, self.qd, self.u)?;
+        Ok((self.ps.iter().map(|&i| a[i]).collect(), eom.outputs(self.time, self.q, self.qd, self.channels)))
+    }
+
+    /// Central differences of the accelerations and outputs between the evaluations after
+    /// `set(eom, +1)` and `set(eom, -1)`, perturbation `del`.
+    fn central(&self, eom: &mut Eom, del: f64, mut set: impl FnMut(&mut Eom, f64) -> crate::Result<()>) -> crate::Result<(Vec<f64>, Vec<f64>)> {
+        set(eom, 1.0)?;
+        let (ap, yp) = self.eval(eom)?;
+        set(eom, -1.0)?;
+        let (am, ym) = self.eval(eom)?;
+        let da = ap.iter().zip(&am).map(|(a, b)| (a - b) / (2.0 * del)).collect();
+        Ok((da, diff_outputs(&yp, &ym, self.channels, del)))
+    }
+
+    /// Linearize's generator-torque column: DelGenTrq = +-DelGenTq, which the torque models
+    /// add; under TrimCase 2 (FAST's VSContrl = 9999) the trimmed torque itself is perturbed.
+    fn torque_column(&self, eom: &mut Eom, DelGenTq: f64, GenTrqop: f64, trimmed: bool) -> crate::Result<(Vec<f64>, Vec<f64>)> {
+        let r = self.central(eom, DelGenTq, |eom, s| {
+            eom.set_gen_torque_perturbation(s * DelGenTq);
+            if trimmed {
+                eom.set_trimmed_gen_torque(Some(GenTrqop + s * DelGenTq));
+            }
+            Ok(())
+        });
+        eom.set_gen_torque_perturbation(0.0);
+        if trimmed {
+            eom.set_trimmed_gen_torque(Some(GenTrqop));
+        }
+        r
+    }
+
+    /// Linearize's column of wind disturbance `k` (0-based: V, Delta, VZ, HShr, VShr, VLinShr,
+    /// VGust): the hub-height wind parameter perturbed by +-its FAST size, then reset to zero.
+    fn disturbance_column(&self, eom: &mut Eom, k: usize) -> crate::Result<(Vec<f64>, Vec<f64>)> {
+        let del = DISTURBANCES[k].0;
+        let r = self.central(eom, del, |eom, s| {
+            let mut dels = [0.0; 7];
+            dels[k] = s * del;
+            eom.set_wind_perturbation(dels)
+        })?;
+        eom.set_wind_perturbation([0.0; 7])?;
+        Ok(r)
+    }
+}
+
+type Matrices2 = (Option<DMatrix<f64>>, Option<DMatrix<f64>>, Option<DMatrix<f64>>, Option<DMatrix<f64>>, Option<DMatrix<f64>>);
+
+/// Linearize's 2nd-order model: mass M, damping -M A22, stiffness -M A21, input M B2 and
+/// disturbance M Bd2 (the lower halves of the first-order matrices).
+fn second_order(M: &DMatrix<f64>, A: &DMatrix<f64>, B: &DMatrix<f64>, Bd: &DMatrix<f64>) -> Matrices2 {
+    let n = M.nrows();
+    let a21 = A.view((n, 0), (n, n)).clone_owned();
+    let a22 = A.view((n, n), (n, n)).clone_owned();
+    let b2 = B.view((n, 0), (n, B.ncols())).clone_owned();
+    let bd2 = Bd.view((n, 0), (n, Bd.ncols())).clone_owned();
+    (Some(M.clone()), Some(-(M * a22)), Some(-(M * a21)), Some(M * b2), Some(M * bd2))
+}
+
+/// Linearize's "Order of Control Inputs": each CntrlInpt with its description and operating
+/// value (`ops`: yaw angle, yaw rate, generator torque; then the pitch angles).
+fn input_columns(lin: &LinearFile, ops: [f64; 3], BlPitchop: &[f64]) -> crate::Result<Vec<(Input, Column)>> {
+    let mut inputs = Vec::new();
+    for &c in &lin.CntrlInpt {
+        let (kind, desc, v) = match c {
+            1 => (Input::YawPos, " = nacelle yaw angle                 (rad) ", ops[0]),
+            2 => (Input::YawRate, " = nacelle yaw rate                (rad/s) ", ops[1]),
+            3 => (Input::GenTrq, " = electrical generator torque       (N\u{b7}m) ", ops[2]),
+            4 => (Input::CollPitch, " = rotor collective blade pitch      (rad) ", BlPitchop[0]),
+            5 => (Input::Pitch(0), " = individual pitch of blade 1       (rad) ", BlPitchop[0]),
+            6 => (Input::Pitch(1), " = individual pitch of blade 2       (rad) ", BlPitchop[1]),
+            7 => (Input::Pitch(2), " = individual pitch of blade 3       (rad) ", BlPitchop[2]),
+            _ => return Err(crate::Error::Unsupported(format!("CntrlInpt {c} is not supported in linearization"))),
+        };
+        inputs.push((kind, Column { code: c, desc: desc.to_string(), op: v }));
+    }
+    Ok(inputs)
+}
+
+/// Linearize's "Order of Input Wind Disturbances": each Disturbnc (its 0-based index into
+/// [`DISTURBANCES`]) with its description; FAST names no operating value (NaN here).
+fn disturbance_columns(lin: &LinearFile) -> crate::Result<Vec<(usize, Column)>> {
+    lin.Disturbnc
+        .iter()
+        .map(|&d| {
+            let k = usize::try_from(d - 1).ok().filter(|&k| k < 7).ok_or_else(|| crate::Error::Unsupported(format!("Disturbnc {d} is not a wind disturbance (1 to 7)")))?;
+            Ok((k, Column { code: d, desc: DISTURBANCES[k].1.to_string(), op: f64::NAN }))
+        })
+        .collect()
+}
+
 /// FAST's Linearize.
 pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate::Result<LinModel> {
     let p = eom.params().clone();
@@ -85,26 +210,20 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
     let DelYawPos = 2.0 * D2R;
     let DelYawRate = 2.0 * D2R;
     let DelBlPtch = 0.2 * D2R;
+    let DelGenTq = gen_torque_perturbation(turbine.conf.AvgNrmTpRd, turbine.drivetrain.GBRatio);
 
     // Operating values of the control inputs.
     let base = eom.inputs();
     let YawPosop = if YawDOF { base.YawNeut } else { op.q[0][DOF_Yaw] };
     let YawRateop = if YawDOF { base.YawRateNeut } else { op.qd[0][DOF_Yaw] };
     let BlPitchop = base.BlPitch;
-    let mut inputs: Vec<(Input, Column)> = Vec::new();
-    for &c in &lin.CntrlInpt {
-        let (kind, desc, v) = match c {
-            1 => (Input::YawPos, " = nacelle yaw angle                 (rad) ", YawPosop),
-            2 => (Input::YawRate, " = nacelle yaw rate                (rad/s) ", YawRateop),
-            4 => (Input::CollPitch, " = rotor collective blade pitch      (rad) ", BlPitchop[0]),
-            5 => (Input::Pitch(0), " = individual pitch of blade 1       (rad) ", BlPitchop[0]),
-            6 => (Input::Pitch(1), " = individual pitch of blade 2       (rad) ", BlPitchop[1]),
-            7 => (Input::Pitch(2), " = individual pitch of blade 3       (rad) ", BlPitchop[2]),
-            _ => return Err(crate::Error::Unsupported(format!("CntrlInpt {c} is not supported in linearization"))),
-        };
-        inputs.push((kind, Column { code: c, desc: desc.to_string(), op: v }));
-    }
+    let GenTrqop = eom.gen_torque();
+    // With TrimCase 2 the trimmed torque is perturbed itself (FAST's VSContrl = 9999 ignores DelGenTrq).
+    let trimmed = eom.trimmed_gen_torque().is_some();
+    let inputs = input_columns(lin, [YawPosop, YawRateop, GenTrqop], &BlPitchop)?;
     let ni = inputs.len();
+    let disturbances = disturbance_columns(lin)?;
+    let nd = disturbances.len();
     eom.set_aero_linearize(true);
 
     let mut azimuths = Vec::with_capacity(op.q.len());
@@ -114,6 +233,7 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
         let mut B = DMatrix::zeros(2 * n, ni);
         let mut C = DMatrix::zeros(nout, 2 * n);
         let mut D = DMatrix::zeros(nout, ni);
+        let (mut Bd, mut Dd) = (DMatrix::zeros(2 * n, nd), DMatrix::zeros(nout, nd));
         for i in 0..n {
             A[(i, i + n)] = 1.0;
         }
@@ -156,9 +276,24 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
                 C[(i, c)] = dy[i];
             }
         }
-        // Control inputs.
-        for (c, (kind, _)) in inputs.iter().enumerate() {
+        // Control inputs in FAST's order (yaw angle, yaw rate, torque, collective, individual
+        // pitch: the codes' order; the induction state carries over between evaluations).
+        let mut order: Vec<usize> = (0..ni).collect();
+        order.sort_by_key(|&c| inputs[c].1.code);
+        for &c in &order {
+            let kind = &inputs[c].0;
             let (mut qp, mut qm, mut qdp, mut qdm, mut up, mut um) = (qop, qop, qdop, qdop, base, base);
+            if let Input::GenTrq = kind {
+                let at = Point { time, q: &qop, qd: &qdop, u: &base, ps: &ps, channels: &channels };
+                let (db, dy) = at.torque_column(eom, DelGenTq, GenTrqop, trimmed)?;
+                for i in 0..n {
+                    B[(i + n, c)] = db[i];
+                }
+                for i in 0..nout {
+                    D[(i, c)] = dy[i];
+                }
+                continue;
+            }
             let del = match *kind {
                 Input::YawPos if YawDOF => {
                     up.YawNeut = YawPosop + DelYawPos;
@@ -192,6 +327,7 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
                     um.BlPitch[k] = BlPitchop[k] - DelBlPtch;
                     DelBlPtch
                 }
+                Input::GenTrq => unreachable!("handled above"),
             };
             let (da, dy) = central(eom, qp, qdp, qm, qdm, up, um, del)?;
             for i in 0..n {
@@ -202,15 +338,20 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
             }
         }
         eom.set_inputs(base);
-
-        let (M2, Cd, K, F) = if lin.MdlOrder == 2 {
-            let a21 = A.view((n, 0), (n, n)).clone_owned();
-            let a22 = A.view((n, n), (n, n)).clone_owned();
-            let b2 = B.view((n, 0), (n, ni)).clone_owned();
-            (Some(M.clone()), Some(-(&M * a22)), Some(-(&M * a21)), Some(&M * b2))
-        } else {
-            (None, None, None, None)
-        };
+        // Wind disturbances: the hub-height wind's parameters perturbed in AeroDyn's wind.
+        let mut order: Vec<usize> = (0..nd).collect();
+        order.sort_by_key(|&c| disturbances[c].0);
+        for &c in &order {
+            let at = Point { time, q: &qop, qd: &qdop, u: &base, ps: &ps, channels: &channels };
+            let (db, dy) = at.disturbance_column(eom, disturbances[c].0)?;
+            for i in 0..n {
+                Bd[(i + n, c)] = db[i];
+            }
+            for i in 0..nout {
+                Dd[(i, c)] = dy[i];
+            }
+        }
+        let (M2, Cd, K, F, Fd) = if lin.MdlOrder == 2 { second_order(&M, &A, &B, &Bd) } else { (None, None, None, None, None) };
         let az = (qop[DOF_GeAz] + qop[DOF_DrTr]) * (1.0 / D2R) + turbine.conf.AzimB1Up + 90.0;
         azimuths.push(AzimuthModel {
             azimuth_deg: az - 360.0 * (az / 360.0).trunc(),
@@ -219,12 +360,12 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
             qd2: ps.iter().map(|&i| op.qd2[l][i]).collect(),
             A,
             B,
-            Bd: DMatrix::zeros(2 * n, 0),
+            Bd,
             yop,
             C,
             D,
-            Dd: DMatrix::zeros(nout, 0),
-            Fd: M2.as_ref().map(|_| DMatrix::zeros(n, 0)),
+            Dd,
+            Fd,
             M: M2,
             Cdamp: Cd,
             K,
@@ -244,7 +385,7 @@ pub fn linearize(eom: &mut Eom, lin: &LinearFile, op: &OperatingPoint) -> crate:
         states: ps.iter().map(|&i| desc[i].clone()).collect(),
         ps,
         inputs: inputs.into_iter().map(|(_, c)| c).collect(),
-        disturbances: Vec::new(),
+        disturbances: disturbances.into_iter().map(|(_, c)| c).collect(),
         outputs: channels.iter().map(|c| (c.name.clone(), c.units.clone())).collect(),
         azimuths,
         AzimB1Up: turbine.conf.AzimB1Up,

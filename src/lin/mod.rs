@@ -221,7 +221,6 @@ pub fn linearize_deck(deck_path: &Path, out_dir: Option<&Path>) -> crate::Result
 /// matrices); `deck_path` names it in messages. Nothing is written.
 pub fn linearize_loaded(mut deck: Deck, deck_path: &Path) -> crate::Result<(LinModel, eom::Eom)> {
     let lin = adjust_deck(&mut deck)?;
-    check_supported(&deck, &lin)?;
     let run = crate::sim::prepare::prepare_deck(deck, &Default::default(), None)?;
     let mut eom = eom::Eom::new(run)?;
     if eom.dofs().DOF_Flag.iter().all(|f| !f) {
@@ -230,34 +229,16 @@ pub fn linearize_loaded(mut deck: Deck, deck_path: &Path) -> crate::Result<(LinM
             deck_path.display()
         )));
     }
-    let op = if lin.CalcStdy { steady::calc_steady(&mut eom, &lin)? } else { steady::initial_conditions(&eom, lin.NAzimStep) };
+    let op = if lin.CalcStdy {
+        steady::calc_steady(&mut eom, &lin)?
+    } else {
+        // FAST_Prog's DrvTrTrq at the fixed rotor speed: the generator torque of the operating point.
+        let rot_speed = eom.run().deck.primary.RotSpeed;
+        eom.drvtr_trq(0.0, rot_speed)?;
+        steady::initial_conditions(&eom, lin.NAzimStep)
+    };
     let model = linearize::linearize(&mut eom, &lin, &op)?;
     Ok((model, eom))
-}
-
-/// Parts of FAST's linearization this program does not do yet: said plainly before anything
-/// runs, naming the variable in its file.
-fn check_supported(deck: &Deck, lin: &LinearFile) -> crate::Result<()> {
-    if lin.CntrlInpt.contains(&3) {
-        return Err(crate::Error::Unsupported(format!(
-            "{}: CntrlInpt 3 (generator torque) is not supported yet in linearization (the torque models do not take FAST's DelGenTrq)",
-            cite(lin, "CntrlInpt")
-        )));
-    }
-    if lin.NDisturbs > 0 {
-        return Err(crate::Error::Unsupported(format!("{}: wind disturbances (NDisturbs > 0) are not supported yet in linearization", cite(lin, "NDisturbs"))));
-    }
-    if lin.TrimCase == Some(2) && deck.primary.GenDOF {
-        return Err(crate::Error::Unsupported(format!(
-            "{}: TrimCase 2 (generator torque) is not supported yet (the torque models cannot be overridden)",
-            cite(lin, "TrimCase")
-        )));
-    }
-    Ok(())
-}
-
-fn cite(lin: &LinearFile, var: &str) -> String {
-    format!("{}:{}: {var}", lin.path.display(), lin.lines.find(var).unwrap_or(0))
 }
 
 /// Whether the deck at `path` asks for a linearization (AnalMode = 2): its primary file is read

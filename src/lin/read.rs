@@ -92,7 +92,13 @@ pub fn parse_lin(path: &Path, text: &str) -> Result<LinModel, InputError> {
         for i in 0..count {
             let l = t.next("Column")?;
             let body = l.trim_start().strip_prefix("Column").unwrap_or(l).trim_start();
-            let desc = body.trim_start_matches(|c: char| c.is_ascii_digit()).trim_end_matches(" op");
+            let desc = body.trim_start_matches(|c: char| c.is_ascii_digit());
+            // A wind disturbance has no operating value ("...: See selected wind file for op").
+            if let Some(d) = desc.strip_suffix(": See selected wind file for op") {
+                v.push(Column { code: i as i64 + 1, desc: d.to_string(), op: f64::NAN });
+                continue;
+            }
+            let desc = desc.trim_end_matches(" op");
             let (d, op) = desc.rsplit_once(' ').unwrap_or((desc, "0"));
             v.push(Column { code: i as i64 + 1, desc: d.to_string(), op: op.trim().parse().unwrap_or(0.0) });
         }

@@ -67,8 +67,9 @@ fn sign(a: f64, b: f64) -> f64 {
 
 /// FAST's CalcSteady: marches one rotor period at a time (one second for a parked rotor) until
 /// the weighted 2-norms of the change of the displacements and velocities over the period are
-/// within DispTol and VelTol, trimming nacelle yaw (TrimCase 1) or collective pitch (TrimCase 3)
-/// on the relative speed error when GenDOF; then steps on to the NAzimStep equally spaced
+/// within DispTol and VelTol, trimming nacelle yaw (TrimCase 1), generator torque (TrimCase 2,
+/// the torque models overridden from zero torque on) or collective pitch (TrimCase 3) on the
+/// relative speed error when GenDOF; then steps on to the NAzimStep equally spaced
 /// azimuths and interpolates the states there. Fails when the next period would pass TMax or
 /// the wind is not steady.
 pub fn calc_steady(eom: &mut Eom, lin: &LinearFile) -> crate::Result<OperatingPoint> {
@@ -87,9 +88,15 @@ pub fn calc_steady(eom: &mut Eom, lin: &LinearFile) -> crate::Result<OperatingPo
         None => SteadyKind::ConstantSpeed,
     };
     let NStep = if RotSpeed == 0.0 { (1.0 / DT).ceil() as u64 } else { (TAU / RotSpeed / DT).round() as u64 };
-    // Gains of the trims (KDamp, FAST's artificial damping, is zero and not applied).
+    // Gains of the trims (KDamp, FAST's artificial damping, is zero and not applied). KGenTrq is
+    // 1/10 of the rule of thumb "rated rotor torque = 15 R^3" cast to the generator side.
     let KYawPos = 0.1;
+    let KGenTrq = 10.0 * super::linearize::gen_torque_perturbation(t.conf.AvgNrmTpRd, t.drivetrain.GBRatio);
     let KBlPitch = 0.1;
+    if trim == Some(2) {
+        // FAST's VSContrl = 9999: the torque models give way to the trimmed torque, from zero.
+        eom.set_trimmed_gen_torque(Some(0.0));
+    }
     let weight = norm_weights(eom);
     let ndof = p.dof_index().NDOF;
     let hub_wind = |eom: &mut Eom, time: f64| eom.hub_wind(time);
@@ -100,11 +107,15 @@ pub fn calc_steady(eom: &mut Eom, lin: &LinearFile) -> crate::Result<OperatingPo
             SteadyKind::StaticEquilibrium => "Static equilibrium (RotSpeed = 0.0)".to_string(),
             SteadyKind::ConstantSpeed => "Constant speed (GenDOF = False)".to_string(),
             SteadyKind::Trim(1) => "Trimmed nacelle yaw (TrimCase = 1)".to_string(),
+            SteadyKind::Trim(2) => "Trimmed generator torque (TrimCase = 2)".to_string(),
             SteadyKind::Trim(c) => format!("Trimmed collective blade pitch (TrimCase = {c})"),
             SteadyKind::InitialConditions => unreachable!(),
         }
     );
-    log::info!(" Iter    Time     Speed Yaw Demand      Pitch   Dsplcmnt   Velocity");
+    log::info!("              Avg Rotor    Nacelle  Generator      Blade   Dsplcmnt   Velocity");
+    log::info!(" Iter    Time     Speed Yaw Demand     Torque      Pitch     2-norm     2-norm");
+    log::info!(" Nmbr   (sec)     (rpm)      (deg)     (kN-m)      (deg)      (rad)    (rad/s)");
+    log::info!(" -----------------------------------------------------------------------------");
     let mut wind = hub_wind(eom, eom.time());
     let mut iteration = 0usize;
     let (mut qn, mut qdn) = (f64::NAN, f64::NAN);
@@ -146,10 +157,11 @@ pub fn calc_steady(eom: &mut Eom, lin: &LinearFile) -> crate::Result<OperatingPo
         let inputs = eom.inputs();
         let yaw = if YawDOF { inputs.YawNeut } else { q[DOF_Yaw] };
         log::info!(
-            " {iteration:>4} {:>7.2} {:>9.5} {:>10.5} {:>10.5} {:>10.7} {:>10.7}",
+            " {iteration:>4} {:>7.2} {:>9.5} {:>10.5} {:>10.5} {:>10.5} {:>10.7} {:>10.7}",
             eom.time(),
             avg * 30.0 / std::f64::consts::PI,
             yaw.to_degrees(),
+            0.001 * eom.gen_torque(),
             inputs.BlPitch[0].to_degrees(),
             qn,
             qdn
@@ -168,7 +180,9 @@ pub fn calc_steady(eom: &mut Eom, lin: &LinearFile) -> crate::Result<OperatingPo
                         inputs.BlPitch[k] += KBlPitch * err;
                     }
                 }
-                _ => unreachable!("TrimCase 2 is refused before the run"),
+                // FAST's GenTrq: the trimmed torque, or 0 while the generator is off line.
+                2 => eom.set_trimmed_gen_torque(Some(eom.gen_torque() + KGenTrq * err)),
+                _ => unreachable!("the reader takes TrimCase 1, 2 or 3 only"),
             }
             eom.set_inputs(inputs);
         }

@@ -127,7 +127,8 @@ pub fn lin_text(m: &LinModel, f: &FortranFormat, tab_delim: bool) -> String {
         let _ = writeln!(o, "   None selected");
     }
     for (i, c) in m.disturbances.iter().enumerate() {
-        let _ = writeln!(o, "   Column {}{}{} op", i + 1, c.desc, es14_5(c.op));
+        // FAST names no operating value of a disturbance.
+        let _ = writeln!(o, "   Column {}{}: See selected wind file for op", i + 1, c.desc);
     }
     headline(&mut o, "Order of Output Measurements in Linearized State Matrices:");
     if no == 0 {
@@ -198,7 +199,8 @@ pub fn lin_text(m: &LinModel, f: &FortranFormat, tab_delim: bool) -> String {
     o
 }
 
-/// Writes the `.lin` file at `path`.
+/// Writes the `.lin` file at `path`, in Latin-1 as FAST's (the `·` of `N·m` one byte, 0xB7).
 pub fn write_lin(path: &Path, m: &LinModel, f: &FortranFormat, tab_delim: bool) -> crate::Result<()> {
-    std::fs::write(path, lin_text(m, f, tab_delim)).map_err(|e| crate::Error::io(path, e))
+    let bytes: Vec<u8> = lin_text(m, f, tab_delim).chars().map(|c| u8::try_from(u32::from(c)).unwrap_or(b'?')).collect();
+    std::fs::write(path, bytes).map_err(|e| crate::Error::io(path, e))
 }
