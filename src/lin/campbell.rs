@@ -1,15 +1,16 @@
-//! Campbell diagrams: the deck linearized about a range of rotor speeds (its own linearization
-//! settings, the rotor speed set per point), the MBC3 eigenanalysis at each, and the modes
-//! tracked from speed to speed by the modal assurance criterion (MAC) of their MBC
-//! participations rather than by sort order, which crossing modes would swap.
+//! Campbell diagrams: the deck linearized about a range of rotor speeds (an AnalMode 2 deck with
+//! its own linearization settings, a time-marching deck with the set-up of [`super::setup`]),
+//! the MBC3 eigenanalysis at each (Bir, NREL/TP-500-42553), the modes tracked from speed to
+//! speed by an optimal assignment on the complex MAC of their MBC eigenvectors and frequency
+//! continuity ([`super::track`]), and the speeds where a mode's damping changes sign.
 
-use std::collections::HashMap;
 use std::path::Path;
 
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::mbc::{eigenanalysis, Eigen, Mode};
+use super::mbc::{eigenanalysis, Eigen};
+pub use super::setup::Setup;
 use crate::input::deck::Deck;
 
 /// The most operating points one `--rpm` range may ask for.
@@ -44,118 +45,96 @@ pub fn parse_rpm(spec: &str) -> Result<Vec<f64>, String> {
     Ok((0..n).map(|i| from + i as f64 * step).collect())
 }
 
-/// One tracked mode: its name (from the first point it appears at) and per rotor speed its
-/// natural frequency (Hz) and damping ratio, `None` where it was not found.
+pub use super::track::TrackedMode;
+
+/// Where a tracked mode's damping ratio changes sign from one rotor speed to the next: the
+/// speed of the zero by linear interpolation (a stability boundary; downward: the mode goes
+/// unstable with rising speed).
 #[derive(Debug, Clone, Serialize)]
-pub struct TrackedMode {
-    pub name: String,
-    pub frequency_hz: Vec<Option<f64>>,
-    pub damping_ratio: Vec<Option<f64>>,
+pub struct Crossing {
+    pub mode: String,
+    pub rpm: f64,
+    /// Natural frequency at the zero (Hz), interpolated alike.
+    pub frequency_hz: f64,
+    /// True when damping falls through zero with rising rotor speed.
+    pub downward: bool,
 }
 
 /// A Campbell diagram.
 #[derive(Debug, Clone, Serialize)]
 pub struct Campbell {
     pub deck: String,
+    /// What the linearization set-up fixed (time-marching decks), one line each; empty for an
+    /// AnalMode 2 deck, whose own linearization file rules.
+    pub setup: Vec<String>,
     pub rpm: Vec<f64>,
     pub modes: Vec<TrackedMode>,
+    pub crossings: Vec<Crossing>,
 }
 
-/// The deck at `deck_path` linearized at rotor speed `rpm` (RotSpeed replaced; everything
-/// else as the deck says) and its MBC3 eigenanalysis.
-pub fn eigen_at(deck_path: &Path, rpm: f64) -> crate::Result<Eigen> {
-    let mut deck = Deck::load(deck_path)?;
+/// The deck `deck` (loaded from `deck_path`, with its linearization file) linearized at rotor
+/// speed `rpm` (RotSpeed replaced; everything else as the deck says) and its MBC3
+/// eigenanalysis.
+pub fn eigen_of_deck(mut deck: Deck, deck_path: &Path, rpm: f64) -> crate::Result<Eigen> {
     // The reader keeps RotSpeed in rad/s.
     deck.primary.RotSpeed = rpm * std::f64::consts::PI / 30.0;
     let (model, _) = super::linearize_loaded(deck, deck_path)?;
     eigenanalysis(&model).map_err(|e| crate::Error::Inconsistent(format!("{} at {rpm} rpm: {e}", deck_path.display())))
 }
 
+/// The deck at `deck_path` linearized at rotor speed `rpm` (an AnalMode 2 deck) and its MBC3
+/// eigenanalysis.
+pub fn eigen_at(deck_path: &Path, rpm: f64) -> crate::Result<Eigen> {
+    eigen_of_deck(Deck::load(deck_path)?, deck_path, rpm)
+}
+
 /// The Campbell diagram of the deck over `rpm`, the operating points in parallel (rayon); the
 /// result does not depend on the order they finish in. The first failing point stops it.
-pub fn campbell(deck_path: &Path, rpm: &[f64]) -> crate::Result<Campbell> {
-    if crate::input::fst::PrimaryFile::read(deck_path)?.AnalMode != 2 {
-        return Err(crate::Error::Inconsistent(format!(
-            "{}: AnalMode is not 2; a Campbell diagram takes the deck's linearization settings (AnalMode = 2 and its LinFile)",
-            deck_path.display()
-        )));
-    }
-    let points: Vec<crate::Result<Eigen>> = rpm.par_iter().map(|&r| eigen_at(deck_path, r)).collect();
-    let points: Vec<Eigen> = points.into_iter().collect::<crate::Result<_>>()?;
-    Ok(Campbell { deck: deck_path.display().to_string(), rpm: rpm.to_vec(), modes: track(&points) })
-}
-
-/// A mode's participation keyed by MBC coordinate name.
-fn shape_of<'a>(e: &'a Eigen, m: &Mode) -> HashMap<&'a str, f64> {
-    e.coordinates.iter().map(String::as_str).zip(m.shape.iter().copied()).collect()
-}
-
-/// The MAC of two participation vectors over their coordinate names: (a.b)^2 / (a.a b.b).
-pub fn mac(a: &HashMap<&str, f64>, b: &HashMap<&str, f64>) -> f64 {
-    let ab: f64 = a.iter().map(|(k, x)| x * b.get(k).copied().unwrap_or(0.0)).sum();
-    let aa: f64 = a.values().map(|x| x * x).sum();
-    let bb: f64 = b.values().map(|x| x * x).sum();
-    if aa > 0.0 && bb > 0.0 {
-        ab * ab / (aa * bb)
+/// An AnalMode 2 deck is linearized with its own linearization file and `setup` must be
+/// `None`; a time-marching deck (AnalMode 1) with `setup` (default [`Setup::default`]), whose
+/// files go into `dir` under `stem`.
+pub fn campbell(deck_path: &Path, rpm: &[f64], setup: Option<&Setup>, dir: &Path, stem: &str) -> crate::Result<Campbell> {
+    let mut deck = Deck::load(deck_path)?;
+    let lines = if deck.primary.AnalMode == 2 {
+        if setup.is_some() {
+            return Err(crate::Error::Inconsistent(format!(
+                "{}: AnalMode = 2: the deck's own linearization file ({}) sets the linearization; the time-marching options (--wind-speed, --pitch, --steady, --azimuths, --gj) are for AnalMode 1 decks",
+                deck_path.display(),
+                deck.primary.LinFile
+            )));
+        }
+        Vec::new()
     } else {
-        0.0
-    }
+        let s = setup.cloned().unwrap_or_default();
+        let w = super::setup::apply(&mut deck, &s, dir, stem)?;
+        let mut l = s.describe(&deck);
+        l.push(format!("linearization file written: {}", w.linear.display()));
+        if let Some(b) = w.blade {
+            l.push(format!("blade variant written: {}", b.display()));
+        }
+        l
+    };
+    let points: Vec<crate::Result<Eigen>> = rpm.par_iter().map(|&r| eigen_of_deck(deck.clone(), deck_path, r)).collect();
+    let points: Vec<Eigen> = points.into_iter().collect::<crate::Result<_>>()?;
+    let modes = super::track::track(rpm, &points);
+    let crossings = crossings(rpm, &modes);
+    Ok(Campbell { deck: deck_path.display().to_string(), setup: lines, rpm: rpm.to_vec(), modes, crossings })
 }
 
-/// Below this MAC a mode is not taken for the continuation of a track: it starts its own.
-const MAC_MIN: f64 = 0.5;
-
-/// Tracks the modes point by point: each point's modes are paired with the tracks seen last by
-/// the largest MAC first (ties: the closer frequency), greedily; a mode left over starts a new
-/// track, named by its largest participation (numbered when that name is taken).
-fn track(points: &[Eigen]) -> Vec<TrackedMode> {
-    let n = points.len();
-    let mut tracks: Vec<TrackedMode> = Vec::new();
-    // Per track: the point and mode it was last seen at.
-    let mut last: Vec<(usize, usize)> = Vec::new();
-    for (p, e) in points.iter().enumerate() {
-        let mut pairs = Vec::new();
-        for (t, &(lp, lm)) in last.iter().enumerate() {
-            let prev = &points[lp];
-            let a = shape_of(prev, &prev.modes[lm]);
-            for (k, m) in e.modes.iter().enumerate() {
-                let score = mac(&a, &shape_of(e, m));
-                if score >= MAC_MIN {
-                    let df = (m.natural_hz - prev.modes[lm].natural_hz).abs();
-                    pairs.push((score, df, t, k));
-                }
+/// The sign changes of every tracked mode's damping ratio between neighbouring points.
+pub fn crossings(rpm: &[f64], modes: &[TrackedMode]) -> Vec<Crossing> {
+    let mut out = Vec::new();
+    for m in modes {
+        for i in 1..rpm.len() {
+            let (Some(z0), Some(z1), Some(f0), Some(f1)) = (m.damping_ratio[i - 1], m.damping_ratio[i], m.frequency_hz[i - 1], m.frequency_hz[i]) else { continue };
+            if (z0 >= 0.0) != (z1 >= 0.0) {
+                let t = z0 / (z0 - z1);
+                out.push(Crossing { mode: m.name.clone(), rpm: rpm[i - 1] + t * (rpm[i] - rpm[i - 1]), frequency_hz: f0 + t * (f1 - f0), downward: z1 < z0 });
             }
-        }
-        pairs.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.total_cmp(&y.1)).then(x.2.cmp(&y.2)).then(x.3.cmp(&y.3)));
-        let mut track_taken = vec![false; tracks.len()];
-        let mut mode_of: Vec<Option<usize>> = vec![None; e.modes.len()];
-        for &(_, _, t, k) in &pairs {
-            if !track_taken[t] && mode_of[k].is_none() {
-                track_taken[t] = true;
-                mode_of[k] = Some(t);
-            }
-        }
-        for (k, m) in e.modes.iter().enumerate() {
-            let t = match mode_of[k] {
-                Some(t) => t,
-                None => {
-                    let mut name = m.name.clone();
-                    let mut i = 2;
-                    while tracks.iter().any(|t| t.name == name) {
-                        name = format!("{} ({i})", m.name);
-                        i += 1;
-                    }
-                    tracks.push(TrackedMode { name, frequency_hz: vec![None; n], damping_ratio: vec![None; n] });
-                    last.push((p, k));
-                    tracks.len() - 1
-                }
-            };
-            tracks[t].frequency_hz[p] = Some(m.natural_hz);
-            tracks[t].damping_ratio[p] = Some(m.damping_ratio);
-            last[t] = (p, k);
         }
     }
-    tracks
+    out.sort_by(|a, b| a.rpm.total_cmp(&b.rpm));
+    out
 }
 
 fn csv_field(s: &str) -> String {
@@ -186,7 +165,8 @@ impl Campbell {
         s
     }
 
-    /// The plot: frequency against rotor speed per mode, and the 1P, 3P and 6P lines.
+    /// The plot: frequency against rotor speed per mode with the 1P, 3P and 6P lines, and below
+    /// it the damping ratio (%) per mode.
     pub fn figure(&self) -> crate::post::plot::Figure {
         use crate::post::plot::{Chart, Figure, Series};
         let mut series: Vec<Series> = self
@@ -198,7 +178,19 @@ impl Campbell {
             series.push(Series { name: format!("{k}P"), x: self.rpm.clone(), y: self.rpm.iter().map(|r| k * r / 60.0).collect() });
         }
         let title = format!("Campbell diagram: {}", Path::new(&self.deck).file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default());
-        Figure { panels: vec![Chart { title, x_label: "rotor speed (rpm)".into(), y_label: "natural frequency (Hz)".into(), series, markers: true }], width: 900, panel_height: 600 }
+        let damping: Vec<Series> = self
+            .modes
+            .iter()
+            .map(|m| Series { name: m.name.clone(), x: self.rpm.clone(), y: m.damping_ratio.iter().map(|z| z.map_or(f64::NAN, |z| 100.0 * z)).collect() })
+            .collect();
+        Figure {
+            panels: vec![
+                Chart { title, x_label: "rotor speed (rpm)".into(), y_label: "natural frequency (Hz)".into(), series, markers: true },
+                Chart { title: "damping".into(), x_label: "rotor speed (rpm)".into(), y_label: "damping ratio (%)".into(), series: damping, markers: true },
+            ],
+            width: 900,
+            panel_height: 480,
+        }
     }
 }
 

@@ -136,6 +136,10 @@ pub struct Mode {
     /// of its [`Eigen`]), for tracking modes across operating points (MAC).
     #[serde(skip)]
     pub shape: Vec<f64>,
+    /// The displacement part of the mode's complex eigenvector in MBC coordinates (unit norm,
+    /// arbitrary phase), for the complex MAC of [`super::track`].
+    #[serde(skip)]
+    pub shape_c: Vec<Complex<f64>>,
 }
 
 /// The eigenanalysis of a periodic linearized model.
@@ -256,6 +260,7 @@ pub fn eigen_of(avg: &DMatrix<f64>, m: &LinModel) -> Eigen {
             name: names.get(best).cloned().unwrap_or_default(),
             participation: if total > 0.0 { pmax / total } else { 0.0 },
             shape: part,
+            shape_c: (0..n).map(|i| v[i]).collect(),
         });
     }
     modes.sort_by(|a, b| a.natural_hz.total_cmp(&b.natural_hz));

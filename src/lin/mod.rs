@@ -21,7 +21,9 @@ pub mod linearize;
 pub mod mbc;
 pub mod read;
 pub mod score;
+pub mod setup;
 pub mod steady;
+pub mod track;
 pub mod write;
 
 use std::path::{Path, PathBuf};

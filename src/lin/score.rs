@@ -78,7 +78,7 @@ mod tests {
     use crate::lin::mbc::Mode;
 
     fn eigen(f: &[f64]) -> Eigen {
-        let modes = f.iter().map(|&h| Mode { natural_hz: h, damped_hz: h, damping_ratio: 0.0, name: format!("m{h}"), participation: 1.0, shape: Vec::new() }).collect();
+        let modes = f.iter().map(|&h| Mode { natural_hz: h, damped_hz: h, damping_ratio: 0.0, name: format!("m{h}"), participation: 1.0, shape: Vec::new(), shape_c: Vec::new() }).collect();
         Eigen { states: 2 * f.len(), azimuth_steps: 1, rot_speed: 0.0, coordinates: Vec::new(), modes }
     }
 
