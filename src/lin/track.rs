@@ -118,14 +118,22 @@ pub fn assign(cost: &[Vec<f64>]) -> Vec<Option<usize>> {
     out
 }
 
-/// The frequency a track is expected at the point at `x`: linear extrapolation from its last
-/// two points, or its last frequency when it has one.
-fn predicted(xs: &[f64], f: &[Option<f64>], last: usize, x: f64) -> f64 {
-    let fl = f[last].unwrap_or(0.0);
-    let prev = (0..last).rev().find(|&k| f[k].is_some());
+/// The relative departure of frequency `f` at the point at `x` from what the track leads one to
+/// expect: linear extrapolation from its last two points. With one point only, its frequency;
+/// for a cosine or sine mode (`cyclic`) also that frequency ± the change of 1P, since in the
+/// fixed frame a cyclic mode's frequency moves by the rotor speed as it whirls (MBC3, Bir,
+/// NREL/TP-500-42553), the nearest of the three counting.
+fn departure(xs: &[f64], track: &[Option<f64>], last: usize, x: f64, cyclic: bool, f: f64) -> f64 {
+    let fl = track[last].unwrap_or(0.0);
+    let prev = (0..last).rev().find(|&k| track[k].is_some());
+    let rel = |fp: f64| (f - fp).abs() / fp.abs().max(1e-3);
     match prev {
-        Some(k) if xs[last] != xs[k] => fl + (fl - f[k].unwrap_or(fl)) * (x - xs[last]) / (xs[last] - xs[k]),
-        _ => fl,
+        Some(k) if xs[last] != xs[k] => rel(fl + (fl - track[k].unwrap_or(fl)) * (x - xs[last]) / (xs[last] - xs[k])),
+        _ if cyclic => {
+            let dp = (x - xs[last]).abs() / 60.0;
+            rel(fl).min(rel(fl + dp)).min(rel(fl - dp))
+        }
+        _ => rel(fl),
     }
 }
 
@@ -154,7 +162,7 @@ pub fn whirl(e: &Eigen, k: usize, base: &str) -> Option<&'static str> {
 
 /// Tracks the modes of `points` (at abscissae `xs`, e.g. rotor speeds): at each point the
 /// tracks seen at the point before are assigned to its modes at least total cost
-/// (1 - complex MAC) + [`FREQ_WEIGHT`] |f - f_pred| / f_pred, pairs under [`MAC_MIN`] being
+/// (1 - complex MAC) + [`FREQ_WEIGHT`] |f - f_pred| / f_pred ([`departure`]), pairs under [`MAC_MIN`] being
 /// forbidden; a mode left unassigned starts a new track. A track not continued at a point ends
 /// there. Tracks are named by their first mode's largest participation, or as a backward or
 /// forward whirl ([`whirl`]) where last seen (numbered when the name is taken).
@@ -172,7 +180,8 @@ pub fn track(xs: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
             .map(|&t| {
                 let (lp, lm) = last[t];
                 let prev = &points[lp].modes[lm];
-                let fp = predicted(xs, &tracks[t].frequency_hz, lp, xs[p]);
+                let (fp, fm) = first[t];
+                let cyclic = cyclic_base(&points[fp].modes[fm].name).is_some();
                 e.modes
                     .iter()
                     .map(|m| {
@@ -180,7 +189,7 @@ pub fn track(xs: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
                         if mac < MAC_MIN {
                             FORBIDDEN
                         } else {
-                            (1.0 - mac) + FREQ_WEIGHT * (m.natural_hz - fp).abs() / fp.abs().max(1e-3)
+                            (1.0 - mac) + FREQ_WEIGHT * departure(xs, &tracks[t].frequency_hz, lp, xs[p], cyclic, m.natural_hz)
                         }
                     })
                     .collect()
