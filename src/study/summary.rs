@@ -62,6 +62,10 @@ pub struct Summary {
     /// Finished cases whose run warned that its loads are suspect (counted in the rows).
     pub suspects: Vec<Failure>,
     pub results: Vec<Option<CaseResult>>,
+    /// With several seeds, the baseline's own seed scatter (the dissertation's figure, from
+    /// repeated runs): the standard error over the seed sets of its AEP and of each DEL, in
+    /// percent of their mean over the sets.
+    pub base_scatter: Option<(f64, Vec<f64>)>,
 }
 
 /// Reads a case's `.out` and reduces it, dropping the first `study.discard` seconds.
@@ -182,6 +186,15 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
         let var = changes.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (k - 1.0);
         Some((var / k).sqrt())
     };
+    // Standard error in percent of the mean of one figure over the seed sets.
+    let own = |xs: Vec<f64>| -> f64 {
+        let k = xs.len() as f64;
+        let mean = xs.iter().sum::<f64>() / k;
+        100.0 * (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (k - 1.0) / k).sqrt() / mean
+    };
+    let base_scatter = per_seed.first().and_then(|sets| sets.iter().cloned().collect::<Option<Vec<_>>>()).map(|sets| {
+        (own(sets.iter().map(|m| m.0).collect()), (0..study.channels.len()).map(|k| own(sets.iter().map(|m| m.1[k]).collect())).collect())
+    });
     let mut rows = Vec::new();
     for (vi, v) in plan.variants.iter().enumerate() {
         let cases: Vec<&Case> = plan.cases.iter().filter(|c| c.variant == vi).collect();
@@ -198,7 +211,7 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
         let del_sd = (0..study.channels.len()).map(|k| scatter(vi, &|m: &(f64, Vec<f64>, f64)| m.1[k])).collect();
         rows.push(VariantRow { id: v.id.clone(), parameter, factor: v.factor, cases_ok, cases: cases.len(), aep, del, max_tip, aep_sd, del_sd });
     }
-    Summary { channels: study.channels.iter().map(|c| c.name.clone()).collect(), wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, suspects, results }
+    Summary { channels: study.channels.iter().map(|c| c.name.clone()).collect(), wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, suspects, results, base_scatter }
 }
 
 fn rel(v: Option<f64>, base: Option<f64>) -> Option<f64> {
@@ -220,13 +233,13 @@ impl Summary {
     /// summary.csv: one row per variant, values and percentage changes from the baseline.
     pub fn csv(&self) -> String {
         let mut s = String::from("variant,parameter,factor,cases_ok,cases,AEP_kWh,AEP_change_pct");
-        for c in &self.channels {
+        for c in &self.labels() {
             let _ = write!(s, ",DEL_{c},DEL_{c}_change_pct");
         }
         s.push_str(",max_tip,max_tip_change_pct");
         if self.has_scatter() {
             s.push_str(",AEP_change_se");
-            for c in &self.channels {
+            for c in &self.labels() {
                 let _ = write!(s, ",DEL_{c}_change_se");
             }
         }
@@ -257,7 +270,7 @@ impl Summary {
     /// cases.csv: one row per case.
     pub fn cases_csv(&self, plan: &Plan) -> String {
         let mut s = String::from("case,variant,speed,seed,status,mean_power,max_tip");
-        for c in &self.channels {
+        for c in &self.labels() {
             let _ = write!(s, ",DEL1Hz_{c}");
         }
         s.push_str(",reason\n");
@@ -286,6 +299,44 @@ impl Summary {
         s
     }
 
+    /// The channels' labels: the name, or `NAME_mM` where a channel is judged with several
+    /// Wöhler exponents.
+    pub fn labels(&self) -> Vec<String> {
+        let m = |k: usize| self.m_of(k);
+        self.channels
+            .iter()
+            .enumerate()
+            .map(|(k, c)| if self.channels.iter().filter(|d| *d == c).count() > 1 { format!("{c}_m{}", m(k)) } else { c.clone() })
+            .collect()
+    }
+
+    /// Short-term DEL at 1 Hz of each judged channel against the wind speed, one line per
+    /// variant: Larwood's figure 4.4. The cycles of all seeds at a speed are pooled (their
+    /// simulated times added), so each point is the DEL of that speed's whole record.
+    pub fn speed_charts(&self, study: &Study, plan: &Plan) -> Vec<(String, Chart)> {
+        let mut out = Vec::new();
+        for (k, label) in self.labels().iter().enumerate() {
+            let mut series = Vec::new();
+            for (vi, v) in plan.variants.iter().enumerate() {
+                let (mut x, mut y) = (Vec::new(), Vec::new());
+                for (si, &speed) in study.speeds.iter().enumerate() {
+                    let runs: Vec<&CaseResult> = plan.cases.iter().filter(|c| c.variant == vi && c.speed_index == si).filter_map(|c| self.results[c.index].as_ref()).collect();
+                    if runs.is_empty() {
+                        continue;
+                    }
+                    let cycles: Vec<Cycle> = runs.iter().flat_map(|r| r.cycles[k].iter().cloned()).collect();
+                    let seconds: f64 = runs.iter().map(|r| r.duration).sum();
+                    x.push(speed);
+                    y.push(crate::post::fatigue::short_term_del(&cycles, self.m_of(k), 1.0, seconds, None));
+                }
+                series.push(Series { name: v.id.clone(), x, y });
+            }
+            let title = format!("Short-term DEL of {} at 1 Hz (m = {}), all seeds of each speed", self.channels[k], self.m_of(k));
+            out.push((format!("del_speed_{label}"), Chart { title, x_label: "Mean wind speed (m/s)".into(), y_label: format!("DEL {}", self.channels[k]), series, markers: true }));
+        }
+        out
+    }
+
     fn m_of(&self, k: usize) -> f64 {
         self.wohler.get(k).copied().unwrap_or(f64::NAN)
     }
@@ -294,7 +345,7 @@ impl Summary {
     pub fn table(&self) -> String {
         let b = &self.rows[0];
         let mut s = format!("{:<34} {:>7} {:>10}", "variant", "factor", "AEP %");
-        for c in &self.channels {
+        for c in &self.labels() {
             let _ = write!(s, " {:>12}", format!("DEL {c} %"));
         }
         let _ = writeln!(s, " {:>10}", "tip %");
@@ -316,10 +367,14 @@ impl Summary {
             "baseline: AEP {} kWh, max tip {}{}",
             b.aep.map(|x| format!("{x:.0}")).unwrap_or_else(|| "-".into()),
             b.max_tip.map(|x| format!("{x:.3}")).unwrap_or_else(|| "-".into()),
-            self.channels.iter().zip(&b.del).map(|(c, d)| format!(", DEL {c} {}", d.map(|x| format!("{x:.4e}")).unwrap_or_else(|| "-".into()))).collect::<String>()
+            self.labels().iter().zip(&b.del).map(|(c, d)| format!(", DEL {c} {}", d.map(|x| format!("{x:.4e}")).unwrap_or_else(|| "-".into()))).collect::<String>()
         );
         for f in &self.suspects {
             let _ = writeln!(s, "suspect (counted above): case {} ({}): {}", f.index, f.dir.display(), f.reason);
+        }
+        if let Some((aep, del)) = &self.base_scatter {
+            let dels: String = self.labels().iter().zip(del).map(|(c, d)| format!(", DEL {c} ±{d:.2}%")).collect();
+            let _ = writeln!(s, "baseline seed scatter (standard error over the seed sets, % of the figure): AEP ±{aep:.2}%{dels}");
         }
         if self.has_scatter() {
             let _ = writeln!(s, "±: standard error of the change over the seed sets (seed k at every speed against the baseline's seed k), percentage points");
@@ -355,7 +410,7 @@ impl Summary {
             )
         };
         let mut out = Vec::new();
-        for (k, c) in self.channels.iter().enumerate() {
+        for (k, c) in self.labels().iter().enumerate() {
             out.push(metric(&format!("del_{c}"), &format!("Damage-equivalent load of {c} (m = {})", self.m_of(k)), &|r: &VariantRow| r.del[k]));
         }
         out.push(metric("aep", "Annual energy production", &|r: &VariantRow| r.aep));
@@ -377,12 +432,14 @@ impl Summary {
         };
         put("summary.csv".into(), self.csv().into_bytes())?;
         put("cases.csv".into(), self.cases_csv(plan).into_bytes())?;
+        let mut charts = self.speed_charts(study, plan);
         if !study.variations.is_empty() {
-            for (stem, chart) in self.charts(study, plan) {
-                let fig = crate::post::plot::Figure { panels: vec![chart], width: 720, panel_height: 440 };
-                put(format!("{stem}.svg"), fig.svg().into_bytes())?;
-                put(format!("{stem}.png"), fig.png())?;
-            }
+            charts.extend(self.charts(study, plan));
+        }
+        for (stem, chart) in charts {
+            let fig = crate::post::plot::Figure { panels: vec![chart], width: 720, panel_height: 440 };
+            put(format!("{stem}.svg"), fig.svg().into_bytes())?;
+            put(format!("{stem}.png"), fig.png())?;
         }
         Ok(files)
     }
