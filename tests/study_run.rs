@@ -80,7 +80,7 @@ fn runs_restarts_and_summarises() {
     let tip: f64 = rows[1][9].parse().unwrap();
     let tips: Vec<f64> = base.iter().map(|r| r[6].parse().unwrap()).collect();
     assert_eq!(tip, tips.iter().cloned().fold(0.0, f64::max));
-    for f in ["del_RootMyc1.svg", "del_RootMyc1.png", "aep.svg", "max_tip.png", "cases.csv"] {
+    for f in ["del_RootMyc1.svg", "del_RootMyc1.png", "aep.svg", "max_tip.png", "cases.csv", "del_speed_RootMyc1.svg", "del_speed_RootMyc1.png"] {
         assert!(out.join(f).exists(), "{f}");
     }
     // Restart: every case is finished, nothing runs again.
