@@ -21,7 +21,7 @@ pub const MAC_MIN: f64 = 0.3;
 /// departure from the extrapolated frequency costs as much as 0.05 of MAC.
 pub const FREQ_WEIGHT: f64 = 5.0;
 
-/// One tracked mode: its name (from the first point it appears at) and per operating point its
+/// One tracked mode: its name (from the point it is last seen at) and per operating point its
 /// natural frequency (Hz) and damping ratio, `None` where it was not found.
 #[derive(Debug, Clone, Serialize)]
 pub struct TrackedMode {
@@ -160,12 +160,32 @@ pub fn whirl(e: &Eigen, k: usize, base: &str) -> Option<&'static str> {
     Some(if (s / c).im > 0.0 { "backward" } else { "forward" })
 }
 
+/// How purely mode `k` of `e` is what its name says: the share of its displacement magnitudes
+/// in its largest-participation coordinate, or for a cosine or sine coordinate in the cosine
+/// and sine pair together (a whirl moves both).
+pub fn purity(e: &Eigen, k: usize) -> f64 {
+    let m = &e.modes[k];
+    let total: f64 = m.shape.iter().sum();
+    let pair = cyclic_base(&m.name).and_then(|b| {
+        let find = |n: String| e.coordinates.iter().position(|c| *c == n);
+        let (ic, is) = (find(format!("rotor cosine {b}"))?, find(format!("rotor sine {b}"))?);
+        Some(m.shape.get(ic)? + m.shape.get(is)?)
+    });
+    match pair {
+        Some(p) if total > 0.0 => p / total,
+        _ => m.participation,
+    }
+}
+
 /// Tracks the modes of `points` (at abscissae `xs`, e.g. rotor speeds): at each point the
 /// tracks seen at the point before are assigned to its modes at least total cost
 /// (1 - complex MAC) + [`FREQ_WEIGHT`] |f - f_pred| / f_pred ([`departure`]), pairs under [`MAC_MIN`] being
 /// forbidden; a mode left unassigned starts a new track. A track not continued at a point ends
-/// there. Tracks are named by their first mode's largest participation, or as a backward or
-/// forward whirl ([`whirl`]) where last seen (numbered when the name is taken).
+/// there. Tracks are named at the point where their mode is purest ([`purity`]; the later point
+/// on a tie; a parked rotor's point only when the track has no other): a parked rotor's nearly
+/// equal collective, cosine and sine modes mix, and so do modes that couple near a flutter
+/// boundary, so neither the first nor the last point names a track reliably. The name is that mode's largest participation, or its backward or forward
+/// whirl ([`whirl`]) when that is a cosine or sine coordinate (numbered when the name is taken).
 pub fn track(xs: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
     let n = points.len();
     let mut tracks: Vec<TrackedMode> = Vec::new();
@@ -173,6 +193,8 @@ pub fn track(xs: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
     let mut last: Vec<(usize, usize)> = Vec::new();
     // Per track: where it starts.
     let mut first: Vec<(usize, usize)> = Vec::new();
+    // Per track: every (point, mode) it holds.
+    let mut members: Vec<Vec<(usize, usize)>> = Vec::new();
     for (p, e) in points.iter().enumerate() {
         let live: Vec<usize> = (0..tracks.len()).filter(|&t| p > 0 && last[t].0 == p - 1).collect();
         let cost: Vec<Vec<f64>> = live
@@ -210,24 +232,28 @@ pub fn track(xs: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
                     tracks.push(TrackedMode { name: String::new(), frequency_hz: vec![None; n], damping_ratio: vec![None; n] });
                     last.push((p, k));
                     first.push((p, k));
+                    members.push(Vec::new());
                     tracks.len() - 1
                 }
             };
+            members[t].push((p, k));
             tracks[t].frequency_hz[p] = Some(m.natural_hz);
             tracks[t].damping_ratio[p] = Some(m.damping_ratio);
             last[t] = (p, k);
         }
     }
-    // Names: the first mode's largest participation; when that is a cosine or sine coordinate
-    // and the mode whirls in it where last seen (the whirls are apart there, while a parked
-    // rotor's cosine and sine modes stand), the whirl and its direction instead.
+    // Names: at the purest point, the mode's largest participation, or its whirl and direction
+    // when that is a cosine or sine coordinate and the mode whirls in it.
     for t in 0..tracks.len() {
-        let (lp, lm) = last[t];
-        let (fp, fm) = first[t];
-        let first_name = &points[fp].modes[fm].name;
-        let base = match cyclic_base(first_name).and_then(|b| Some((b, whirl(&points[lp], lm, b)?))) {
+        // A parked rotor's point names a track only when nothing else does.
+        let score = |p: usize, k: usize| purity(&points[p], k) + if points[p].rot_speed != 0.0 { 1.0 } else { 0.0 };
+        let (np, nm) = members[t].iter().copied().fold((usize::MAX, 0), |best, (p, k)| {
+            if best.0 == usize::MAX || score(p, k) >= score(best.0, best.1) { (p, k) } else { best }
+        });
+        let name_there = &points[np].modes[nm].name;
+        let base = match cyclic_base(name_there).and_then(|b| Some((b, whirl(&points[np], nm, b)?))) {
             Some((b, dir)) => format!("rotor {b} {dir} whirl"),
-            None => first_name.clone(),
+            None => name_there.clone(),
         };
         let mut name = base.clone();
         let mut i = 2;
