@@ -94,6 +94,8 @@ pub struct Study {
     pub variations: Vec<Variation>,
     /// Whole decks compared with the base deck (`[[deck]]`, see [`super::decks`]).
     pub decks: Vec<super::decks::DeckEntry>,
+    /// Published figures to print beside one variant's (`[reference]`, table 4.5).
+    pub reference: Option<super::reference::Reference>,
 }
 
 #[derive(Deserialize)]
@@ -125,6 +127,7 @@ struct RawStudy {
     #[serde(default)]
     deck: Vec<Spanned<super::decks::RawDeck>>,
     turbulence: Option<Spanned<RawTurbulence>>,
+    reference: Option<Spanned<super::reference::RawReference>>,
 }
 
 /// `[turbulence]`: what the generator makes for every speed and seed (defaults: IEC Kaimal,
@@ -449,7 +452,7 @@ impl Study {
         let set_aerodyn = settings(&raw.set_aerodyn, "set_aerodyn")?;
 
         let variations = variations(path, text, &raw.vary)?;
-        Ok(Study {
+        let mut study = Study {
             path: path.to_path_buf(),
             title: raw.title.unwrap_or_else(|| stem.clone()),
             base,
@@ -471,7 +474,11 @@ impl Study {
             set_aerodyn,
             variations,
             decks: super::decks::parse_decks(path, text, &raw.deck)?,
-        })
+            reference: None,
+        };
+        // Checked against the decks and variants read above.
+        study.reference = raw.reference.as_ref().map(|r| super::reference::parse_reference(path, text, r, &study)).transpose()?;
+        Ok(study)
     }
 }
 

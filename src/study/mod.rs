@@ -11,6 +11,7 @@
 //! | [`case`] | variants × speeds × seeds, each case's deck, the run and its status file |
 //! | [`decks`] | whole decks compared with the base deck: named files, or derived by the scaling recipe |
 //! | [`summary`] | per-variant metrics, CSV and charts |
+//! | [`reference`] | `[reference]`: published figures (table 4.5) printed beside the summary's |
 //! | [`turbulence`] | the `[turbulence]` table: TurbSim inputs per speed and seed, generated fields cached on disk |
 //! | [`validate`] | the whole study checked before any case runs |
 //! | [`slurm`] | Slurm job-array scripts; array index from Slurm or AWS Batch |
@@ -20,6 +21,7 @@ pub mod decks;
 pub mod edit;
 pub mod file;
 pub mod slurm;
+pub mod reference;
 pub mod summary;
 pub mod turbulence;
 pub mod validate;

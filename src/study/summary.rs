@@ -49,6 +49,11 @@ pub struct VariantRow {
     /// baseline's seed k) divided by sqrt(number of sets), the standard error of the figure.
     pub aep_sd: Option<f64>,
     pub del_sd: Vec<Option<f64>>,
+    /// With several seeds, the variant's own seed scatter: the standard error over the seed
+    /// sets of its AEP and of each DEL, in percent of their mean over the sets (for the
+    /// baseline, the dissertation's figure from repeated runs, section 4.2).
+    pub aep_scatter: Option<f64>,
+    pub del_scatter: Vec<Option<f64>>,
 }
 
 /// The whole summary.
@@ -66,6 +71,8 @@ pub struct Summary {
     /// repeated runs): the standard error over the seed sets of its AEP and of each DEL, in
     /// percent of their mean over the sets.
     pub base_scatter: Option<(f64, Vec<f64>)>,
+    /// The study's `[reference]` figures beside its own (table 4.5), if it has them.
+    pub reference: Option<super::reference::ReferenceBlock>,
 }
 
 /// Reads a case's `.out` and reduces it, dropping the first `study.discard` seconds.
@@ -192,9 +199,11 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
         let mean = xs.iter().sum::<f64>() / k;
         100.0 * (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (k - 1.0) / k).sqrt() / mean
     };
-    let base_scatter = per_seed.first().and_then(|sets| sets.iter().cloned().collect::<Option<Vec<_>>>()).map(|sets| {
-        (own(sets.iter().map(|m| m.0).collect()), (0..study.channels.len()).map(|k| own(sets.iter().map(|m| m.1[k]).collect())).collect())
-    });
+    let own_scatter = |vi: usize| -> Option<(f64, Vec<f64>)> {
+        let sets = per_seed.get(vi)?.iter().cloned().collect::<Option<Vec<_>>>()?;
+        Some((own(sets.iter().map(|m| m.0).collect()), (0..study.channels.len()).map(|k| own(sets.iter().map(|m| m.1[k]).collect())).collect()))
+    };
+    let base_scatter = own_scatter(0);
     let mut rows = Vec::new();
     for (vi, v) in plan.variants.iter().enumerate() {
         let cases: Vec<&Case> = plan.cases.iter().filter(|c| c.variant == vi).collect();
@@ -209,9 +218,26 @@ pub fn collect(study: &Study, plan: &Plan) -> Summary {
         };
         let aep_sd = scatter(vi, &|m| m.0);
         let del_sd = (0..study.channels.len()).map(|k| scatter(vi, &|m: &(f64, Vec<f64>, f64)| m.1[k])).collect();
-        rows.push(VariantRow { id: v.id.clone(), parameter, factor: v.factor, cases_ok, cases: cases.len(), aep, del, max_tip, aep_sd, del_sd });
+        let (aep_scatter, del_scatter) = match own_scatter(vi) {
+            Some((a, d)) => (Some(a), d.into_iter().map(Some).collect()),
+            None => (None, vec![None; study.channels.len()]),
+        };
+        rows.push(VariantRow { id: v.id.clone(), parameter, factor: v.factor, cases_ok, cases: cases.len(), aep, del, max_tip, aep_sd, del_sd, aep_scatter, del_scatter });
     }
-    Summary { channels: study.channels.iter().map(|c| c.name.clone()).collect(), wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, suspects, results, base_scatter }
+    let channels = study.channels.iter().map(|c| c.name.clone()).collect();
+    let mut s = Summary { channels, wohler: study.channels.iter().map(|c| c.m).collect(), rows, failures, suspects, results, base_scatter, reference: None };
+    s.reference = study.reference.as_ref().map(|r| super::reference::block(r, &s));
+    s
+}
+
+/// The summary's label of each channel: its name, or `NAME_mM` where the same channel is
+/// judged with several Wöhler exponents (eq. 4.6's m).
+pub fn channel_labels(names: &[String], m: &[f64]) -> Vec<String> {
+    names
+        .iter()
+        .enumerate()
+        .map(|(k, c)| if names.iter().filter(|d| *d == c).count() > 1 { format!("{c}_m{}", m.get(k).copied().unwrap_or(f64::NAN)) } else { c.clone() })
+        .collect()
 }
 
 fn rel(v: Option<f64>, base: Option<f64>) -> Option<f64> {
@@ -242,6 +268,10 @@ impl Summary {
             for c in &self.labels() {
                 let _ = write!(s, ",DEL_{c}_change_se");
             }
+            s.push_str(",AEP_scatter_pct");
+            for c in &self.labels() {
+                let _ = write!(s, ",DEL_{c}_scatter_pct");
+            }
         }
         s.push('\n');
         let b = &self.rows[0];
@@ -254,6 +284,10 @@ impl Summary {
             if self.has_scatter() {
                 let _ = write!(s, ",{}", pct(r.aep_sd));
                 for d in &r.del_sd {
+                    let _ = write!(s, ",{}", pct(*d));
+                }
+                let _ = write!(s, ",{}", pct(r.aep_scatter));
+                for d in &r.del_scatter {
                     let _ = write!(s, ",{}", pct(*d));
                 }
             }
@@ -302,12 +336,7 @@ impl Summary {
     /// The channels' labels: the name, or `NAME_mM` where a channel is judged with several
     /// Wöhler exponents.
     pub fn labels(&self) -> Vec<String> {
-        let m = |k: usize| self.m_of(k);
-        self.channels
-            .iter()
-            .enumerate()
-            .map(|(k, c)| if self.channels.iter().filter(|d| *d == c).count() > 1 { format!("{c}_m{}", m(k)) } else { c.clone() })
-            .collect()
+        channel_labels(&self.channels, &self.wohler)
     }
 
     /// Short-term DEL at 1 Hz of each judged channel against the wind speed, one line per
@@ -379,6 +408,10 @@ impl Summary {
         if self.has_scatter() {
             let _ = writeln!(s, "±: standard error of the change over the seed sets (seed k at every speed against the baseline's seed k), percentage points");
         }
+        if let Some(b) = &self.reference {
+            s.push('\n');
+            s.push_str(&b.text());
+        }
         s
     }
 
@@ -418,7 +451,7 @@ impl Summary {
         out
     }
 
-    /// Writes summary.csv, cases.csv and the charts (SVG and PNG) into the study's folder.
+    /// Writes summary.csv, summary.txt (the printed table, with the `[reference]` block), cases.csv and the charts (SVG and PNG) into the study's folder.
     /// Returns the files written.
     pub fn write(&self, study: &Study, plan: &Plan) -> Result<Vec<PathBuf>> {
         let dir = &study.out_dir;
@@ -431,6 +464,7 @@ impl Summary {
             Ok(())
         };
         put("summary.csv".into(), self.csv().into_bytes())?;
+        put("summary.txt".into(), self.table().into_bytes())?;
         put("cases.csv".into(), self.cases_csv(plan).into_bytes())?;
         let mut charts = self.speed_charts(study, plan);
         if !study.variations.is_empty() {
