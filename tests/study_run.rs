@@ -50,16 +50,51 @@ fn case_deck_has_the_edits() {
     curvefast::input::deck::Deck::load(&fst).unwrap();
 }
 
+/// Table 4.5's figures against the blade-mass variant (`[reference]`, appended to a study).
+const REFERENCE: &str = "[reference]\nsource = \"Larwood (2009), table 4.5\"\nvariant = \"v1_blade_mass_x1.1\"\nchange = { AEP = 5.0, RootMyc1 = -6.6, max_tip = 1 }\nscatter = { AEP = 0.4, RootMyc1 = 1.4 }\n";
+
+/// The numbers of the reference block's row starting with `name` in the printed summary:
+/// every token that parses as a number (`±0.06` as 0.06), `-` as NaN.
+fn block_row(stdout: &str, name: &str) -> Vec<f64> {
+    let l = stdout.lines().find(|l| l.starts_with(&format!("  {name} "))).unwrap_or_else(|| panic!("no row {name}:\n{stdout}"));
+    l[name.len() + 2..].split_whitespace().filter_map(|t| if t == "-" { Some(f64::NAN) } else { t.trim_start_matches('±').parse().ok() }).collect()
+}
+
+/// Column `name` of summary.csv's row `row` (1 = baseline).
+fn csv_value(csv: &str, row: usize, name: &str) -> f64 {
+    let lines: Vec<Vec<&str>> = csv.lines().map(|l| l.split(',').collect()).collect();
+    let k = lines[0].iter().position(|c| *c == name).unwrap_or_else(|| panic!("no column {name}"));
+    lines[row][k].parse().unwrap()
+}
+
+/// Equal, or both missing (NaN), to the printed two decimals.
+fn printed(got: f64, want: f64) -> bool {
+    (got.is_nan() && want.is_nan()) || (got - want).abs() <= 0.005 + 1e-9
+}
+
 #[test]
 fn runs_restarts_and_summarises() {
     let dir = scratch("study_run");
-    let file = write_study(&dir, &study_text(""));
+    let file = write_study(&dir, &format!("{}{REFERENCE}", study_text("")));
     let run = || Command::new(EXE).args(["study", file.to_str().unwrap(), "-j", "2", "-q"]).output().unwrap();
     let o = run();
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "{err}\n{}", String::from_utf8_lossy(&o.stdout));
+    let stdout = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(o.status.success(), "{err}\n{stdout}");
     let out = dir.join("s-runs");
     let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    // One seed per speed: the block has this study's changes and the reference's figures, no
+    // standard errors and no scatter here.
+    assert!(stdout.contains("Larwood (2009), table 4.5: v1_blade_mass_x1.1 against the baseline"), "{stdout}");
+    for (name, col, reference, scatter) in [("AEP", "AEP_change_pct", 5.0, 0.4), ("DEL RootMyc1", "DEL_RootMyc1_change_pct", -6.6, 1.4)] {
+        let v = block_row(&stdout, name);
+        assert_eq!(v.len(), 4, "{name}: change, reference, -, reference scatter: {v:?}");
+        assert!(printed(v[0], csv_value(&csv, 2, col)) && v[1] == reference && v[2].is_nan() && v[3] == scatter, "{name}: {v:?}");
+    }
+    let v = block_row(&stdout, "max_tip");
+    assert!(v.len() == 2 && printed(v[0], csv_value(&csv, 2, "max_tip_change_pct")) && v[1] == 1.0, "{v:?}");
+    assert!(stdout.contains("one seed per speed: no seed scatter here"));
+    assert!(stdout.starts_with(&std::fs::read_to_string(out.join("summary.txt")).unwrap()), "summary.txt is the printed summary");
     let rows: Vec<Vec<&str>> = csv.lines().map(|l| l.split(',').collect()).collect();
     assert_eq!(rows[0][..7], ["variant", "parameter", "factor", "cases_ok", "cases", "AEP_kWh", "AEP_change_pct"]);
     assert_eq!(rows.len(), 3);
@@ -100,6 +135,64 @@ fn runs_restarts_and_summarises() {
     let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--collect"]).output().unwrap();
     assert!(o.status.success());
     assert_eq!(std::fs::read_to_string(out.join("summary.csv")).unwrap(), csv);
+}
+
+/// Standard error over the seed sets in percent of the mean (the summary's seed scatter).
+fn scatter_pct(xs: &[f64]) -> f64 {
+    let k = xs.len() as f64;
+    let mean = xs.iter().sum::<f64>() / k;
+    100.0 * (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (k - 1.0) / k).sqrt() / mean
+}
+
+/// Standard error of the mean of `xs`.
+fn std_error(xs: &[f64]) -> f64 {
+    let k = xs.len() as f64;
+    let mean = xs.iter().sum::<f64>() / k;
+    (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (k - 1.0) / k).sqrt()
+}
+
+/// Table 4.5's block with several seeds (3 seeds of turbulence from the built-in generator, one
+/// speed): every number re-derived from summary.csv, and the standard errors and the baseline's
+/// scatter also from the per-case values in cases.csv (one speed: each seed set is one case, its
+/// AEP proportional to its mean power and its lifetime DEL to its 1-Hz DEL).
+#[test]
+fn the_reference_block_with_seed_scatter() {
+    let dir = scratch("study_reference");
+    let wind = "speeds = [12]\nseeds = [1, 2, 3]\n[turbulence]\ngrid = [5, 5]\nsize = 84.0\nhub_height = 84.2876\ntime_step = 0.1\nduration = 20.0";
+    let text = format!("{}{REFERENCE}", test13_study("discard = 2.0", "ADAMSPrep = 1", wind, VARY, "RootMyc1"));
+    let file = write_study(&dir, &text);
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "-j", "2", "-q"]).output().unwrap();
+    let stdout = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(o.status.success(), "{}\n{stdout}", String::from_utf8_lossy(&o.stderr));
+    let out = dir.join("s-runs");
+    let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    assert_eq!(std::fs::read_to_string(out.join("summary.txt")).unwrap(), stdout[..stdout.find("wrote ").unwrap()], "summary.txt is the printed summary");
+    let cases = std::fs::read_to_string(out.join("cases.csv")).unwrap();
+    let per_case: Vec<Vec<&str>> = cases.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    // (mean power, 1-Hz DEL) by seed of a variant.
+    let of = |v: &str| -> Vec<(f64, f64)> { per_case.iter().filter(|r| r[1] == v).map(|r| (r[5].parse().unwrap(), r[7].parse().unwrap())).collect() };
+    let (b, v) = (of("baseline"), of("v1_blade_mass_x1.1"));
+    assert_eq!((b.len(), v.len()), (3, 3));
+    let change = |get: &dyn Fn(&(f64, f64)) -> f64| -> Vec<f64> { v.iter().zip(&b).map(|(x, y)| 100.0 * (get(x) / get(y) - 1.0)).collect() };
+    for (name, col, k, reference, scatter) in [("AEP", "AEP", 0, 5.0, 0.4), ("DEL RootMyc1", "DEL_RootMyc1", 1, -6.6, 1.4)] {
+        let get = |r: &(f64, f64)| if k == 0 { r.0 } else { r.1 };
+        let row = block_row(&stdout, name);
+        assert_eq!(row.len(), 5, "{name}: change, ±, reference, here, reference scatter: {row:?}");
+        let (c, se, here) = (csv_value(&csv, 2, &format!("{col}_change_pct")), csv_value(&csv, 2, &format!("{col}_change_se")), csv_value(&csv, 1, &format!("{col}_scatter_pct")));
+        assert!(printed(row[0], c) && printed(row[1], se) && row[2] == reference && printed(row[3], here) && row[4] == scatter, "{name}: {row:?} vs csv {c} ±{se}, {here}");
+        // From the cases.
+        assert!((se - std_error(&change(&get))).abs() < 1e-4 + 1e-3 * se, "{name}: se {se} vs cases {}", std_error(&change(&get)));
+        let own: Vec<f64> = b.iter().map(get).collect();
+        assert!((here - scatter_pct(&own)).abs() < 1e-4 + 1e-3 * here, "{name}: scatter {here} vs cases {}", scatter_pct(&own));
+        assert!(here > 0.0 && se > 0.0, "three fields, three different results");
+    }
+    let row = block_row(&stdout, "max_tip");
+    assert!(row.len() == 2 && printed(row[0], csv_value(&csv, 2, "max_tip_change_pct")) && row[1] == 1.0, "{row:?}");
+    assert!(stdout.contains("±: standard error of the change over the seed sets"));
+    // --collect prints the same block.
+    let o = Command::new(EXE).args(["study", file.to_str().unwrap(), "--collect"]).output().unwrap();
+    let again = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(o.status.success() && again.starts_with(&stdout[..stdout.find("wrote ").unwrap()]), "{again}");
 }
 
 #[test]

@@ -215,7 +215,7 @@ impl ReferenceBlock {
                 (None, Some(b)) => format!("- / {} %", given(b, false)),
                 (None, None) => String::new(),
             };
-            let _ = writeln!(s, "  {name:<22} {here:>16} {refc:>10}   {scatter}");
+            let _ = writeln!(s, "{}", format!("  {name:<22} {here:>16} {refc:>10}   {scatter}").trim_end());
         }
         if self.rows.iter().any(|r| r.change_se.is_some() || r.scatter.is_some()) {
             s.push_str("  ±: standard error of the change over the seed sets; scatter here: the baseline's standard error over the seed sets, % of its figure\n");
