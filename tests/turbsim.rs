@@ -153,19 +153,32 @@ fn block(text: &str, from: &str, to: &str) -> Vec<String> {
     rest[..end].lines().map(|l| l.trim_end().to_string()).collect()
 }
 
+/// The TurbSim commit whose CertTest IECKAI_Large files the test compares with: old-NWTC/TurbSim's
+/// master HEAD (the v2.00.08a-bjj source the README benchmarks). Its IECKAI_Large.inp and
+/// TstFiles/IECKAI_Large.{sum,u,v,w} last changed in cea5855 and were written by v2.00.06a-bjj.
+const CERTTEST_COMMIT: &str = "873c7a70c07280374e6e76c243ed928455240c6c (master HEAD; the IECKAI_Large files are unchanged since cea5855)";
+/// The TurbSim version the reference `.sum` names in its first line.
+const CERTTEST_VERSION: &str = "v2.00.06a-bjj, 6-Jun-2016";
+
 #[test]
 fn ranlux_certtest_ieckai_large_reproduced() {
     let dir = shared("turbsim-certtest");
     let inp_path = dir.join("IECKAI_Large.inp");
     if !inp_path.exists() {
         eprintln!(
-            "\n*** SKIPPED: {} not found. Add TurbSim's CertTest (old-NWTC/TurbSim HEAD: CertTest/IECKAI_Large.inp and \
-             CertTest/TstFiles/IECKAI_Large.{{sum,u,v,w}}) to shared/turbsim-certtest/ (TstFiles/ below it) to check the \
-             RANLUX reproduction. ***\n",
+            "\n*** SKIPPED: {} not found. Add TurbSim's CertTest from old-NWTC/TurbSim at {CERTTEST_COMMIT} \
+             (CertTest/IECKAI_Large.inp and CertTest/TstFiles/IECKAI_Large.{{sum,u,v,w}}) to shared/turbsim-certtest/ \
+             (TstFiles/ below it) to check the RANLUX reproduction. ***\n",
             inp_path.display()
         );
         return;
     }
+    let theirs = String::from_utf8_lossy(&std::fs::read(dir.join("TstFiles/IECKAI_Large.sum")).unwrap()).into_owned();
+    assert!(
+        theirs.contains(CERTTEST_VERSION),
+        "{}: not written by TurbSim {CERTTEST_VERSION}; the expected files are old-NWTC/TurbSim's at {CERTTEST_COMMIT}",
+        dir.join("TstFiles/IECKAI_Large.sum").display()
+    );
     let tmp = std::env::temp_dir().join(format!("cf_turbsim_{}", std::process::id()));
     std::fs::create_dir_all(&tmp).unwrap();
     let inp = TurbSimInput::read(&inp_path).unwrap();
@@ -173,7 +186,6 @@ fn ranlux_certtest_ieckai_large_reproduced() {
     let out = curvefast::turbsim::run(&inp, &root).unwrap();
     assert!(out.files.iter().any(|f| f.extension().unwrap() == "wnd"));
     let ours = std::fs::read_to_string(root.with_extension("sum")).unwrap();
-    let theirs = String::from_utf8_lossy(&std::fs::read(dir.join("TstFiles/IECKAI_Large.sum")).unwrap()).into_owned();
     // The statistics tables, the harvested seeds, the interpolated hub point and the
     // normalizing parameters: identical to the printed digits.
     let a = block(&ours, "Harvested Random Seeds", "Creating a PERIODIC");
