@@ -100,6 +100,16 @@ fn kernel_body(a: &[f64], b: &[f64], bs: usize, k: usize, acc: &mut [[f64; MR]; 
     }
 }
 
+/// Makes `v` at least `len` long without clearing it: every entry the factorisation reads is
+/// written first, except the rows past `mr` of a short row block, whose sums are discarded
+/// (zeroing the buffers per block cost a tenth of the factorisation's instructions).
+#[inline]
+fn grow(v: &mut Vec<f64>, len: usize) {
+    if v.len() < len {
+        v.resize(len, 0.0);
+    }
+}
+
 /// Reusable packing buffers of [`pptrf_envelope`].
 #[derive(Default)]
 pub struct Workspace {
@@ -152,8 +162,7 @@ fn pptrf_body(ap: &mut [f64], n: usize, first: &[usize], last: &[usize], ws: &mu
         if ks0 < p0 {
             // Left-looking update of the panel's columns from columns ks0..p0.
             let kn = p0 - ks0;
-            ws.b.clear();
-            ws.b.resize(kn * NB, 0.0);
+            grow(&mut ws.b, kn * NB);
             for kk in 0..kn {
                 let k = ks0 + kk;
                 for jj in 0..pw {
@@ -191,8 +200,7 @@ fn pptrf_body(ap: &mut [f64], n: usize, first: &[usize], last: &[usize], ws: &mu
                     continue;
                 }
                 let kn = p0 - ks;
-                ws.a.clear();
-                ws.a.resize(kn * MR, 0.0);
+                grow(&mut ws.a, kn * MR);
                 for kk in 0..kn {
                     let base = at(i0, ks + kk);
                     copy_rows((&mut ws.a[kk * MR..kk * MR + MR]).try_into().unwrap(), &ap[base..], mr);
@@ -257,6 +265,13 @@ fn pptrf_body(ap: &mut [f64], n: usize, first: &[usize], last: &[usize], ws: &mu
         }
         // The rows below it, MR at a time: the same right-looking updates (k ascending, the
         // products with L(j2, k) = 0 skipped as above), then the scaling, per entry.
+        // The panel's factored triangle, read once here rather than once per row block.
+        let mut lp = [[0.0; NB]; NB];
+        for c in 0..pw {
+            for k in 0..c {
+                lp[c][k] = ap[at(p0 + c, p0 + k)];
+            }
+        }
         let mut i0 = p1;
         while i0 <= rlast {
             let mr = MR.min(rlast + 1 - i0);
@@ -266,8 +281,7 @@ fn pptrf_body(ap: &mut [f64], n: usize, first: &[usize], last: &[usize], ws: &mu
                 copy_rows(&mut blk[c], &ap[base..], mr);
             }
             for c in 0..pw {
-                for k in 0..c {
-                    let l = ap[at(p0 + c, p0 + k)];
+                for (k, &l) in lp[c][..c].iter().enumerate() {
                     if l != 0.0 {
                         let (done, rest) = blk.split_at_mut(c);
                         for (x, &y) in rest[0].iter_mut().zip(&done[k]) {
