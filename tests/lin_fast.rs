@@ -663,3 +663,18 @@ fn campbell_of_test14_tracks_tower_and_stiffening_collective_flap() {
         assert!(e.contains("--rpm") && e.contains(why) && e.contains("FROM:STEP:TO"), "{bad}: {e}");
     }
 }
+
+#[test]
+fn bench_lin_times_a_stored_deck_and_names_a_missing_one() {
+    // `curvefast bench --lin` (the hook of tools/fast-v7/bench_lin.sh) linearizes each deck once.
+    let d = scratch();
+    let deck = stored_deck(d.path(), "dist");
+    let missing = d.path().join("none.fst");
+    let arg = format!("{},{}", deck.display(), missing.display());
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_curvefast")).args(["bench", "--lin", &arg]).output().unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(1), "{out}");
+    assert!(out.contains("T14_dist.fst: wall ") && out.contains(", CPU ") && out.contains("15 DOFs, 2 azimuth steps"), "{out}");
+    assert!(out.lines().any(|l| l.contains("none.fst") && !l.contains("wall")), "{out}");
+    assert!(!d.path().join("T14_dist.lin").exists(), "files go to a scratch folder");
+}

@@ -1,7 +1,8 @@
 //! `curvefast bench`: wall time, simulated-to-wall ratio and time per step of the CertTest
 //! decks Test13 (WindPACT, turbulence), Test15 (SWRT, furl) and Test17 (SWRT, turbulence).
 //! For reference, FAST v7 built with gfortran -O2 takes about 2.4 s for Test13 and 4.1 s for
-//! Test15 on the project machine.
+//! Test15 on the project machine. `--lin` times linearizations instead (`tools/fast-v7/bench_lin.sh`
+//! times them against FAST v7.02).
 //!
 //! Besides the wall time of the time loop each line reports the CPU time of the whole run
 //! (reading the deck included) of the running thread (Linux
@@ -28,6 +29,37 @@ pub struct Args {
     /// field (no files written), split into phases, coherence + Cholesky and FFT.
     #[arg(long, value_delimiter = ',')]
     pub turbsim: Vec<PathBuf>,
+    /// Time linearizations (AnalMode 2 decks, comma separated) instead, e.g. the decks of
+    /// `tools/fast-v7/bench_lin.sh`: wall and CPU time of the whole linearization (files
+    /// written to a scratch folder), steady-state iterations and azimuth steps.
+    #[arg(long, value_delimiter = ',')]
+    pub lin: Vec<PathBuf>,
+}
+
+/// Times FAST_Lin.f90's `Linearize` (CalcSteady, the perturbed RtHS calls, the `.lin` file)
+/// through `lin::linearize_deck` on each deck, with the MBC3 eigenanalysis that `run` adds.
+fn bench_lin(files: &[PathBuf]) -> curvefast::Result<ExitCode> {
+    let scratch = std::env::temp_dir().join(format!("curvefast-bench-lin-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).map_err(|e| curvefast::Error::io(&scratch, e))?;
+    let mut code = ExitCode::SUCCESS;
+    for f in files {
+        let (t0, cpu0) = (std::time::Instant::now(), thread_cpu_ns());
+        let run = curvefast::lin::linearize_deck(f, Some(&scratch));
+        let wall = t0.elapsed().as_secs_f64();
+        let cpu = match (cpu0, thread_cpu_ns()) {
+            (Some(a), Some(b)) => format!(", CPU {:.3} s", (b.saturating_sub(a)) as f64 * 1e-9),
+            _ => String::new(),
+        };
+        match run {
+            Ok(o) => outln!("{}: wall {wall:.3} s{cpu}, {} DOFs, {} azimuth steps, steady state {:?} in {} iterations", f.display(), o.model.n_dof(), o.model.azimuths.len(), o.model.kind, o.model.iterations),
+            Err(e) => {
+                outln!("{e}");
+                code = ExitCode::FAILURE;
+            }
+        }
+    }
+    std::fs::remove_dir_all(&scratch).ok();
+    Ok(code)
 }
 
 fn bench_turbsim(files: &[PathBuf]) -> curvefast::Result<ExitCode> {
@@ -67,6 +99,9 @@ fn thread_cpu_ns() -> Option<u64> {
 pub fn main(args: Args) -> curvefast::Result<ExitCode> {
     if !args.turbsim.is_empty() {
         return bench_turbsim(&args.turbsim);
+    }
+    if !args.lin.is_empty() {
+        return bench_lin(&args.lin);
     }
     let root = [args.root.clone(), std::env::current_dir().ok(), Some(PathBuf::from(env!("CARGO_MANIFEST_DIR")))]
         .into_iter()
