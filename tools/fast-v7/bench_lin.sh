@@ -9,7 +9,7 @@
 # Run from the project root. The decks (README of regression/fast-v7.02-lin):
 #   base   CertTest 14 as it is (parked, 1 azimuth), in FAST v7.02's layout
 #   mdl2   RotSpeed 20, MdlOrder 2, NAzimStep 3, 6 control inputs, 10 outputs
-#   const  steady 12 m/s, CalcStdy (constant speed), NAzimStep 36
+#   const  damped tower and blades, RotSpeed 20, no aerodynamics, CalcStdy (constant speed), NAzimStep 36
 #   trim1, trim2, trim3, dist   the stored decks of regression/fast-v7.02-lin/decks
 # FAST v7.02 reads v7.00's primary file with an OutFileFmt line after SumPrint and ADAMSPrep 1;
 # that conversion (and `/` for `\`) is done on a scratch copy.
