@@ -19,6 +19,7 @@ pub const LRG_ANGLE: f64 = 0.4;
 /// `theta1..3` about X1, X2, X3 (rad), built so that the result stays orthonormal for any
 /// angle (the linearised matrix corrected by the closest orthonormal one). Returns the
 /// matrix and whether any angle exceeds [`LRG_ANGLE`] (FAST warns once when it does).
+#[inline(always)]
 pub fn smll_rot_trans(theta1: f64, theta2: f64, theta3: f64) -> (Matrix3<f64>, bool) {
     let large = theta1.abs() > LRG_ANGLE || theta2.abs() > LRG_ANGLE || theta3.abs() > LRG_ANGLE;
     let t11 = theta1 * theta1;
@@ -48,7 +49,7 @@ pub fn smll_rot_trans(theta1: f64, theta2: f64, theta3: f64) -> (Matrix3<f64>, b
 }
 
 /// Applies row `r` of a transformation matrix to a triad: `T(r,1) x1 + T(r,2) x2 + T(r,3) x3`.
-#[inline]
+#[inline(always)]
 fn row(t: &Matrix3<f64>, r: usize, x1: &V3, x2: &V3, x3: &V3) -> V3 {
     x1 * t[(r, 0)] + x2 * t[(r, 1)] + x3 * t[(r, 2)]
 }
@@ -58,6 +59,7 @@ fn row(t: &Matrix3<f64>, r: usize, x1: &V3, x2: &V3, x3: &V3) -> V3 {
 /// tangent (`RefRot`, TransMat), then by the small rotation of the eigenvector rotations
 /// summed over the modes (SmllRotTrans of Σ q_m {rx, ry, rz}_m). Returns n1, n2, n3 and
 /// whether the rotation was large.
+#[inline(always)]
 pub fn curve_element_frame(bp: &BladeParams, j: usize, cts: f64, sts: f64, q: &[f64; 4]) -> ([Vector3<f64>; 3], bool) {
     let ph = &bp.Phi[j];
     let mut th = [0.0; 3];
@@ -177,7 +179,7 @@ pub struct CoordSys {
 struct TrigMemo(Option<(u64, f64, f64)>);
 
 impl TrigMemo {
-    #[inline]
+    #[inline(always)]
     fn cos_sin(&mut self, x: f64) -> (f64, f64) {
         match self.0 {
             Some((b, c, s)) if b == x.to_bits() => (c, s),
@@ -260,6 +262,7 @@ impl CoordSys {
     /// FAST's SetCoordSy: every triad from the DOF displacements `QT`, the blade pitch
     /// angles `BlPitch` (rad) and the teeter angle (zero for 3 blades). A workspace serves
     /// the one `p` it was made for (it keeps the triads that did not change).
+    #[inline(always)]
     pub fn set(&mut self, p: &StructParams, di: &DofIndex, QT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL], TeetAng: f64) {
         let (z1, z2, z3) = (self.z1, self.z2, self.z3);
         // The platform and tower triads depend only on those DOFs (a parked or rigid tower
@@ -563,6 +566,7 @@ struct FurlAxis {
 impl FurlAxis {
     /// The nacelle triad `d1, d2, d3` rotated by the angle of cosine and sine `(c, s)` about
     /// the skewed, tilted furl axis (Rodrigues' formula written out as FAST does), and the axis.
+    #[inline(always)]
     fn rotate(&self, d1: V3, d2: V3, d3: V3, (c, s): (f64, f64)) -> (V3, V3, V3, V3) {
         let a = self;
         let e1 = d1 * ((1.0 - a.CSkw2 * a.CTlt2) * c + a.CSkw2 * a.CTlt2)

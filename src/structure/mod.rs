@@ -19,3 +19,19 @@ pub use params::{DofIndex, Dofs, StructParams, MAXBL, MAXDOF};
 pub use eom::{eval, motions, rths_call, ContStates, Inputs, OtherStates};
 pub use rths::{Forcing, Loads, NoForcing, Outputs, RtHS, StructInputs};
 pub use solver::Integrator;
+
+/// Whether the CPU has AVX2 and FMA. The hot stages (kinematics, assembly, AeroDyn's loads)
+/// then run a copy of themselves compiled for those instructions: the same IEEE operations
+/// in the same order (Rust never contracts a multiply and an add into an FMA), so the same
+/// bits, in fewer instructions (three-operand forms, wider moves).
+#[inline]
+pub fn avx2_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}

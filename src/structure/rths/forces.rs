@@ -52,6 +52,7 @@ struct BladeLists {
 }
 
 impl BladeLists {
+    #[inline(always)]
     fn new(di: &DofIndex, k: usize, pse: &[usize], psbe: &[usize]) -> Self {
         let slot = |i: usize| {
             if i == di.DOF_BF[k][0] {
@@ -87,6 +88,7 @@ impl BladeLists {
 
     /// (own modes, hub DOFs) of `pse`; all of `pse` node by node when fewer than three hub
     /// DOFs are live (the mass moments cost about two DOFs' worth of node work).
+    #[inline(always)]
     fn split<'a>(&'a self, pse: &'a [usize]) -> (&'a [usize], &'a [usize]) {
         if self.pse_h.n >= 3 {
             (self.pse_m.as_slice(), self.pse_h.as_slice())
@@ -101,6 +103,25 @@ impl RtHS {
     /// kinematics), with the loads and yaw commands of `u` and the shaft-torque sign of the
     /// previous evaluation `SgnPrvLSTQ`: body by body, then DOF by DOF.
     pub(in crate::structure) fn assemble(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
+        #[cfg(target_arch = "x86_64")]
+        if crate::structure::avx2_fma() {
+            // SAFETY: the CPU has AVX2 and FMA, checked just above.
+            unsafe { self.assemble_avx2(p, dofs, QT, QDT, u, SgnPrvLSTQ) };
+            return;
+        }
+        self.assemble_bodies(p, dofs, QT, QDT, u, SgnPrvLSTQ);
+    }
+
+    /// [`RtHS::assemble`] compiled for AVX2 + FMA (see [`crate::structure::avx2_fma`]).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn assemble_avx2(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
+        self.assemble_bodies(p, dofs, QT, QDT, u, SgnPrvLSTQ);
+    }
+
+    /// The body-by-body stages of [`RtHS::assemble`] (inlined into each compiled copy).
+    #[inline(always)]
+    fn assemble_bodies(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
         self.hub_loads(p);
         for k in 0..p.NumBl {
             self.blade_loads(p, dofs, QT, QDT, &u.loads, k);
@@ -112,6 +133,7 @@ impl RtHS {
 
     /// Clears the enabled rows of AugMat and starts the rotor's partial forces and moments at
     /// the teeter pin with the hub's (RtHS's PFrcPRot, PMomLPRot, FrcPRott, MomLPRott).
+    #[inline(always)]
     fn hub_loads(&mut self, p: &StructParams) {
         let (sets, cs) = (&self.sets, &self.cs);
         let (z2, g) = (cs.z2, p.Gravity);
@@ -150,6 +172,7 @@ impl RtHS {
     /// loads summed into PFrcS0B, PMomH0B, FrcS0Bt, MomH0Bt and onto the rotor's, the blade
     /// modes' generalized mass and force (eq. 3.24's twist inertia on CurveFAST blades), and
     /// the blade's elastic and damping terms.
+    #[inline(always)]
     fn blade_loads(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], loads: &Loads, k: usize) {
         let (di, sets, cs) = (&self.di, &self.sets, &self.cs);
         let f = &dofs.DOF_Flag;
@@ -327,6 +350,7 @@ impl RtHS {
 
     /// A blade's elastic and damping generalized forces: FAST's KBF, KBE, CBF, CBE; eqs.
     /// 3.28-3.29 and 3.35 over F1, F2, E1, T1 on CurveFAST blades.
+    #[inline(always)]
     fn blade_elastic_terms(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], k: usize) {
         let (di, f, naug) = (&self.di, &dofs.DOF_Flag, MAXDOF);
         let bp = &p.blades[k];
@@ -359,6 +383,7 @@ impl RtHS {
 
     /// The rotor-furl structure and generator, the tail and the nacelle (RtHS's PFrcVGnRt,
     /// PMomNGnRt, PFrcWTail, PMomNTail, PFrcONcRt, PMomBNcRt and their QD2T-independent parts).
+    #[inline(always)]
     fn nacelle_loads(&mut self, p: &StructParams, dofs: &Dofs, loads: &Loads) {
         let (sets, cs) = (&self.sets, &self.cs);
         let f = &dofs.DOF_Flag;
@@ -454,6 +479,7 @@ impl RtHS {
     /// The yaw bearing, the tower nodes (with the tower's generalized mass and force and its
     /// elastic and damping terms, FAST's KTFA, KTSS, CTFA, CTSS) and the platform (RtHS's
     /// PFrcT0Trb, PMomX0Trb, PFrcZAll, PMomXAll and their QD2T-independent parts).
+    #[inline(always)]
     fn tower_platform_loads(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF]) {
         let (sets, cs) = (&self.sets, &self.cs);
         let f = &dofs.DOF_Flag;
@@ -545,6 +571,7 @@ impl RtHS {
     /// The generalized active and inertia forces DOF by DOF (RtHS's AugMat rows: platform,
     /// tower, yaw, furl, drivetrain, teeter), the symmetric upper triangle and the gearbox
     /// friction on the generator-azimuth row (OgnlGeAzRo).
+    #[inline(always)]
     fn generalized_forces(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
         let (di, sets, cs, loads) = (&self.di, &self.sets, &self.cs, &u.loads);
         let f = &dofs.DOF_Flag;

@@ -73,6 +73,7 @@ pub(super) struct Live {
     /// Points carried by a body: P(point) = P(base) + Pw x r, d/dt adds Pw x (w x r) + Pw' x r.
     // `out` takes the base's entries of the live translational DOFs and of `list` (every
     // other entry of the base is zero or not live).
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn carry(base: &Partials, pw: &Partials, lz: &[usize], list: &[usize], r: &V3, wxr: &V3, QDT: &[f64; MAXDOF], out: &mut Partials, acc: &mut V3, vel: Option<&mut V3>) {
         for &i in lz {
@@ -100,6 +101,25 @@ impl RtHS {
     /// (see below) are refreshed: the entries of a DOF that is off and not moving are left as
     /// they were, since nothing reads them.
     pub fn kinematics(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
+        #[cfg(target_arch = "x86_64")]
+        if crate::structure::avx2_fma() {
+            // SAFETY: the CPU has AVX2 and FMA, checked just above.
+            unsafe { self.kinematics_avx2(p, QT, QDT, BlPitch) };
+            return;
+        }
+        self.kinematics_stages(p, QT, QDT, BlPitch);
+    }
+
+    /// [`RtHS::kinematics`] compiled for AVX2 + FMA (see [`crate::structure::avx2_fma`]).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn kinematics_avx2(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
+        self.kinematics_stages(p, QT, QDT, BlPitch);
+    }
+
+    /// The stages of [`RtHS::kinematics`] in FAST's order (inlined into each compiled copy).
+    #[inline(always)]
+    fn kinematics_stages(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
         self.kin_key = None;
         self.positions(p, QT, BlPitch);
         let b = BodyDofs::new(p, &self.di);
@@ -111,6 +131,7 @@ impl RtHS {
     }
 
     /// FAST's SetCoordSy and RtHS's position vectors of the points (the teeter angle first).
+    #[inline(always)]
     fn positions(&mut self, p: &StructParams, QT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
         let di = &self.di;
         if p.NumBl == 2 {
@@ -167,6 +188,7 @@ impl RtHS {
 
     /// RtHS's angular velocities of the bodies, their partial angular velocities and the
     /// QD2T-independent angular accelerations (FAST's PAngVelE* and AngAccE*t).
+    #[inline(always)]
     fn angular_velocities(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], b: &BodyDofs) {
         let (di, cs, top) = (&self.di, &self.cs, p.TwrNodes);
         let (PX, TWR, PN, PR, PL) = (b.PX, b.TWR, b.PN, b.PR, b.PL());
@@ -263,6 +285,7 @@ impl RtHS {
     }
 
     /// The live part of each list (see [`Live`]).
+    #[inline(always)]
     fn live(&self, QDT: &[f64; MAXDOF], b: &BodyDofs) -> Live {
         // (all DOFs, enabled or not: a disabled DOF may still move
         // at a set rate): a DOF that is off and not moving (QDT exactly 0) adds only exact
@@ -287,6 +310,7 @@ impl RtHS {
     /// RtHS's linear velocities of the platform, tower-top, nacelle, rotor-furl and hub
     /// points, their partial linear velocities and QD2T-independent accelerations (FAST's
     /// PLinVelE* and LinAccE*t); returns the apex velocity LinVelEQ for the blade nodes.
+    #[inline(always)]
     fn linear_velocities(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], live: &Live) -> V3 {
         let cs = &self.cs;
         let (z1, z2, z3) = (cs.z1, cs.z2, cs.z3);
@@ -371,6 +395,7 @@ impl RtHS {
     /// The blade nodes: positions (FAST's rS0S, rQS, rS; eqs. 3.4-3.5 and 3.13 for CurveFAST),
     /// the elements' partial angular velocities for their modes, the partial linear
     /// velocities (eqs. 3.14-3.21 for CurveFAST) and the QD2T-independent accelerations.
+    #[inline(always)]
     fn blade_node_kinematics(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], live: &Live, LinVelEQ: V3) {
         let di = &self.di;
         let (PZl, PHl) = (live.PZ.as_slice(), live.PH.as_slice());
@@ -498,6 +523,7 @@ impl RtHS {
 
     /// The tail-furl points (W, I, J, K) and, when the platform or tower moved, the tower
     /// nodes.
+    #[inline(always)]
     fn tail_and_tower_kinematics(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], live: &Live) {
         let (PZl, PNl, PAl, PXl) = (live.PZ.as_slice(), live.PN.as_slice(), live.PA.as_slice(), live.PX.as_slice());
         let EwNXrOW = cross(&self.AngVelEN, &self.rOW);
@@ -527,6 +553,7 @@ impl RtHS {
     }
 
     /// The tower-node part of [`RtHS::kinematics`] (`PXl`: the live platform rotations).
+    #[inline(always)]
     fn tower_kinematics(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], PXl: &[usize]) {
         let (a1, a2, a3) = (self.cs.a1, self.cs.a2, self.cs.a3);
         let PX = [DOF_R, DOF_P, DOF_Y];
