@@ -530,6 +530,7 @@ fn is_new_step(p: &AeroParams, x: &AeroStates, time: f64) -> bool {
 
 /// The tower effect (AD_WindVelocityWithDisturbance's TwrShadow/NewTower) on the undisturbed
 /// wind `v` at `position`; latches the tower-strike warning in `strike_warned`.
+#[inline(always)]
 fn disturb(p: &AeroParams, d: &AeroDerived, strike_warned: &Cell<bool>, mut v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
     let mut warned = strike_warned.get();
     d.tower.disturb(&mut v, position, p.ref_ht, p.kin_visc, &mut warned);
@@ -550,6 +551,40 @@ fn reynolds_active(p: &AeroParams) -> bool {
 /// the loads of `y` untouched. From equal `x`, `u` and `other` it gives the same `y` bit for
 /// bit, whatever `ws` holds.
 pub fn calculate_loads<'y>(
+    p: &AeroParams,
+    d: &AeroDerived,
+    x: &mut AeroStates,
+    u: &AeroInputs,
+    other: &mut AeroOtherStates,
+    ws: &mut AeroWorkspace,
+    y: &'y mut AeroOutputs,
+) -> Result<&'y AeroLoads> {
+    #[cfg(target_arch = "x86_64")]
+    if crate::structure::avx2_fma() {
+        // SAFETY: the CPU has AVX2 and FMA, checked just above.
+        return unsafe { calculate_loads_avx2(p, d, x, u, other, ws, y) };
+    }
+    calculate_loads_body(p, d, x, u, other, ws, y)
+}
+
+/// [`calculate_loads`] compiled for AVX2 + FMA (see [`crate::structure::avx2_fma`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn calculate_loads_avx2<'y>(
+    p: &AeroParams,
+    d: &AeroDerived,
+    x: &mut AeroStates,
+    u: &AeroInputs,
+    other: &mut AeroOtherStates,
+    ws: &mut AeroWorkspace,
+    y: &'y mut AeroOutputs,
+) -> Result<&'y AeroLoads> {
+    calculate_loads_body(p, d, x, u, other, ws, y)
+}
+
+/// The body of [`calculate_loads`] (inlined into each compiled copy).
+#[inline(always)]
+fn calculate_loads_body<'y>(
     p: &AeroParams,
     d: &AeroDerived,
     x: &mut AeroStates,
@@ -737,6 +772,7 @@ impl LoadsCall<'_> {
     /// ELEMFRC: the normal and tangential forces and the pitching moment of one element
     /// (N, N, N·m over the element length), updating its induction and stall states.
     /// `cd_factor` is CurveFAST's 1/cos²Λ on the drag coefficient (eq. 3.26), 1 for AeroDyn.
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn element_forces(
         &mut self,

@@ -128,6 +128,7 @@ pub struct OutsideTable {
 /// CLCD: lift, drag and moment coefficients at `alpha` (rad). Errors when alpha lies outside the
 /// table (AeroDyn's ProgAbort); tables are validated to cover -180..180 deg so this only happens
 /// with a non-finite angle.
+#[inline(always)]
 pub fn clcd(
     set: &AirfoilSet,
     foil: usize,

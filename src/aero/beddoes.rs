@@ -176,6 +176,7 @@ fn sat(x: f64, val: f64, slope: f64) -> f64 {
 /// On an airfoil of zero lift slope AeroDyn returns CL = 0 and CD = CDO and leaves CM as it was:
 /// the moment is `None` then (the caller keeps ELEMFRC's previous CMA).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub fn coefficients(
     st: &mut BeddoesElement,
     g: &mut BeddoesGlobal,

@@ -391,6 +391,7 @@ impl DynInflow {
 
     /// GetRM: save element (blade `ib`, element `j`) load projections for the next step.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn get_rm(&mut self, ib: usize, j: usize, r: f64, dfn: f64, dft: f64, swirl: bool, shape: &ModeShape) {
         let felem = if swirl { (dfn * dfn + dft * dft).sqrt() } else { dfn } / r;
         let rmc = &mut self.rmc[ib][j];
@@ -407,6 +408,7 @@ impl DynInflow {
 
     /// VINDINF: the axial induction factor of an element from the inflow states, and the
     /// swirl-corrected tangential velocity. Returns (a, vt).
+    #[inline(always)]
     pub fn vindinf(&self, vnw: f64, vnb: f64, vt: f64, swirl: bool, shape: &ModeShape) -> (f64, f64) {
         let mut a = 0.0;
         for mode in 0..MAX_INFL0 {
@@ -447,6 +449,7 @@ impl ModeShape {
 
     /// The azimuthal part alone (`phi` zero): it depends on the blade's azimuth `psi` only, so
     /// one per blade serves all its elements through [`ModeShape::at_radius`].
+    #[inline(always)]
     pub fn harmonics(psi: f64, wind_zero: f64) -> ModeShape {
         let wpsi = psi - wind_zero;
         let mut m = ModeShape::default();

@@ -30,6 +30,7 @@ impl Tower {
 
     /// Applies the tower effect to the undisturbed wind `v` at `p` (AeroDyn coordinates).
     /// `ref_ht` is AeroDyn's HH. `strike_warned` latches the tower-strike warning.
+    #[inline(always)]
     pub fn disturb(&self, v: &mut [f64; 3], p: &[f64; 3], ref_ht: f64, kin_visc: f64, strike_warned: &mut bool) {
         match self {
             Tower::Shadow { c1, c2 } => {
@@ -122,6 +123,7 @@ fn section(p: &[f64; 3], vel_hor: f64, ref_ht: f64, kin_visc: f64, t: &TowerDrag
 }
 
 /// GetTwrInfluence.
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn influence(
     v: &mut [f64; 3],
