@@ -567,7 +567,8 @@ pub fn calculate_loads<'y>(
     calculate_loads_body(p, d, x, u, other, ws, y)
 }
 
-/// [`calculate_loads`] compiled for AVX2 + FMA (see [`crate::structure::avx2_fma`]).
+/// AD_CalculateLoads ([`calculate_loads`]) compiled for AVX2 + FMA (see
+/// [`crate::structure::avx2_fma`]).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn calculate_loads_avx2<'y>(
@@ -582,7 +583,7 @@ unsafe fn calculate_loads_avx2<'y>(
     calculate_loads_body(p, d, x, u, other, ws, y)
 }
 
-/// The body of [`calculate_loads`] (inlined into each compiled copy).
+/// The body of AD_CalculateLoads (inlined into each compiled copy of [`calculate_loads`]).
 #[inline(always)]
 fn calculate_loads_body<'y>(
     p: &AeroParams,
@@ -696,11 +697,11 @@ fn calculate_loads_body<'y>(
                 c.x.multab_loc = v;
             }
             let pos = [m.position[0], m.position[1], m.position[2]];
-            let vel = u
-                .wind
-                .velocity_at(&wind_now, &pos)
-                .map(|v| disturb(p, d, &c.other.strike_warned, v, &pos))
-                .map_err(|e| sim_err(time, p.source.element_name(ib, j), e))?;
+            // (a match, not a closure: the tower influence is inlined into this copy)
+            let vel = match u.wind.velocity_at(&wind_now, &pos) {
+                Ok(v) => disturb(p, d, &c.other.strike_warned, v, &pos),
+                Err(e) => return Err(sim_err(time, p.source.element_name(ib, j), e)),
+            };
             let v = Vector3::new(vel[0], vel[1], vel[2]);
             let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);
             let tvec = -spitch * e0 + cpitch * e1;

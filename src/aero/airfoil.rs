@@ -215,22 +215,33 @@ impl FTables {
         }
     }
 
+    /// (FTB, FTBC) of table `t` between bins `i1` and `i1p1` (BEDINIT/SEPAR's angle
+    /// interpolation; a method, not a closure, so that it is inlined into its callers).
+    #[inline(always)]
+    fn f_in_table(&self, t: usize, i1: usize, i1p1: usize, p1: f64) -> [f64; 2] {
+        let (lo, hi) = (self.f[t * self.na + i1], self.f[t * self.na + i1p1]);
+        [lo[0] - (lo[0] - hi[0]) * p1, lo[1] - (lo[1] - hi[1]) * p1]
+    }
+
+    /// CM of table `t` between bins `j1` and `j1p1` (SEPAR's angle interpolation).
+    #[inline(always)]
+    fn cm_in_table(&self, t: usize, j1: usize, j1p1: usize, q1: f64) -> f64 {
+        let (lo, hi) = (self.cm[t * self.na + j1], self.cm[t * self.na + j1p1]);
+        lo - (lo - hi) * q1
+    }
+
     /// (FTB, FTBC) at the angle between bins `i1` and `i1p1` (`p1` measured from `i1`),
     /// interpolated between tables as BEDINIT/SEPAR do.
     #[inline(always)]
     pub fn f_at(&self, i1: usize, i1p1: usize, p1: f64, tabs: Option<(usize, usize, f64)>) -> (f64, f64) {
-        let at = |t: usize| {
-            let (lo, hi) = (self.f[t * self.na + i1], self.f[t * self.na + i1p1]);
-            [lo[0] - (lo[0] - hi[0]) * p1, lo[1] - (lo[1] - hi[1]) * p1]
-        };
         match tabs {
             Some((t0, t1, p2)) => {
-                let b = at(t1);
-                let a = at(t0);
+                let b = self.f_in_table(t1, i1, i1p1, p1);
+                let a = self.f_in_table(t0, i1, i1p1, p1);
                 (a[0] + p2 * (b[0] - a[0]), a[1] + p2 * (b[1] - a[1]))
             }
             None => {
-                let a = at(0);
+                let a = self.f_in_table(0, i1, i1p1, p1);
                 (a[0], a[1])
             }
         }
@@ -239,17 +250,13 @@ impl FTables {
     /// SEPAR's moment coefficient between bins `j1` and `j1p1` (`q1` from `j1`), between tables.
     #[inline(always)]
     pub fn cm_at(&self, j1: usize, j1p1: usize, q1: f64, tabs: Option<(usize, usize, f64)>) -> f64 {
-        let at = |t: usize| {
-            let (lo, hi) = (self.cm[t * self.na + j1], self.cm[t * self.na + j1p1]);
-            lo - (lo - hi) * q1
-        };
         match tabs {
             Some((t0, t1, p2)) => {
-                let b = at(t1);
-                let a = at(t0);
+                let b = self.cm_in_table(t1, j1, j1p1, q1);
+                let a = self.cm_in_table(t0, j1, j1p1, q1);
                 a + p2 * (b - a)
             }
-            None => at(0),
+            None => self.cm_in_table(0, j1, j1p1, q1),
         }
     }
 }
