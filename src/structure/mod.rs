@@ -20,10 +20,11 @@ pub use eom::{eval, motions, rths_call, ContStates, Inputs, OtherStates};
 pub use rths::{Forcing, Loads, NoForcing, Outputs, RtHS, StructInputs};
 pub use solver::Integrator;
 
-/// Whether the CPU has AVX2 and FMA. The hot stages (kinematics, assembly, AeroDyn's loads)
-/// then run a copy of themselves compiled for those instructions: the same IEEE operations
-/// in the same order (Rust never contracts a multiply and an add into an FMA), so the same
-/// bits, in fewer instructions (three-operand forms, wider moves).
+/// Whether the CPU has AVX2 and FMA (no FAST counterpart: FAST is compiled for one CPU). The
+/// hot stages (RtHS's kinematics and assembly, AD_CalculateLoads) then run a copy of
+/// themselves compiled for those instructions: the same IEEE operations in the same order
+/// (Rust never contracts a multiply and an add into an FMA), so the same bits, in fewer
+/// instructions (three-operand forms, wider moves).
 #[inline]
 pub fn avx2_fma() -> bool {
     #[cfg(target_arch = "x86_64")]

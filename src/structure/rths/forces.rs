@@ -112,14 +112,16 @@ impl RtHS {
         self.assemble_bodies(p, dofs, QT, QDT, u, SgnPrvLSTQ);
     }
 
-    /// [`RtHS::assemble`] compiled for AVX2 + FMA (see [`crate::structure::avx2_fma`]).
+    /// FAST's RtHS partial loads and AugMat ([`RtHS::assemble`]) compiled for AVX2 + FMA (see
+    /// [`crate::structure::avx2_fma`]).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn assemble_avx2(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
         self.assemble_bodies(p, dofs, QT, QDT, u, SgnPrvLSTQ);
     }
 
-    /// The body-by-body stages of [`RtHS::assemble`] (inlined into each compiled copy).
+    /// The body-by-body stages of FAST's RtHS after the load calculation (inlined into each
+    /// compiled copy of [`RtHS::assemble`]).
     #[inline(always)]
     fn assemble_bodies(&mut self, p: &StructParams, dofs: &Dofs, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], u: &Inputs, SgnPrvLSTQ: f64) {
         self.hub_loads(p);

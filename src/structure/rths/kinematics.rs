@@ -110,14 +110,16 @@ impl RtHS {
         self.kinematics_stages(p, QT, QDT, BlPitch);
     }
 
-    /// [`RtHS::kinematics`] compiled for AVX2 + FMA (see [`crate::structure::avx2_fma`]).
+    /// FAST's RtHS kinematics ([`RtHS::kinematics`]) compiled for AVX2 + FMA (see
+    /// [`crate::structure::avx2_fma`]).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn kinematics_avx2(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
         self.kinematics_stages(p, QT, QDT, BlPitch);
     }
 
-    /// The stages of [`RtHS::kinematics`] in FAST's order (inlined into each compiled copy).
+    /// The stages of FAST's RtHS kinematics in FAST's order (SetCoordSy, positions, angular
+    /// and linear velocities; inlined into each compiled copy of [`RtHS::kinematics`]).
     #[inline(always)]
     fn kinematics_stages(&mut self, p: &StructParams, QT: &[f64; MAXDOF], QDT: &[f64; MAXDOF], BlPitch: &[f64; MAXBL]) {
         self.kin_key = None;
