@@ -34,6 +34,28 @@ pub fn gauss(a: &mut [[f64; MAXDOF + 1]; MAXDOF], n: usize) {
 /// column `n` like [`gauss`] (a third of its work). Returns false, with `a` overwritten, if
 /// a pivot is not positive and finite (the matrix is not positive definite).
 pub fn ldlt(a: &mut [[f64; MAXDOF + 1]; MAXDOF], n: usize) -> bool {
+    // One copy per system size, so that every loop bound is a constant (no loop or bounds
+    // bookkeeping left to do at run time); each runs the same operations in the same order.
+    macro_rules! by_size {
+        ($($k:literal)*) => {
+            match n {
+                $($k => ldlt_sized::<$k>(a),)*
+                _ => ldlt_body(a, n),
+            }
+        };
+    }
+    by_size!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27)
+}
+
+/// [`ldlt`] for `N` DOFs.
+#[inline(never)]
+fn ldlt_sized<const N: usize>(a: &mut [[f64; MAXDOF + 1]; MAXDOF]) -> bool {
+    ldlt_body(a, N)
+}
+
+/// The LDL^T factorisation and solve of [`ldlt`] (inlined into each sized copy).
+#[inline(always)]
+fn ldlt_body(a: &mut [[f64; MAXDOF + 1]; MAXDOF], n: usize) -> bool {
     // L (unit, strictly below the diagonal) and D (on it) overwrite the lower triangle.
     let mut v = [0.0; MAXDOF];
     for j in 0..n {
