@@ -530,6 +530,7 @@ fn is_new_step(p: &AeroParams, x: &AeroStates, time: f64) -> bool {
 
 /// The tower effect (AD_WindVelocityWithDisturbance's TwrShadow/NewTower) on the undisturbed
 /// wind `v` at `position`; latches the tower-strike warning in `strike_warned`.
+#[inline(always)]
 fn disturb(p: &AeroParams, d: &AeroDerived, strike_warned: &Cell<bool>, mut v: [f64; 3], position: &[f64; 3]) -> [f64; 3] {
     let mut warned = strike_warned.get();
     d.tower.disturb(&mut v, position, p.ref_ht, p.kin_visc, &mut warned);
@@ -550,6 +551,41 @@ fn reynolds_active(p: &AeroParams) -> bool {
 /// the loads of `y` untouched. From equal `x`, `u` and `other` it gives the same `y` bit for
 /// bit, whatever `ws` holds.
 pub fn calculate_loads<'y>(
+    p: &AeroParams,
+    d: &AeroDerived,
+    x: &mut AeroStates,
+    u: &AeroInputs,
+    other: &mut AeroOtherStates,
+    ws: &mut AeroWorkspace,
+    y: &'y mut AeroOutputs,
+) -> Result<&'y AeroLoads> {
+    #[cfg(target_arch = "x86_64")]
+    if crate::structure::avx2_fma() {
+        // SAFETY: the CPU has AVX2 and FMA, checked just above.
+        return unsafe { calculate_loads_avx2(p, d, x, u, other, ws, y) };
+    }
+    calculate_loads_body(p, d, x, u, other, ws, y)
+}
+
+/// AD_CalculateLoads ([`calculate_loads`]) compiled for AVX2 + FMA (see
+/// [`crate::structure::avx2_fma`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn calculate_loads_avx2<'y>(
+    p: &AeroParams,
+    d: &AeroDerived,
+    x: &mut AeroStates,
+    u: &AeroInputs,
+    other: &mut AeroOtherStates,
+    ws: &mut AeroWorkspace,
+    y: &'y mut AeroOutputs,
+) -> Result<&'y AeroLoads> {
+    calculate_loads_body(p, d, x, u, other, ws, y)
+}
+
+/// The body of AD_CalculateLoads (inlined into each compiled copy of [`calculate_loads`]).
+#[inline(always)]
+fn calculate_loads_body<'y>(
     p: &AeroParams,
     d: &AeroDerived,
     x: &mut AeroStates,
@@ -661,11 +697,11 @@ pub fn calculate_loads<'y>(
                 c.x.multab_loc = v;
             }
             let pos = [m.position[0], m.position[1], m.position[2]];
-            let vel = u
-                .wind
-                .velocity_at(&wind_now, &pos)
-                .map(|v| disturb(p, d, &c.other.strike_warned, v, &pos))
-                .map_err(|e| sim_err(time, p.source.element_name(ib, j), e))?;
+            // (a match, not a closure: the tower influence is inlined into this copy)
+            let vel = match u.wind.velocity_at(&wind_now, &pos) {
+                Ok(v) => disturb(p, d, &c.other.strike_warned, v, &pos),
+                Err(e) => return Err(sim_err(time, p.source.element_name(ib, j), e)),
+            };
             let v = Vector3::new(vel[0], vel[1], vel[2]);
             let vnrotor2 = (v[2] * stilt + (v[0] * cyaw - v[1] * syaw) * ctilt).powi(2);
             let tvec = -spitch * e0 + cpitch * e1;
@@ -737,6 +773,7 @@ impl LoadsCall<'_> {
     /// ELEMFRC: the normal and tangential forces and the pitching moment of one element
     /// (N, N, N·m over the element length), updating its induction and stall states.
     /// `cd_factor` is CurveFAST's 1/cos²Λ on the drag coefficient (eq. 3.26), 1 for AeroDyn.
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn element_forces(
         &mut self,
