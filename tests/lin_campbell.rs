@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use curvefast::lin::campbell::{campbell, Campbell, Setup};
+use curvefast::lin::campbell::{campbell, BladeVariant, Campbell, Setup};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -84,7 +84,7 @@ fn fem() -> PathBuf {
 /// blade GJ x `gj`, at `rpm`.
 fn curve1500(gj: f64, rpm: &[f64], name: &str) -> Campbell {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("lin_campbell_{name}"));
-    let s = Setup { wind: Some(15.0), pitch_deg: Some(12.46), gj: Some((gj, fem())), ..Setup::default() };
+    let s = Setup { wind: Some(15.0), pitch_deg: Some(12.46), blade: Some(BladeVariant { gj, tip_sweep_m: None, fem: fem() }), ..Setup::default() };
     campbell(&Path::new(ROOT).join("examples/curve1500/Curve1500.fst"), rpm, Some(&s), &dir, "Curve1500").unwrap()
 }
 
@@ -150,4 +150,104 @@ fn curve1500_flutter_boundary_matches_the_time_domain() {
     // At rated speed (20.463 rpm) with these aerodynamics the stiffer blade is still stable.
     let z = torsion_damping(&curve1500(1.2, &[20.463], "gj12"));
     assert!(z[0] > 0.0, "{z:?}");
+}
+
+/// `campbell --wind A:S:B --rpm R`: the Curve1500 (GJ x 1.0) at 19 rpm, pitch 12.46 deg, over
+/// 5-25 m/s. The CSV and JSON have wind speed on the x axis at one rotor speed, and every
+/// crossing reported lies where the JSON's damping of that mode changes sign. The collective
+/// T1 goes stable above about 8.7 m/s and unstable again above about 16.2 m/s (docs/flutter.md).
+#[test]
+fn curve1500_wind_sweep_finds_the_t1_zero_crossings() {
+    let d = tempfile::tempdir().unwrap();
+    let deck = Path::new(ROOT).join("examples/curve1500/Curve1500.fst");
+    let o = run(&[deck.to_str().unwrap(), "--wind", "5:1:25", "--rpm", "19", "--pitch", "12.46", "--gj", "1.0", "--fem", fem().to_str().unwrap(), "--out-dir", d.path().to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(j["swept"], "wind_speed");
+    let wind: Vec<f64> = j["wind_speed"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(wind, (5..=25).map(f64::from).collect::<Vec<_>>());
+    assert!(j["rpm"].as_array().unwrap().iter().all(|r| r.as_f64() == Some(19.0)));
+    assert!(j["setup"].as_array().unwrap().iter().any(|l| l.as_str().unwrap().contains("rotor speed fixed at 19 rpm")));
+    let csv = std::fs::read_to_string(d.path().join("Curve1500.campbell.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert!(rows[0].starts_with("wind speed (m/s),"), "{}", rows[0]);
+    let first: Vec<f64> = rows[1..].iter().map(|r| r.split(',').next().unwrap().parse().unwrap()).collect();
+    assert_eq!(first, wind);
+    // Each crossing against the JSON's damping values of its mode.
+    let modes = j["modes"].as_array().unwrap();
+    let crossings = j["crossings"].as_array().unwrap();
+    assert!(!crossings.is_empty());
+    for x in crossings {
+        let m = modes.iter().find(|m| m["name"] == x["mode"]).unwrap();
+        let z: Vec<Option<f64>> = m["damping_ratio"].as_array().unwrap().iter().map(|v| v.as_f64()).collect();
+        let v = x["wind_speed"].as_f64().unwrap();
+        assert_eq!(x["rpm"].as_f64(), Some(19.0));
+        let i = wind.iter().position(|&w| w > v).unwrap();
+        let (z0, z1) = (z[i - 1].unwrap(), z[i].unwrap());
+        assert!((z0 >= 0.0) != (z1 >= 0.0) && x["downward"].as_bool() == Some(z1 < z0), "{x} between {z0} and {z1}");
+        // Linear interpolation of the zero.
+        assert!((v - (wind[i - 1] + z0 / (z0 - z1))).abs() < 1e-9, "{x}");
+    }
+    let t1: Vec<(f64, bool)> = crossings.iter().filter(|x| x["mode"] == "rotor collective 1st torsion-mode").map(|x| (x["wind_speed"].as_f64().unwrap(), x["downward"].as_bool().unwrap())).collect();
+    assert!(t1.len() == 2 && !t1[0].1 && (8.0..9.5).contains(&t1[0].0) && t1[1].1 && (15.0..17.0).contains(&t1[1].0), "{t1:?}");
+    // The text output names the crossings in m/s.
+    let o = run(&[deck.to_str().unwrap(), "--wind", "8:1:10", "--rpm", "19", "--pitch", "12.46", "--gj", "1.0", "--fem", fem().to_str().unwrap(), "--out-dir", d.path().to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("wind speeds at 19 rpm") && text.contains(" m/s ("), "{text}");
+}
+
+/// `--tip-sweep 0`: the study's tip-sweep edit makes the Curve1500's blade straight (PreswpRef
+/// 0 at every station) and CurveFEM regenerates its modes; at rated speed and pitch over
+/// 5-25 m/s no mode of the straight blade is unstable, where the swept blade's T1 is.
+#[test]
+fn curve1500_straight_variant_is_stable_at_rated() {
+    let d = tempfile::tempdir().unwrap();
+    let deck = Path::new(ROOT).join("examples/curve1500/Curve1500.fst");
+    let fem = fem();
+    let min_damping = |extra: &[&str]| -> f64 {
+        let mut a = vec![deck.to_str().unwrap(), "--wind", "5:4:25", "--rpm", "20.463", "--pitch", "12.46", "--fem", fem.to_str().unwrap(), "--out-dir", d.path().to_str().unwrap(), "--json"];
+        a.extend_from_slice(extra);
+        let o = run(&a);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        j["modes"].as_array().unwrap().iter().flat_map(|m| m["damping_ratio"].as_array().unwrap().iter().filter_map(|z| z.as_f64()).collect::<Vec<_>>()).fold(f64::INFINITY, f64::min)
+    };
+    let straight = min_damping(&["--tip-sweep", "0"]);
+    let blade = std::fs::read_to_string(d.path().join("Curve1500.gj1.ts0.edited_blade.dat")).unwrap();
+    let sweep = curvefast::study::edit::column_values(&blade, "PreswpRef").unwrap();
+    assert!(sweep.iter().all(|&s| s == 0.0), "{sweep:?}");
+    let swept = min_damping(&["--gj", "1.0"]);
+    assert!(straight > 0.01 && swept < 0.0, "straight {straight}, swept {swept}");
+}
+
+/// The wind sweep's command line: one of rotor speed and wind speed swept at a time, and each
+/// bad value named.
+#[test]
+fn wind_sweep_bad_command_lines_fail_clearly() {
+    let d = tempfile::tempdir().unwrap();
+    let deck = Path::new(ROOT).join("examples/curve1500/Curve1500.fst");
+    let deck = deck.to_str().unwrap();
+    let out = d.path().to_str().unwrap();
+    let fem = fem();
+    let straight = Path::new(ROOT).join("examples/curve1500/Curve1500_Straight.fst");
+    let straight_fem = Path::new(ROOT).join("examples/curve1500/Curve1500_Straight.fem");
+    let t14 = certtest("Test14.fst");
+    for (args, why) in [
+        (vec![deck, "--wind", "5:1:25", "--rpm", "0:2:24"], "one of rotor speed and wind speed is swept at a time"),
+        (vec![deck, "--wind", "5:1:25", "--rpm", "fast"], "expected one rotor speed"),
+        (vec![deck, "--wind", "5:0:25", "--rpm", "20"], "--wind \"5:0:25\": STEP must be positive"),
+        (vec![deck, "--wind", "5:1", "--rpm", "20"], "--wind \"5:1\": 2 field(s)"),
+        (vec![deck, "--wind", "5:1:25", "--rpm", "20", "--wind-speed", "15"], "cannot be used with"),
+        (vec![deck, "--rpm", "20"], "--rpm \"20\": 1 field(s)"),
+        (vec![deck, "--rpm", "20:1:21", "--tip-sweep", "0"], "--fem"),
+        (vec![deck, "--rpm", "20:1:21", "--fem", fem.to_str().unwrap()], "--fem is for --gj or --tip-sweep"),
+        (vec![straight.to_str().unwrap(), "--rpm", "20:1:21", "--tip-sweep", "1", "--fem", straight_fem.to_str().unwrap()], "no tip sweep"),
+        (vec![t14.to_str().unwrap(), "--wind", "5:1:25", "--rpm", "20"], "AnalMode = 2"),
+    ] {
+        let mut a = args.clone();
+        a.extend_from_slice(&["--out-dir", out]);
+        let o = run(&a);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && e.contains(why), "{args:?}: {e}");
+    }
 }

@@ -122,15 +122,16 @@ pub fn assign(cost: &[Vec<f64>]) -> Vec<Option<usize>> {
 /// expect: linear extrapolation from its last two points. With one point only, its frequency;
 /// for a cosine or sine mode (`cyclic`) also that frequency ± the change of 1P, since in the
 /// fixed frame a cyclic mode's frequency moves by the rotor speed as it whirls (MBC3, Bir,
-/// NREL/TP-500-42553), the nearest of the three counting.
-fn departure(xs: &[f64], track: &[Option<f64>], last: usize, x: f64, cyclic: bool, f: f64) -> f64 {
+/// NREL/TP-500-42553), the nearest of the three counting. `p`: the point of `f`.
+fn departure(xs: &[f64], rpm: &[f64], track: &[Option<f64>], last: usize, p: usize, cyclic: bool, f: f64) -> f64 {
+    let x = xs[p];
     let fl = track[last].unwrap_or(0.0);
     let prev = (0..last).rev().find(|&k| track[k].is_some());
     let rel = |fp: f64| (f - fp).abs() / fp.abs().max(1e-3);
     match prev {
         Some(k) if xs[last] != xs[k] => rel(fl + (fl - track[k].unwrap_or(fl)) * (x - xs[last]) / (xs[last] - xs[k])),
         _ if cyclic => {
-            let dp = (x - xs[last]).abs() / 60.0;
+            let dp = (rpm[p] - rpm[last]).abs() / 60.0;
             rel(fl).min(rel(fl + dp)).min(rel(fl - dp))
         }
         _ => rel(fl),
@@ -177,7 +178,8 @@ pub fn purity(e: &Eigen, k: usize) -> f64 {
     }
 }
 
-/// Tracks the modes of `points` (at abscissae `xs`, e.g. rotor speeds): at each point the
+/// Tracks the modes of `points` (at abscissae `xs`, rotor speeds or wind speeds; rotor speed
+/// `rpm` at each, for the 1P shift of cyclic modes): at each point the
 /// tracks seen at the point before are assigned to its modes at least total cost
 /// (1 - complex MAC) + [`FREQ_WEIGHT`] |f - f_pred| / f_pred ([`departure`]), pairs under [`MAC_MIN`] being
 /// forbidden; a mode left unassigned starts a new track. A track not continued at a point ends
@@ -186,7 +188,7 @@ pub fn purity(e: &Eigen, k: usize) -> f64 {
 /// equal collective, cosine and sine modes mix, and so do modes that couple near a flutter
 /// boundary, so neither the first nor the last point names a track reliably. The name is that mode's largest participation, or its backward or forward
 /// whirl ([`whirl`]) when that is a cosine or sine coordinate (numbered when the name is taken).
-pub fn track(xs: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
+pub fn track(xs: &[f64], rpm: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
     let n = points.len();
     let mut tracks: Vec<TrackedMode> = Vec::new();
     // Per track: the point and mode it was last seen at.
@@ -211,7 +213,7 @@ pub fn track(xs: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
                         if mac < MAC_MIN {
                             FORBIDDEN
                         } else {
-                            (1.0 - mac) + FREQ_WEIGHT * departure(xs, &tracks[t].frequency_hz, lp, xs[p], cyclic, m.natural_hz)
+                            (1.0 - mac) + FREQ_WEIGHT * departure(xs, rpm, &tracks[t].frequency_hz, lp, p, cyclic, m.natural_hz)
                         }
                     })
                     .collect()
@@ -335,7 +337,7 @@ mod tests {
         let macs = [complex_mac(a, &x), complex_mac(a, &y), complex_mac(b, &x), complex_mac(b, &y)];
         // The greedy pairing's first pick: (A, y), the largest MAC of the four, all above MAC_MIN.
         assert!(macs[1] > macs[0] && macs[1] > macs[2] && macs[1] > macs[3] && macs.iter().all(|&m| m > MAC_MIN), "{macs:?}");
-        let t = track(&[0.0, 2.0], &[p0, p1]);
+        let t = track(&[0.0, 2.0], &[0.0, 2.0], &[p0, p1]);
         assert_eq!(t.len(), 2, "{t:?}");
         assert_eq!(t[0].frequency_hz, vec![Some(1.228), Some(1.229)]);
         assert_eq!(t[1].frequency_hz, vec![Some(1.258), Some(1.257)]);
@@ -346,7 +348,7 @@ mod tests {
     fn unmatched_modes_start_tracks() {
         let p0 = point(vec![mode("A", 1.0, vec![c(1.0, 0.0), c(0.0, 0.0)])]);
         let p1 = point(vec![mode("A", 1.01, vec![c(0.0, 0.0), c(1.0, 0.0)])]);
-        let t = track(&[0.0, 1.0], &[p0, p1]);
+        let t = track(&[0.0, 1.0], &[0.0, 1.0], &[p0, p1]);
         assert_eq!(t.len(), 2);
         assert_eq!(t[1].name, "A (2)");
         assert_eq!(t[0].frequency_hz, vec![Some(1.0), None]);
