@@ -121,7 +121,7 @@ pub fn apply(deck: &mut Deck, s: &Setup, dir: &Path, stem: &str) -> crate::Resul
         return Err(crate::Error::Inconsistent("--azimuths must be at least 1".into()));
     }
     if s.wind.is_some() && deck.aerodyn.is_none() {
-        return Err(crate::Error::Inconsistent(format!("{}: --wind-speed needs an AeroDyn input file", deck.fst_path.display())));
+        return Err(crate::Error::Inconsistent(format!("{}: --wind-speed and --wind need an AeroDyn input file", deck.fst_path.display())));
     }
     std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))?;
     let p = &mut deck.primary;
