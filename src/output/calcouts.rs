@@ -213,10 +213,11 @@ fn accelerations(p: &StructParams, r: &RtHS) -> Acc {
         }
         LinAccES[k] = r.blade[k]
             .iter()
-            .map(|n| {
+            .enumerate()
+            .map(|(j, n)| {
                 let mut a = n.LinAccESt;
                 for &i in pse {
-                    a += n.PLinVelES[i][0] * QD2T[i];
+                    a += r.plinvel_es(k, j, i) * QD2T[i];
                 }
                 a
             })

@@ -87,7 +87,8 @@ impl BladeLists {
     }
 
     /// (own modes, hub DOFs) of `pse`; all of `pse` node by node when fewer than three hub
-    /// DOFs are live (the mass moments cost about two DOFs' worth of node work).
+    /// DOFs are live (the mass moments cost about two DOFs' worth of node work; the same
+    /// test as [`RtHS::hub_by_moments`]).
     #[inline(always)]
     fn split<'a>(&'a self, pse: &'a [usize]) -> (&'a [usize], &'a [usize]) {
         if self.pse_h.n >= 3 {
@@ -99,6 +100,17 @@ impl BladeLists {
 }
 
 impl RtHS {
+    /// Whether [`RtHS::assemble`] sums blade `k`'s hub-DOF node loads from mass moments, so
+    /// that it reads the hub DOFs' partial velocities of the blade's tip only (the kinematics
+    /// then skip them at the other nodes; [`RtHS::plinvel_es`] gives them).
+    #[inline(always)]
+    pub(super) fn hub_by_moments(&self, k: usize) -> bool {
+        // PSBE holds exactly the blade's own modes of PSE, so the rest are the hub DOFs
+        let (pse, psbe) = (self.sets.PSE[k].as_slice(), self.sets.PSBE[k].as_slice());
+        debug_assert_eq!(pse.len() - psbe.len(), BladeLists::new(&self.di, k, pse, psbe).pse_h.n);
+        pse.len() - psbe.len() >= 3
+    }
+
     /// Generalized active and inertia forces and the augmented matrix (RtHS after the
     /// kinematics), with the loads and yaw commands of `u` and the shaft-torque sign of the
     /// previous evaluation `SgnPrvLSTQ`: body by body, then DOF by DOF.

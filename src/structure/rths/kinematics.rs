@@ -404,6 +404,8 @@ impl RtHS {
         let pH = &self.PAngVelEH;
         let pQ = &self.PLinVelEQ;
         let (AngVelEH, AngAccEHt, LinAccEQt, rQ) = (self.AngVelEH, self.AngAccEHt, self.LinAccEQt, self.rQ);
+        // the blades whose assembly reads the hub DOFs' node partials at every node
+        let hub_at_nodes: [bool; MAXBL] = std::array::from_fn(|k| k < p.NumBl && !self.hub_by_moments(k));
         for k in 0..p.NumBl {
             let bp = &p.blades[k];
             let (j1, j2, j3) = (self.cs.j1[k], self.cs.j2[k], self.cs.j3[k]);
@@ -414,6 +416,7 @@ impl RtHS {
             let dof4 = [f1, f2, e1, di.DOF_BT[k]];
             let q4 = [qf1, qf2, qe1, QT[dof4[3]]];
             let v4 = [vf1, vf2, ve1, QDT[dof4[3]]];
+            let phl = if hub_at_nodes[k] { PHl } else { &PHl[..0] };
             for (j, n) in self.blade[k].iter_mut().enumerate() {
                 let r = if j == p.BldNodes { p.BldFlexL } else { p.RNodes[j] };
                 // position: eqs. 3.4-3.5 and 3.13 for CurveFAST (undeflected offsets h1, h2,
@@ -511,11 +514,19 @@ impl RtHS {
                 // The hub DOFs move the node rigidly with point Q and the hub: summed over
                 // them, their partials give v_Q + w_H x r_QS and a_Q + w_H x (w_H x r_QS +
                 // v_HS) + alpha_H x r_QS, so their own QD2T-independent terms are not needed.
-                for &i in PHl {
+                // Stored only where the assembly reads them (the tip always, below); CalcOuts
+                // takes them from RtHS::plinvel_es.
+                for &i in phl {
                     ps[i][0] = pQ[i][0] + cross(&pH[i][0], &rQS);
                 }
                 n.LinVelES = LinVelEQ + EwHXrQS + LinVelHS;
                 n.LinAccESt = LinAccEQt + cross(&AngVelEH, &(EwHXrQS + LinVelHS)) + cross(&AngAccEHt, &rQS) + acc;
+            }
+            if !hub_at_nodes[k] {
+                let tip = &mut self.blade[k][p.BldNodes];
+                for &i in PHl {
+                    tip.PLinVelES[i][0] = pQ[i][0] + cross(&pH[i][0], &tip.rQS);
+                }
             }
             // FAST evaluates the tip-brake velocity with the outermost analysis node's m2.
             let tip_vel = self.blade[k][p.BldNodes].LinVelES;

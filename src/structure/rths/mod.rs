@@ -721,6 +721,21 @@ impl RtHS {
         self.kin_key = Some(key);
     }
 
+    /// The partial linear velocity of blade node (k, j) for DOF `i` (FAST's PLinVelES(K,J,I,0)):
+    /// the stored one for the blade's own modes and the platform translations; for the hub
+    /// DOFs v_Q + w_H x r_QS, the same operations the kinematics use (which store it at every
+    /// node only when the assembly reads it there, see [`RtHS::hub_by_moments`]).
+    #[inline]
+    pub fn plinvel_es(&self, k: usize, j: usize, i: usize) -> V3 {
+        let (di, n) = (&self.di, &self.blade[k][j]);
+        let own = i == di.DOF_BF[k][0] || i == di.DOF_BF[k][1] || i == di.DOF_BE[k] || i == di.DOF_BT[k];
+        if own || i == DOF_Sg || i == DOF_Sw || i == DOF_Hv {
+            n.PLinVelES[i][0]
+        } else {
+            self.PLinVelEQ[i][0] + cross(&self.PAngVelEH[i][0], &n.rQS)
+        }
+    }
+
     /// The partial angular velocity of blade element (k, j) for DOF `i` (FAST's PAngVelEM).
     #[inline]
     pub fn pangvel_em(&self, k: usize, j: usize, i: usize) -> V3 {
