@@ -406,6 +406,7 @@ impl RtHS {
         let (AngVelEH, AngAccEHt, LinAccEQt, rQ) = (self.AngVelEH, self.AngAccEHt, self.LinAccEQt, self.rQ);
         // the blades whose assembly reads the hub DOFs' node partials at every node
         let hub_at_nodes: [bool; MAXBL] = std::array::from_fn(|k| k < p.NumBl && !self.hub_by_moments(k));
+        self.hub_at_nodes = hub_at_nodes;
         for k in 0..p.NumBl {
             let bp = &p.blades[k];
             let (j1, j2, j3) = (self.cs.j1[k], self.cs.j2[k], self.cs.j3[k]);

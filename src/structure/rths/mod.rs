@@ -489,6 +489,9 @@ pub struct RtHS {
     kin_key: Option<KinKey>,
     /// The platform and tower QT, QDT and liveness the tower nodes were last computed for.
     twr_key: Option<[u64; 3 * DOF_Yaw]>,
+    /// Per blade: whether the last kinematics stored the hub DOFs' PLinVelES at every node
+    /// (else at the tip only; see [`RtHS::plinvel_es`]).
+    hub_at_nodes: [bool; MAXBL],
     /// The compacted `[M | f]` of the enabled DOFs that Gauss solves (only the first
     /// `n x (n + 1)` entries are written and read).
     sys: [[f64; MAXDOF + 1]; MAXDOF],
@@ -692,6 +695,7 @@ impl RtHS {
             sets_flags: None,
             kin_key: None,
             twr_key: None,
+            hub_at_nodes: [true; MAXBL],
             sys: [[0.0; MAXDOF + 1]; MAXDOF],
             GBRatio: p.GBRatio,
         }
@@ -722,11 +726,15 @@ impl RtHS {
     }
 
     /// The partial linear velocity of blade node (k, j) for DOF `i` (FAST's PLinVelES(K,J,I,0)):
-    /// the stored one for the blade's own modes and the platform translations; for the hub
+    /// the stored one where the kinematics stored it (always for the blade's own modes and the
+    /// platform translations); otherwise, for the hub
     /// DOFs v_Q + w_H x r_QS, the same operations the kinematics use (which store it at every
     /// node only when the assembly reads it there, see [`RtHS::hub_by_moments`]).
     #[inline]
     pub fn plinvel_es(&self, k: usize, j: usize, i: usize) -> V3 {
+        if self.hub_at_nodes[k] {
+            return self.blade[k][j].PLinVelES[i][0];
+        }
         let (di, n) = (&self.di, &self.blade[k][j]);
         let own = i == di.DOF_BF[k][0] || i == di.DOF_BF[k][1] || i == di.DOF_BE[k] || i == di.DOF_BT[k];
         if own || i == DOF_Sg || i == DOF_Sw || i == DOF_Hv {
