@@ -491,10 +491,10 @@ impl RtHS {
                             sv += ax[m][l] * v4[l];
                         }
                         let d = dof4[m];
-                        ps[d][0] = j1 * ph[m][0] + j2 * ph[m][1] + j3 * (ph[m][2] - sq);
-                        ps[d][1] = cross(&AngVelEH, &ps[d][0]) - j3 * sv;
-                        LinVelHS += ps[d][0] * v4[m];
-                        acc += ps[d][1] * v4[m];
+                        let v = j1 * ph[m][0] + j2 * ph[m][1] + j3 * (ph[m][2] - sq);
+                        ps[d][0] = v;
+                        LinVelHS += v * v4[m];
+                        acc += (cross(&AngVelEH, &v) - j3 * sv) * v4[m];
                         wM += n.PAngVelEM[m] * v4[m];
                         aM += cross(&AngVelEH, &n.PAngVelEM[m]) * v4[m];
                     }
@@ -504,13 +504,16 @@ impl RtHS {
                 } else {
                     let sf = &bp.TwistedSF[j];
                     let ax = &bp.AxRedBld[j];
-                    ps[f1][0] = j1 * sf[0][0][0] + j2 * sf[1][0][0] - j3 * (ax[0][0] * qf1 + ax[0][1] * qf2 + ax[0][2] * qe1);
-                    ps[e1][0] = j1 * sf[0][2][0] + j2 * sf[1][2][0] - j3 * (ax[2][2] * qe1 + ax[1][2] * qf2 + ax[0][2] * qf1);
-                    ps[f2][0] = j1 * sf[0][1][0] + j2 * sf[1][1][0] - j3 * (ax[1][1] * qf2 + ax[0][1] * qf1 + ax[1][2] * qe1);
-                    ps[f1][1] = cross(&AngVelEH, &ps[f1][0]) - j3 * (ax[0][0] * vf1 + ax[0][1] * vf2 + ax[0][2] * ve1);
-                    ps[e1][1] = cross(&AngVelEH, &ps[e1][0]) - j3 * (ax[2][2] * ve1 + ax[1][2] * vf2 + ax[0][2] * vf1);
-                    ps[f2][1] = cross(&AngVelEH, &ps[f2][0]) - j3 * (ax[1][1] * vf2 + ax[0][1] * vf1 + ax[1][2] * ve1);
-                    (ps[f1][0] * vf1 + ps[e1][0] * ve1 + ps[f2][0] * vf2, ps[f1][1] * vf1 + ps[e1][1] * ve1 + ps[f2][1] * vf2)
+                    let pf1 = j1 * sf[0][0][0] + j2 * sf[1][0][0] - j3 * (ax[0][0] * qf1 + ax[0][1] * qf2 + ax[0][2] * qe1);
+                    let pe1 = j1 * sf[0][2][0] + j2 * sf[1][2][0] - j3 * (ax[2][2] * qe1 + ax[1][2] * qf2 + ax[0][2] * qf1);
+                    let pf2 = j1 * sf[0][1][0] + j2 * sf[1][1][0] - j3 * (ax[1][1] * qf2 + ax[0][1] * qf1 + ax[1][2] * qe1);
+                    let af1 = cross(&AngVelEH, &pf1) - j3 * (ax[0][0] * vf1 + ax[0][1] * vf2 + ax[0][2] * ve1);
+                    let ae1 = cross(&AngVelEH, &pe1) - j3 * (ax[2][2] * ve1 + ax[1][2] * vf2 + ax[0][2] * vf1);
+                    let af2 = cross(&AngVelEH, &pf2) - j3 * (ax[1][1] * vf2 + ax[0][1] * vf1 + ax[1][2] * ve1);
+                    ps[f1][0] = pf1;
+                    ps[e1][0] = pe1;
+                    ps[f2][0] = pf2;
+                    (pf1 * vf1 + pe1 * ve1 + pf2 * vf2, af1 * vf1 + ae1 * ve1 + af2 * vf2)
                 };
                 // The hub DOFs move the node rigidly with point Q and the hub: summed over
                 // them, their partials give v_Q + w_H x r_QS and a_Q + w_H x (w_H x r_QS +

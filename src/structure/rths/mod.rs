@@ -263,8 +263,9 @@ pub struct BladeNodeKin {
     pub LinVelES: V3,
     /// QD2T-independent acceleration.
     pub LinAccESt: V3,
-    /// Partial velocities `[deriv 0 | deriv 1]`; deriv 1 is filled for the blade's own modes
-    /// only (the other DOFs' terms of LinAccESt come from the hub's motion).
+    /// Partial velocities `[deriv 0 | deriv 1]`; deriv 1 is not stored (the kinematics sum
+    /// the own modes' into LinAccESt, the other DOFs' terms come from the hub's motion, and
+    /// nothing else reads it).
     pub PLinVelES: Partials,
     /// Partial angular velocities of the element frame for F1, F2, E1 and (CurveFAST) T1;
     /// the other DOFs share the hub's, PAngVelEH.
