@@ -82,10 +82,9 @@ pub struct NodeTriads {
     pub n1: V3,
     pub n2: V3,
     pub n3: V3,
-    /// Structural axes rotated back by pitch + structural twist (AeroDyn loads' frame).
-    pub m1: V3,
+    /// The second structural axis rotated back by pitch + structural twist (FAST's m2, for
+    /// the tip brake; m1 and m3 = n3 only give te1..te3, so they are not kept).
     pub m2: V3,
-    pub m3: V3,
     /// Aerodynamic chord axes (pitch + aerodynamic twist).
     pub te1: V3,
     pub te2: V3,
@@ -418,9 +417,7 @@ impl CoordSys {
                     n1,
                     n2,
                     n3,
-                    m1,
                     m2,
-                    m3,
                     te1: m1 * cpta - m2 * spta,
                     te2: m1 * spta + m2 * cpta,
                     te3: m3,
