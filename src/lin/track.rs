@@ -191,20 +191,17 @@ pub fn purity(e: &Eigen, k: usize) -> f64 {
 pub fn track(xs: &[f64], rpm: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
     let n = points.len();
     let mut tracks: Vec<TrackedMode> = Vec::new();
-    // Per track: the point and mode it was last seen at.
-    let mut last: Vec<(usize, usize)> = Vec::new();
-    // Per track: where it starts.
-    let mut first: Vec<(usize, usize)> = Vec::new();
-    // Per track: every (point, mode) it holds.
+    // Per track: every (point, mode) it holds, in point order (never empty).
     let mut members: Vec<Vec<(usize, usize)>> = Vec::new();
+    let last = |m: &[(usize, usize)]| m[m.len() - 1];
     for (p, e) in points.iter().enumerate() {
-        let live: Vec<usize> = (0..tracks.len()).filter(|&t| p > 0 && last[t].0 == p - 1).collect();
+        let live: Vec<usize> = (0..tracks.len()).filter(|&t| p > 0 && last(&members[t]).0 == p - 1).collect();
         let cost: Vec<Vec<f64>> = live
             .iter()
             .map(|&t| {
-                let (lp, lm) = last[t];
+                let (lp, lm) = last(&members[t]);
                 let prev = &points[lp].modes[lm];
-                let (fp, fm) = first[t];
+                let (fp, fm) = members[t][0];
                 let cyclic = cyclic_base(&points[fp].modes[fm].name).is_some();
                 e.modes
                     .iter()
@@ -232,8 +229,6 @@ pub fn track(xs: &[f64], rpm: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
                 Some(t) => t,
                 None => {
                     tracks.push(TrackedMode { name: String::new(), frequency_hz: vec![None; n], damping_ratio: vec![None; n] });
-                    last.push((p, k));
-                    first.push((p, k));
                     members.push(Vec::new());
                     tracks.len() - 1
                 }
@@ -241,7 +236,6 @@ pub fn track(xs: &[f64], rpm: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
             members[t].push((p, k));
             tracks[t].frequency_hz[p] = Some(m.natural_hz);
             tracks[t].damping_ratio[p] = Some(m.damping_ratio);
-            last[t] = (p, k);
         }
     }
     // Names: at the purest point, the mode's largest participation, or its whirl and direction
@@ -249,9 +243,8 @@ pub fn track(xs: &[f64], rpm: &[f64], points: &[Eigen]) -> Vec<TrackedMode> {
     for t in 0..tracks.len() {
         // A parked rotor's point names a track only when nothing else does.
         let score = |p: usize, k: usize| purity(&points[p], k) + if points[p].rot_speed != 0.0 { 1.0 } else { 0.0 };
-        let (np, nm) = members[t].iter().copied().fold((usize::MAX, 0), |best, (p, k)| {
-            if best.0 == usize::MAX || score(p, k) >= score(best.0, best.1) { (p, k) } else { best }
-        });
+        // max_by keeps the last of equal maxima: the later point on a tie.
+        let (np, nm) = members[t].iter().copied().max_by(|a, b| score(a.0, a.1).total_cmp(&score(b.0, b.1))).unwrap_or(members[t][0]);
         let name_there = &points[np].modes[nm].name;
         let base = match cyclic_base(name_there).and_then(|b| Some((b, whirl(&points[np], nm, b)?))) {
             Some((b, dir)) => format!("rotor {b} {dir} whirl"),
